@@ -1,0 +1,42 @@
+#ifndef TYPES_GLSL
+#define TYPES_GLSL
+
+// GPU structs. Each has a #[repr(C)] mirror of the same name in src/render/gpu_types.rs; the
+// layout test (tests/layouts.rs) compares member offsets read from the compiled SPIR-V.
+
+// Per-frame constants (std140 uniform block).
+struct FrameUniforms {
+    mat4 view_proj;
+    vec4 camera_position;   // xyz: eye in world space
+    uint light_count;
+    float exposure;         // the HDR target holds radiance × exposure
+    uint _pad0;
+    uint _pad1;
+};
+
+// One KHR_lights_punctual light (std430).
+struct GpuLight {
+    vec3 position;          // world space (point, spot)
+    float range;            // <= 0: infinite
+    vec3 direction;         // world-space direction the light travels (directional, spot)
+    uint kind;              // LIGHT_DIRECTIONAL | LIGHT_POINT | LIGHT_SPOT
+    vec3 color;             // linear Rec.709
+    float intensity;        // lux (directional) or candela (point, spot)
+    float spot_scale;       // 1 / max(0.001, cos(inner) - cos(outer))
+    float spot_offset;      // -cos(outer) * spot_scale
+    float _pad0;
+    float _pad1;
+};
+
+// Metallic-roughness material factors (std430).
+struct GpuMaterial {
+    vec4 base_color;        // linear RGBA factor
+    vec3 emissive;          // linear, already multiplied by KHR_materials_emissive_strength
+    float metallic;
+    float roughness;        // perceptual (artist) roughness
+    float _pad0;
+    float _pad1;
+    float _pad2;
+};
+
+#endif

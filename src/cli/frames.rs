@@ -1,0 +1,45 @@
+//! Rendering N frames of a session while timing each (shared by `render` and `bench`).
+
+use anyhow::Result;
+use std::time::Instant;
+
+use super::setup::{ms_since, Session};
+use super::stats::{median, peak_rss_mb, ProcessClock, Stats};
+use glint::OffscreenTarget;
+
+/// Renders `frames` frames into `target`, each waited for, and returns the timings.
+pub fn render_frames(
+    session: &mut Session,
+    target: &OffscreenTarget,
+    frames: u32,
+    clock: &ProcessClock,
+) -> Result<(Stats, Vec<f64>)> {
+    let mut cpu_ms = Vec::new();
+    let mut gpu_ms = Vec::new();
+    let mut first_frame_ms = 0.0;
+    for i in 0..frames.max(1) {
+        let start = Instant::now();
+        session.renderer.render(
+            &session.scene,
+            &session.camera,
+            &session.lights,
+            &session.settings,
+            &target.target(),
+        )?;
+        gpu_ms.extend(session.renderer.finish()?);
+        cpu_ms.push(ms_since(start));
+        if i == 0 {
+            first_frame_ms = ms_since(clock.0);
+        }
+    }
+    let stats = Stats {
+        load_ms: session.load_ms,
+        upload_ms: session.upload_ms,
+        first_frame_ms,
+        frame_ms: median(&gpu_ms),
+        frame_cpu_ms: median(&cpu_ms),
+        frames: cpu_ms.len(),
+        peak_rss_mb: peak_rss_mb(),
+    };
+    Ok((stats, gpu_ms))
+}

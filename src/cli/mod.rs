@@ -1,0 +1,66 @@
+//! The `glint` command line: one file per subcommand.
+
+pub mod bench;
+mod frames;
+pub mod options;
+pub mod output;
+pub mod render;
+mod setup;
+pub mod stats;
+
+use anyhow::{bail, Result};
+use clap::{Parser, Subcommand};
+
+use stats::ProcessClock;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "glint",
+    version,
+    about = "A physically based glTF 2.0 renderer on Vulkan",
+    long_about = "A physically based glTF 2.0 renderer on Vulkan.\n\n\
+        Without a SCENE, the built-in demo (a 7×7 metalness × roughness sphere grid under a \
+        directional, a point and a spot light) is rendered.\n\n\
+        Environment: GLINT_DEVICE=<name substring> picks the Vulkan device; GLINT_VALIDATION=1 \
+        enables the Khronos validation layer (any message makes the command fail); GLINT_LOG \
+        sets the log level (error, warn, info, debug)."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Render a scene to a PNG (tone-mapped) or an EXR (linear radiance)
+    Render(render::RenderArgs),
+    /// Render a scene repeatedly and print frame timings
+    Bench(bench::BenchArgs),
+    /// Open a scene in a window (not available yet: issue #5)
+    View {
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
+        rest: Vec<String>,
+    },
+    /// Bake an environment's IBL maps (not available yet: issue #4)
+    Bake {
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
+        rest: Vec<String>,
+    },
+    /// Describe a glTF file (not available yet: issue #3)
+    Info {
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
+        rest: Vec<String>,
+    },
+}
+
+pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
+    match cli.command {
+        Command::Render(args) => render::run(args, clock),
+        Command::Bench(args) => bench::run(args, clock),
+        Command::View { .. } => {
+            bail!("'glint view' is not supported yet (issue #5); use 'glint render'")
+        }
+        Command::Bake { .. } => bail!("'glint bake' is not supported yet (issue #4)"),
+        Command::Info { .. } => bail!("'glint info' is not supported yet (issue #3)"),
+    }
+}

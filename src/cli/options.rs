@@ -1,0 +1,291 @@
+//! Options shared by `render`, `view` and `bench` (DESIGN.md's table), with parsers that
+//! reject bad values in one sentence.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use glam::Vec3;
+
+use glint::scene::Light;
+use glint::{BrdfVariant, Tonemap};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TonemapArg {
+    Aces,
+    Neutral,
+    Agx,
+    Linear,
+}
+
+impl From<TonemapArg> for Tonemap {
+    fn from(t: TonemapArg) -> Self {
+        match t {
+            TonemapArg::Aces => Tonemap::Aces,
+            TonemapArg::Neutral => Tonemap::Neutral,
+            TonemapArg::Agx => Tonemap::Agx,
+            TonemapArg::Linear => Tonemap::Linear,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum BrdfArg {
+    /// glTF 2.0 Appendix B (height-correlated Smith)
+    Khronos,
+    /// the design notes' listing (Schlick-GGX, k = (r+1)²/8)
+    Seed,
+}
+
+impl From<BrdfArg> for BrdfVariant {
+    fn from(b: BrdfArg) -> Self {
+        match b {
+            BrdfArg::Khronos => BrdfVariant::Khronos,
+            BrdfArg::Seed => BrdfVariant::Seed,
+        }
+    }
+}
+
+/// `--background`: transparent, or linear R,G,B radiance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Background {
+    Transparent,
+    Color(Vec3),
+}
+
+#[derive(Args, Clone, Debug)]
+pub struct FrameOptions {
+    /// Output size in pixels
+    #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size)]
+    pub size: (u32, u32),
+
+    /// Image-based lighting: `none` (equirect .hdr/.exr files and the built-in `studio`/`sky`
+    /// environments arrive with image-based lighting, issue #4)
+    #[arg(long, value_name = "PATH|studio|none", default_value = "none")]
+    pub env: String,
+
+    /// Orbit camera around the target: azimuth θ from +Z towards +X and polar angle φ from +Y
+    /// in degrees, distance in metres
+    #[arg(long, value_name = "THETA,PHI,RADIUS", value_parser = parse_orbit, conflicts_with = "eye")]
+    pub orbit: Option<(f32, f32, f32)>,
+
+    /// Camera position in world space (metres)
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3)]
+    pub eye: Option<Vec3>,
+
+    /// Look-at point [default: centre of the scene's bounding box]
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3)]
+    pub target: Option<Vec3>,
+
+    /// Vertical field of view in degrees
+    #[arg(long, value_name = "DEG", default_value_t = 45.0, value_parser = parse_fov)]
+    pub fov: f32,
+
+    /// Linear exposure multiplier applied before tone mapping
+    #[arg(long, value_name = "F", default_value_t = 1.0, value_parser = parse_positive)]
+    pub exposure: f32,
+
+    /// Tone mapper
+    #[arg(long, value_enum, default_value_t = TonemapArg::Neutral)]
+    pub tonemap: TonemapArg,
+
+    /// BRDF variant
+    #[arg(long, value_enum, default_value_t = BrdfArg::Khronos)]
+    pub brdf: BrdfArg,
+
+    /// Samples per pixel; a count the device lacks falls back to the nearest supported one
+    /// with a warning
+    #[arg(long, value_name = "1|2|4|8", default_value_t = 4, value_parser = parse_msaa)]
+    pub msaa: u32,
+
+    /// Ignore the scene's own punctual lights
+    #[arg(long)]
+    pub no_lights: bool,
+
+    /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
+    /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z
+    #[arg(long, value_name = "dir:X,Y,Z:LUX", value_parser = parse_light)]
+    pub light: Vec<Light>,
+
+    /// Background when no skybox is drawn: `transparent` (PNG alpha = coverage) or linear
+    /// R,G,B radiance [default: transparent; the demo scene uses a neutral grey]
+    #[arg(long, value_name = "transparent|R,G,B", value_parser = parse_background)]
+    pub background: Option<Background>,
+
+    /// Print one JSON line of timings to stdout
+    #[arg(long)]
+    pub stats: bool,
+}
+
+/// A scene file argument (`.gltf`/`.glb`); absent means the built-in demo.
+#[derive(Args, Clone, Debug)]
+pub struct SceneArg {
+    /// A .gltf or .glb file [default: the built-in demo scene, a metalness × roughness sphere
+    /// grid under three punctual lights]
+    #[arg(value_name = "SCENE")]
+    pub scene: Option<PathBuf>,
+}
+
+fn parse_f32(s: &str, what: &str) -> Result<f32, String> {
+    let v: f32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{what} must be a number, got '{s}'"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{what} must be finite, got '{s}'"))
+    }
+}
+
+fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f32; N], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != N {
+        return Err(format!(
+            "expected {N} comma-separated numbers for {what}, got '{s}'"
+        ));
+    }
+    let mut out = [0.0; N];
+    for (o, p) in out.iter_mut().zip(parts) {
+        *o = parse_f32(p, what)?;
+    }
+    Ok(out)
+}
+
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT such as 1280x720, got '{s}'"))?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("expected WIDTHxHEIGHT such as 1280x720, got '{s}'"))
+    };
+    let (w, h) = (parse(w)?, parse(h)?);
+    if w == 0 || h == 0 {
+        return Err(format!(
+            "width and height must be at least 1 pixel, got '{s}'"
+        ));
+    }
+    const MAX: u32 = 16384;
+    if w > MAX || h > MAX {
+        return Err(format!(
+            "width and height must be at most {MAX} pixels, got '{s}'"
+        ));
+    }
+    Ok((w, h))
+}
+
+fn parse_vec3(s: &str) -> Result<Vec3, String> {
+    parse_list::<3>(s, "X,Y,Z").map(Vec3::from_array)
+}
+
+fn parse_orbit(s: &str) -> Result<(f32, f32, f32), String> {
+    let [theta, phi, radius] = parse_list::<3>(s, "THETA,PHI,RADIUS")?;
+    if radius <= 0.0 {
+        return Err(format!("the orbit radius must be positive, got '{s}'"));
+    }
+    Ok((theta, phi, radius))
+}
+
+fn parse_fov(s: &str) -> Result<f32, String> {
+    let v = parse_f32(s, "the field of view")?;
+    if v > 0.0 && v < 180.0 {
+        Ok(v)
+    } else {
+        Err(format!(
+            "the field of view must be between 0 and 180 degrees, got '{s}'"
+        ))
+    }
+}
+
+fn parse_positive(s: &str) -> Result<f32, String> {
+    let v = parse_f32(s, "the value")?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("the value must be positive, got '{s}'"))
+    }
+}
+
+fn parse_msaa(s: &str) -> Result<u32, String> {
+    match s.trim() {
+        "1" => Ok(1),
+        "2" => Ok(2),
+        "4" => Ok(4),
+        "8" => Ok(8),
+        _ => Err(format!("samples per pixel must be 1, 2, 4 or 8, got '{s}'")),
+    }
+}
+
+fn parse_light(s: &str) -> Result<Light, String> {
+    let usage = || format!("expected dir:X,Y,Z:LUX or point:X,Y,Z:CANDELA, got '{s}'");
+    let parts: Vec<&str> = s.split(':').collect();
+    let [kind, vector, intensity] = parts[..] else {
+        return Err(usage());
+    };
+    let v = parse_vec3(vector).map_err(|_| usage())?;
+    let intensity = parse_f32(intensity, "the light intensity").map_err(|_| usage())?;
+    if intensity < 0.0 {
+        return Err(format!("light intensity must not be negative, got '{s}'"));
+    }
+    match kind {
+        "dir" | "directional" => {
+            if v.length_squared() == 0.0 {
+                return Err(format!(
+                    "a directional light needs a non-zero direction, got '{s}'"
+                ));
+            }
+            Ok(Light::directional(v, Vec3::ONE, intensity))
+        }
+        "point" => Ok(Light::point(v, Vec3::ONE, intensity, None)),
+        _ => Err(usage()),
+    }
+}
+
+fn parse_background(s: &str) -> Result<Background, String> {
+    if s.eq_ignore_ascii_case("transparent") {
+        return Ok(Background::Transparent);
+    }
+    let [r, g, b] = parse_list::<3>(s, "R,G,B")
+        .map_err(|_| format!("expected 'transparent' or R,G,B, got '{s}'"))?;
+    if r < 0.0 || g < 0.0 || b < 0.0 {
+        return Err(format!(
+            "background radiance must not be negative, got '{s}'"
+        ));
+    }
+    Ok(Background::Color(Vec3::new(r, g, b)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes() {
+        assert_eq!(parse_size("256x128"), Ok((256, 128)));
+        assert!(parse_size("0x0").unwrap_err().contains("at least 1"));
+        assert!(parse_size("12").is_err());
+        assert!(parse_size("99999x2").is_err());
+    }
+
+    #[test]
+    fn lights() {
+        let l = parse_light("dir:0,-1,0:3.14").unwrap();
+        assert_eq!(l.direction, Vec3::NEG_Y);
+        assert!(parse_light("dir:0,0,0:1").is_err());
+        assert!(parse_light("spot:1,2").is_err());
+        assert!(parse_light("point:1,2,3:-5").is_err());
+    }
+
+    #[test]
+    fn backgrounds_and_msaa() {
+        assert_eq!(parse_background("transparent"), Ok(Background::Transparent));
+        assert_eq!(
+            parse_background("0.1,0.2,0.3"),
+            Ok(Background::Color(Vec3::new(0.1, 0.2, 0.3)))
+        );
+        assert!(parse_background("red").is_err());
+        assert!(parse_msaa("3").is_err());
+        assert_eq!(parse_msaa("8"), Ok(8));
+    }
+}

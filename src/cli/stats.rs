@@ -1,0 +1,69 @@
+//! `--stats` timings: one JSON line on stdout.
+
+use std::time::Instant;
+
+/// Timings of one run, in milliseconds.
+#[derive(Clone, Debug, Default)]
+pub struct Stats {
+    pub load_ms: f64,
+    pub upload_ms: f64,
+    /// Process start until the first frame's GPU work completed.
+    pub first_frame_ms: f64,
+    /// Median GPU time per frame (timestamp queries), over all frames.
+    pub frame_ms: f64,
+    /// Median CPU wall time per frame (record + submit + wait).
+    pub frame_cpu_ms: f64,
+    pub frames: usize,
+    pub peak_rss_mb: f64,
+}
+
+impl Stats {
+    pub fn to_json(&self) -> String {
+        format!(
+            "{{\"load_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1}}}",
+            self.load_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb
+        )
+    }
+}
+
+pub fn median(values: &[f64]) -> f64 {
+    if values.is_empty() {
+        return 0.0;
+    }
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let mid = sorted.len() / 2;
+    if sorted.len() % 2 == 0 {
+        (sorted[mid - 1] + sorted[mid]) / 2.0
+    } else {
+        sorted[mid]
+    }
+}
+
+/// Peak resident set size (VmHWM) in MiB, 0 where /proc is unavailable.
+pub fn peak_rss_mb() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|status| {
+            status
+                .lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        })
+        .map_or(0.0, |kb| kb / 1024.0)
+}
+
+/// Process start, captured by main before anything else.
+pub struct ProcessClock(pub Instant);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_even_and_odd() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), 2.5);
+        assert_eq!(median(&[]), 0.0);
+    }
+}

@@ -1,0 +1,114 @@
+//! Image layout transitions with synchronization2, described by named access states
+//! (in the spirit of kajiya's / vk-sync's AccessType).
+
+use ash::vk;
+
+use super::device::Device;
+use super::image::full_range;
+
+/// How an image is used on one side of a barrier.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Access {
+    pub stage: vk::PipelineStageFlags2,
+    pub access: vk::AccessFlags2,
+    pub layout: vk::ImageLayout,
+}
+
+impl Access {
+    /// Contents are discarded (first use in a frame).
+    pub const UNDEFINED: Self = Self {
+        stage: vk::PipelineStageFlags2::ALL_COMMANDS,
+        access: vk::AccessFlags2::empty(),
+        layout: vk::ImageLayout::UNDEFINED,
+    };
+    pub const COLOR_ATTACHMENT: Self = Self {
+        stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+        access: vk::AccessFlags2::from_raw(
+            vk::AccessFlags2::COLOR_ATTACHMENT_WRITE.as_raw()
+                | vk::AccessFlags2::COLOR_ATTACHMENT_READ.as_raw(),
+        ),
+        layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+    };
+    pub const DEPTH_ATTACHMENT: Self = Self {
+        stage: vk::PipelineStageFlags2::from_raw(
+            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw(),
+        ),
+        access: vk::AccessFlags2::from_raw(
+            vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw()
+                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw(),
+        ),
+        layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+    };
+    pub const FRAGMENT_SAMPLED: Self = Self {
+        stage: vk::PipelineStageFlags2::FRAGMENT_SHADER,
+        access: vk::AccessFlags2::SHADER_SAMPLED_READ,
+        layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+    };
+    pub const TRANSFER_SRC: Self = Self {
+        stage: vk::PipelineStageFlags2::COPY,
+        access: vk::AccessFlags2::TRANSFER_READ,
+        layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+    };
+    pub const TRANSFER_DST: Self = Self {
+        stage: vk::PipelineStageFlags2::COPY,
+        access: vk::AccessFlags2::TRANSFER_WRITE,
+        layout: vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+    };
+}
+
+/// One image transition.
+#[derive(Clone, Copy, Debug)]
+pub struct ImageBarrier {
+    pub image: vk::Image,
+    pub aspect: vk::ImageAspectFlags,
+    pub from: Access,
+    pub to: Access,
+}
+
+impl ImageBarrier {
+    pub fn new(image: &super::Image, from: Access, to: Access) -> Self {
+        Self {
+            image: image.raw,
+            aspect: image.desc.aspect(),
+            from,
+            to,
+        }
+    }
+}
+
+pub fn image_barriers(device: &Device, cmd: vk::CommandBuffer, barriers: &[ImageBarrier]) {
+    let raw: Vec<_> = barriers
+        .iter()
+        .map(|b| {
+            vk::ImageMemoryBarrier2::default()
+                .src_stage_mask(b.from.stage)
+                .src_access_mask(b.from.access)
+                .old_layout(b.from.layout)
+                .dst_stage_mask(b.to.stage)
+                .dst_access_mask(b.to.access)
+                .new_layout(b.to.layout)
+                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+                .image(b.image)
+                .subresource_range(full_range(b.aspect, vk::REMAINING_MIP_LEVELS))
+        })
+        .collect();
+    let info = vk::DependencyInfo::default().image_memory_barriers(&raw);
+    // SAFETY: cmd is recording; the images are alive (owned by the caller's passes).
+    unsafe { device.raw.cmd_pipeline_barrier2(cmd, &info) };
+}
+
+/// Makes host writes to buffers visible to shaders (after a CPU write before a submit this is
+/// implicit in vkQueueSubmit; transfers to host reads need this explicit barrier).
+pub fn transfer_to_host_barrier(device: &Device, cmd: vk::CommandBuffer) {
+    let barrier = vk::MemoryBarrier2::default()
+        .src_stage_mask(vk::PipelineStageFlags2::COPY)
+        .src_access_mask(vk::AccessFlags2::TRANSFER_WRITE)
+        .dst_stage_mask(vk::PipelineStageFlags2::HOST)
+        .dst_access_mask(vk::AccessFlags2::HOST_READ);
+    let barriers = [barrier];
+    let info = vk::DependencyInfo::default().memory_barriers(&barriers);
+    // SAFETY: cmd is recording.
+    unsafe { device.raw.cmd_pipeline_barrier2(cmd, &info) };
+}

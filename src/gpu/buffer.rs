@@ -1,0 +1,127 @@
+//! `Buffer` + `BufferDesc`: a VkBuffer with its gpu-allocator memory.
+
+use std::sync::Arc;
+
+use ash::vk;
+use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
+use gpu_allocator::MemoryLocation;
+
+use super::deletion::Garbage;
+use super::device::{Device, ObjectKind};
+use super::error::{Error, Result, VkContext};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct BufferDesc {
+    pub size: u64,
+    pub usage: vk::BufferUsageFlags,
+    pub location: MemoryLocation,
+}
+
+impl BufferDesc {
+    /// Device-local memory, filled by a transfer.
+    pub fn gpu_only(size: u64, usage: vk::BufferUsageFlags) -> Self {
+        Self {
+            size,
+            usage: usage | vk::BufferUsageFlags::TRANSFER_DST,
+            location: MemoryLocation::GpuOnly,
+        }
+    }
+    /// Host-visible memory written by the CPU every frame or as a staging source.
+    pub fn host_to_gpu(size: u64, usage: vk::BufferUsageFlags) -> Self {
+        Self {
+            size,
+            usage,
+            location: MemoryLocation::CpuToGpu,
+        }
+    }
+    /// Host-visible memory the GPU writes and the CPU reads back.
+    pub fn readback(size: u64) -> Self {
+        Self {
+            size,
+            usage: vk::BufferUsageFlags::TRANSFER_DST,
+            location: MemoryLocation::GpuToCpu,
+        }
+    }
+}
+
+pub struct Buffer {
+    pub(crate) raw: vk::Buffer,
+    allocation: Option<Allocation>,
+    pub desc: BufferDesc,
+    device: Arc<Device>,
+}
+
+impl Buffer {
+    pub fn new(device: &Arc<Device>, desc: BufferDesc, name: &str) -> Result<Self> {
+        let info = vk::BufferCreateInfo::default()
+            .size(desc.size.max(1))
+            .usage(desc.usage)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE);
+        // SAFETY: valid device and create info.
+        let raw = unsafe { device.raw.create_buffer(&info, None) }.context("vkCreateBuffer")?;
+        // SAFETY: raw was just created on this device.
+        let requirements = unsafe { device.raw.get_buffer_memory_requirements(raw) };
+        let allocation = device
+            .allocator()
+            .allocate(&AllocationCreateDesc {
+                name,
+                requirements,
+                location: desc.location,
+                linear: true,
+                allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+            })
+            .map_err(|source| {
+                // SAFETY: raw is unused and unbound.
+                unsafe { device.raw.destroy_buffer(raw, None) };
+                Error::Allocation {
+                    name: name.to_string(),
+                    source,
+                }
+            })?;
+        // SAFETY: the allocation satisfies the requirements queried above.
+        unsafe {
+            device
+                .raw
+                .bind_buffer_memory(raw, allocation.memory(), allocation.offset())
+        }
+        .context("vkBindBufferMemory")?;
+        device.set_name(raw, name);
+        device.count_created(ObjectKind::Buffer);
+        Ok(Self {
+            raw,
+            allocation: Some(allocation),
+            desc,
+            device: device.clone(),
+        })
+    }
+
+    pub fn raw(&self) -> vk::Buffer {
+        self.raw
+    }
+
+    /// The mapped bytes of a host-visible buffer.
+    pub fn mapped(&self) -> Option<&[u8]> {
+        self.allocation.as_ref()?.mapped_slice()
+    }
+
+    pub fn mapped_mut(&mut self) -> Option<&mut [u8]> {
+        self.allocation.as_mut()?.mapped_slice_mut()
+    }
+
+    /// Copies `bytes` into a host-visible buffer at `offset`.
+    pub fn write(&mut self, offset: usize, bytes: &[u8]) {
+        let mapped = self
+            .mapped_mut()
+            .expect("Buffer::write is only called on host-visible buffers");
+        mapped[offset..offset + bytes.len()].copy_from_slice(bytes);
+    }
+}
+
+impl Drop for Buffer {
+    fn drop(&mut self) {
+        if let Some(allocation) = self.allocation.take() {
+            self.device
+                .defer_destroy(ObjectKind::Buffer, Garbage::Buffer(self.raw, allocation));
+        }
+    }
+}

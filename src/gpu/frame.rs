@@ -1,0 +1,126 @@
+//! `FrameSlot`: what one frame in flight owns — command pool, transient descriptor pool,
+//! a linear uniform/storage ring, timestamps, and the timeline value of its last submission.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use super::buffer::{Buffer, BufferDesc};
+use super::command::CommandPool;
+use super::descriptors::DescriptorPool;
+use super::device::Device;
+use super::error::{Error, Result};
+use super::query::TimestampPair;
+
+pub const FRAMES_IN_FLIGHT: usize = 2;
+
+/// Bytes of per-frame constants a slot can hold (camera, lights, …).
+const RING_BYTES: u64 = 1 << 20;
+
+pub struct FrameSlot {
+    pub commands: CommandPool,
+    pub descriptors: DescriptorPool,
+    pub ring: FrameRing,
+    pub timestamps: Option<TimestampPair>,
+    /// Timeline value of this slot's last submission (0: never submitted).
+    pub submitted: u64,
+    /// GPU milliseconds of the last completed submission, once read.
+    pub last_gpu_ms: Option<f64>,
+}
+
+impl FrameSlot {
+    pub fn new(device: &Arc<Device>, index: usize) -> Result<Self> {
+        let name = format!("frame slot {index}");
+        Ok(Self {
+            commands: CommandPool::new(device, &name)?,
+            descriptors: DescriptorPool::new(
+                device,
+                64,
+                &[
+                    (vk::DescriptorType::UNIFORM_BUFFER, 64),
+                    (vk::DescriptorType::STORAGE_BUFFER, 64),
+                    (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 64),
+                ],
+                &format!("{name} descriptors"),
+            )?,
+            ring: FrameRing::new(device, &format!("{name} ring"))?,
+            timestamps: TimestampPair::new(device, &format!("{name} timestamps"))?,
+            submitted: 0,
+            last_gpu_ms: None,
+        })
+    }
+
+    /// Waits until the slot's previous frame is done, reads its GPU time, and resets the
+    /// slot for recording. Returns the command buffer, recording.
+    pub fn begin(&mut self, device: &Device) -> Result<vk::CommandBuffer> {
+        self.finish(device)?;
+        self.ring.reset();
+        // SAFETY: finish() waited for the last submission that used the pool's sets and
+        // command buffer.
+        unsafe {
+            self.descriptors.reset()?;
+            self.commands.begin()
+        }
+    }
+
+    /// Waits for the slot's last submission and records its GPU time.
+    pub fn finish(&mut self, device: &Device) -> Result<()> {
+        if self.submitted != 0 {
+            device.wait_for(self.submitted)?;
+            if let Some(timestamps) = &self.timestamps {
+                self.last_gpu_ms = Some(timestamps.read_ms()?);
+            }
+            self.submitted = 0;
+        }
+        Ok(())
+    }
+}
+
+/// A host-visible buffer handed out linearly during a frame and reset at its start.
+pub struct FrameRing {
+    pub buffer: Buffer,
+    cursor: u64,
+    alignment: u64,
+}
+
+impl FrameRing {
+    fn new(device: &Arc<Device>, name: &str) -> Result<Self> {
+        let buffer = Buffer::new(
+            device,
+            BufferDesc::host_to_gpu(
+                RING_BYTES,
+                vk::BufferUsageFlags::UNIFORM_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
+            ),
+            name,
+        )?;
+        let alignment = device
+            .info
+            .min_uniform_offset_alignment
+            .max(device.info.min_storage_offset_alignment)
+            .max(16);
+        Ok(Self {
+            buffer,
+            cursor: 0,
+            alignment,
+        })
+    }
+
+    fn reset(&mut self) {
+        self.cursor = 0;
+    }
+
+    /// Copies `bytes` into the ring and returns (offset, size).
+    pub fn push(&mut self, bytes: &[u8]) -> Result<(u64, u64)> {
+        let offset = self.cursor.div_ceil(self.alignment) * self.alignment;
+        let size = (bytes.len() as u64).max(16);
+        if offset + size > self.buffer.desc.size {
+            return Err(Error::Unsupported(format!(
+                "per-frame data of {} bytes exceeds the {RING_BYTES}-byte frame ring",
+                offset + size
+            )));
+        }
+        self.buffer.write(offset as usize, bytes);
+        self.cursor = offset + size;
+        Ok((offset, size))
+    }
+}

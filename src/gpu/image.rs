@@ -1,0 +1,147 @@
+//! `Image` + `ImageDesc`: a 2D VkImage (optionally multisampled), its default view and memory.
+
+use std::sync::Arc;
+
+use ash::vk;
+use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
+use gpu_allocator::MemoryLocation;
+
+use super::deletion::Garbage;
+use super::device::{Device, ObjectKind};
+use super::error::{Error, Result, VkContext};
+use super::format::aspect_of;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ImageDesc {
+    pub extent: vk::Extent2D,
+    pub format: vk::Format,
+    pub usage: vk::ImageUsageFlags,
+    pub samples: vk::SampleCountFlags,
+    pub mip_levels: u32,
+}
+
+impl ImageDesc {
+    pub fn d2(width: u32, height: u32, format: vk::Format) -> Self {
+        Self {
+            extent: vk::Extent2D { width, height },
+            format,
+            usage: vk::ImageUsageFlags::empty(),
+            samples: vk::SampleCountFlags::TYPE_1,
+            mip_levels: 1,
+        }
+    }
+    pub fn usage(mut self, usage: vk::ImageUsageFlags) -> Self {
+        self.usage = usage;
+        self
+    }
+    pub fn samples(mut self, samples: vk::SampleCountFlags) -> Self {
+        self.samples = samples;
+        self
+    }
+    pub fn aspect(&self) -> vk::ImageAspectFlags {
+        aspect_of(self.format)
+    }
+}
+
+pub struct Image {
+    pub(crate) raw: vk::Image,
+    pub(crate) view: vk::ImageView,
+    allocation: Option<Allocation>,
+    pub desc: ImageDesc,
+    device: Arc<Device>,
+}
+
+impl Image {
+    pub fn new(device: &Arc<Device>, desc: ImageDesc, name: &str) -> Result<Self> {
+        let info = vk::ImageCreateInfo::default()
+            .image_type(vk::ImageType::TYPE_2D)
+            .format(desc.format)
+            .extent(vk::Extent3D {
+                width: desc.extent.width,
+                height: desc.extent.height,
+                depth: 1,
+            })
+            .mip_levels(desc.mip_levels)
+            .array_layers(1)
+            .samples(desc.samples)
+            .tiling(vk::ImageTiling::OPTIMAL)
+            .usage(desc.usage)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE)
+            .initial_layout(vk::ImageLayout::UNDEFINED);
+        // SAFETY: valid device and create info.
+        let raw = unsafe { device.raw.create_image(&info, None) }.context("vkCreateImage")?;
+        // SAFETY: raw was just created on this device.
+        let requirements = unsafe { device.raw.get_image_memory_requirements(raw) };
+        let allocation = device
+            .allocator()
+            .allocate(&AllocationCreateDesc {
+                name,
+                requirements,
+                location: MemoryLocation::GpuOnly,
+                linear: false,
+                allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+            })
+            .map_err(|source| {
+                // SAFETY: raw is unused and unbound.
+                unsafe { device.raw.destroy_image(raw, None) };
+                Error::Allocation {
+                    name: name.to_string(),
+                    source,
+                }
+            })?;
+        // SAFETY: the allocation satisfies the queried requirements.
+        unsafe {
+            device
+                .raw
+                .bind_image_memory(raw, allocation.memory(), allocation.offset())
+        }
+        .context("vkBindImageMemory")?;
+        let view_info = vk::ImageViewCreateInfo::default()
+            .image(raw)
+            .view_type(vk::ImageViewType::TYPE_2D)
+            .format(desc.format)
+            .subresource_range(full_range(desc.aspect(), desc.mip_levels));
+        // SAFETY: raw is bound to memory; the view covers its subresources.
+        let view = unsafe { device.raw.create_image_view(&view_info, None) }
+            .context("vkCreateImageView")?;
+        device.set_name(raw, name);
+        device.set_name(view, &format!("{name} view"));
+        device.count_created(ObjectKind::Image);
+        Ok(Self {
+            raw,
+            view,
+            allocation: Some(allocation),
+            desc,
+            device: device.clone(),
+        })
+    }
+
+    pub fn raw(&self) -> vk::Image {
+        self.raw
+    }
+    pub fn view(&self) -> vk::ImageView {
+        self.view
+    }
+    pub fn extent(&self) -> vk::Extent2D {
+        self.desc.extent
+    }
+}
+
+pub fn full_range(aspect: vk::ImageAspectFlags, mip_levels: u32) -> vk::ImageSubresourceRange {
+    vk::ImageSubresourceRange::default()
+        .aspect_mask(aspect)
+        .level_count(mip_levels)
+        .layer_count(1)
+}
+
+impl Drop for Image {
+    fn drop(&mut self) {
+        if let Some(allocation) = self.allocation.take() {
+            // The view goes first in the queue so it is destroyed before its image.
+            self.device
+                .defer_destroy_uncounted(Garbage::ImageView(self.view));
+            self.device
+                .defer_destroy(ObjectKind::Image, Garbage::Image(self.raw, allocation));
+        }
+    }
+}

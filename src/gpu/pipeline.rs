@@ -1,0 +1,222 @@
+//! Pipeline layouts and graphics pipelines (dynamic rendering), built from value descriptors.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use super::deletion::Garbage;
+use super::descriptors::DescriptorSetLayout;
+use super::device::{Device, ObjectKind};
+use super::error::{Result, VkContext};
+use super::shader::{ShaderModule, ShaderSource};
+
+pub struct PipelineLayout {
+    pub(crate) raw: vk::PipelineLayout,
+    device: Arc<Device>,
+}
+
+impl PipelineLayout {
+    pub fn new(
+        device: &Arc<Device>,
+        set_layouts: &[&DescriptorSetLayout],
+        push_constant_bytes: u32,
+        name: &str,
+    ) -> Result<Self> {
+        let sets: Vec<_> = set_layouts.iter().map(|l| l.raw).collect();
+        let ranges = [vk::PushConstantRange::default()
+            .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
+            .size(push_constant_bytes)];
+        let ranges: &[vk::PushConstantRange] = if push_constant_bytes > 0 {
+            &ranges
+        } else {
+            &[]
+        };
+        let info = vk::PipelineLayoutCreateInfo::default()
+            .set_layouts(&sets)
+            .push_constant_ranges(ranges);
+        // SAFETY: valid device; the set layouts are alive.
+        let raw = unsafe { device.raw.create_pipeline_layout(&info, None) }
+            .context("vkCreatePipelineLayout")?;
+        device.set_name(raw, name);
+        device.count_created(ObjectKind::PipelineLayout);
+        Ok(Self {
+            raw,
+            device: device.clone(),
+        })
+    }
+
+    pub fn raw(&self) -> vk::PipelineLayout {
+        self.raw
+    }
+}
+
+impl Drop for PipelineLayout {
+    fn drop(&mut self) {
+        self.device.defer_destroy(
+            ObjectKind::PipelineLayout,
+            Garbage::PipelineLayout(self.raw),
+        );
+    }
+}
+
+/// One interleaved vertex buffer at binding 0.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct VertexLayout {
+    pub stride: u32,
+    /// (location, format, byte offset)
+    pub attributes: Vec<(u32, vk::Format, u32)>,
+}
+
+#[derive(Clone, Debug)]
+pub struct GraphicsPipelineDesc {
+    pub vertex: ShaderSource,
+    pub fragment: ShaderSource,
+    pub vertex_layout: Option<VertexLayout>,
+    pub color_format: vk::Format,
+    pub depth_format: Option<vk::Format>,
+    pub samples: vk::SampleCountFlags,
+    pub cull_mode: vk::CullModeFlags,
+    /// (constant_id, value) for the fragment stage.
+    pub fragment_specialization: Vec<(u32, u32)>,
+}
+
+pub struct Pipeline {
+    pub(crate) raw: vk::Pipeline,
+    device: Arc<Device>,
+}
+
+impl Pipeline {
+    pub fn graphics(
+        device: &Arc<Device>,
+        desc: &GraphicsPipelineDesc,
+        layout: &PipelineLayout,
+        name: &str,
+    ) -> Result<Self> {
+        let vertex = ShaderModule::new(device, desc.vertex)?;
+        let fragment = ShaderModule::new(device, desc.fragment)?;
+
+        let spec_entries: Vec<_> = desc
+            .fragment_specialization
+            .iter()
+            .enumerate()
+            .map(|(i, &(id, _))| vk::SpecializationMapEntry {
+                constant_id: id,
+                offset: 4 * i as u32,
+                size: 4,
+            })
+            .collect();
+        let spec_data: Vec<u8> = desc
+            .fragment_specialization
+            .iter()
+            .flat_map(|&(_, value)| value.to_ne_bytes())
+            .collect();
+        let specialization = vk::SpecializationInfo::default()
+            .map_entries(&spec_entries)
+            .data(&spec_data);
+        let stages = [
+            vk::PipelineShaderStageCreateInfo::default()
+                .stage(vk::ShaderStageFlags::VERTEX)
+                .module(vertex.raw)
+                .name(c"main"),
+            vk::PipelineShaderStageCreateInfo::default()
+                .stage(vk::ShaderStageFlags::FRAGMENT)
+                .module(fragment.raw)
+                .name(c"main")
+                .specialization_info(&specialization),
+        ];
+
+        let (bindings, attributes) = match &desc.vertex_layout {
+            Some(layout) => (
+                vec![vk::VertexInputBindingDescription {
+                    binding: 0,
+                    stride: layout.stride,
+                    input_rate: vk::VertexInputRate::VERTEX,
+                }],
+                layout
+                    .attributes
+                    .iter()
+                    .map(
+                        |&(location, format, offset)| vk::VertexInputAttributeDescription {
+                            location,
+                            binding: 0,
+                            format,
+                            offset,
+                        },
+                    )
+                    .collect(),
+            ),
+            None => (vec![], vec![]),
+        };
+        let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
+            .vertex_binding_descriptions(&bindings)
+            .vertex_attribute_descriptions(&attributes);
+        let input_assembly = vk::PipelineInputAssemblyStateCreateInfo::default()
+            .topology(vk::PrimitiveTopology::TRIANGLE_LIST);
+        let viewport = vk::PipelineViewportStateCreateInfo::default()
+            .viewport_count(1)
+            .scissor_count(1);
+        // Counter-clockwise front faces as in glTF; the viewport is flipped (negative height)
+        // so that clip-space +Y is up, which keeps CCW meaning the same as in OpenGL.
+        let rasterization = vk::PipelineRasterizationStateCreateInfo::default()
+            .polygon_mode(vk::PolygonMode::FILL)
+            .cull_mode(desc.cull_mode)
+            .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
+            .line_width(1.0);
+        let multisample =
+            vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
+        // Reverse-Z: depth cleared to 0, nearer fragments have larger depth.
+        let depth = vk::PipelineDepthStencilStateCreateInfo::default()
+            .depth_test_enable(desc.depth_format.is_some())
+            .depth_write_enable(desc.depth_format.is_some())
+            .depth_compare_op(vk::CompareOp::GREATER);
+        let blend_attachments = [vk::PipelineColorBlendAttachmentState::default()
+            .color_write_mask(vk::ColorComponentFlags::RGBA)];
+        let blend =
+            vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
+        let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
+        let color_formats = [desc.color_format];
+        let mut rendering = vk::PipelineRenderingCreateInfo::default()
+            .color_attachment_formats(&color_formats)
+            .depth_attachment_format(desc.depth_format.unwrap_or(vk::Format::UNDEFINED));
+
+        let info = vk::GraphicsPipelineCreateInfo::default()
+            .stages(&stages)
+            .vertex_input_state(&vertex_input)
+            .input_assembly_state(&input_assembly)
+            .viewport_state(&viewport)
+            .rasterization_state(&rasterization)
+            .multisample_state(&multisample)
+            .depth_stencil_state(&depth)
+            .color_blend_state(&blend)
+            .dynamic_state(&dynamic)
+            .layout(layout.raw)
+            .push_next(&mut rendering);
+        // SAFETY: every pointer in `info` refers to locals alive across the call; the shader
+        // modules outlive pipeline creation.
+        let raw = unsafe {
+            device
+                .raw
+                .create_graphics_pipelines(vk::PipelineCache::null(), &[info], None)
+        }
+        .map_err(|(_, result)| result)
+        .context("vkCreateGraphicsPipelines")?[0];
+        device.set_name(raw, name);
+        device.count_created(ObjectKind::Pipeline);
+        Ok(Self {
+            raw,
+            device: device.clone(),
+        })
+    }
+
+    pub fn raw(&self) -> vk::Pipeline {
+        self.raw
+    }
+}
+
+impl Drop for Pipeline {
+    fn drop(&mut self) {
+        self.device
+            .defer_destroy(ObjectKind::Pipeline, Garbage::Pipeline(self.raw));
+    }
+}

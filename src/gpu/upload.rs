@@ -1,0 +1,209 @@
+//! Staging uploads and read-backs. Both wait on their own timeline value: they run at load time
+//! (uploads) or after a frame (read-backs), never inside the frame loop.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use super::barrier::{image_barriers, transfer_to_host_barrier, Access, ImageBarrier};
+use super::buffer::{Buffer, BufferDesc};
+use super::command::submit_and_wait;
+use super::device::Device;
+use super::error::{Error, Result};
+use super::format::bytes_per_texel;
+use super::image::Image;
+
+enum Copy {
+    Buffer {
+        staging: usize,
+        dst: vk::Buffer,
+        size: u64,
+    },
+    Image {
+        staging: usize,
+        dst: vk::Image,
+        extent: vk::Extent2D,
+        final_access: Access,
+    },
+}
+
+/// Collects uploads and submits them as one batch.
+pub struct Uploader {
+    device: Arc<Device>,
+    staging: Vec<Buffer>,
+    copies: Vec<Copy>,
+}
+
+impl Uploader {
+    pub fn new(device: &Arc<Device>) -> Self {
+        Self {
+            device: device.clone(),
+            staging: Vec::new(),
+            copies: Vec::new(),
+        }
+    }
+
+    fn stage(&mut self, bytes: &[u8], name: &str) -> Result<usize> {
+        let mut staging = Buffer::new(
+            &self.device,
+            BufferDesc::host_to_gpu(bytes.len() as u64, vk::BufferUsageFlags::TRANSFER_SRC),
+            &format!("{name} staging"),
+        )?;
+        staging.write(0, bytes);
+        self.staging.push(staging);
+        Ok(self.staging.len() - 1)
+    }
+
+    /// A device-local buffer holding `bytes`, valid once `finish` returns.
+    pub fn buffer(
+        &mut self,
+        usage: vk::BufferUsageFlags,
+        bytes: &[u8],
+        name: &str,
+    ) -> Result<Buffer> {
+        let dst = Buffer::new(
+            &self.device,
+            BufferDesc::gpu_only(bytes.len() as u64, usage),
+            name,
+        )?;
+        let staging = self.stage(bytes, name)?;
+        self.copies.push(Copy::Buffer {
+            staging,
+            dst: dst.raw,
+            size: bytes.len() as u64,
+        });
+        Ok(dst)
+    }
+
+    /// Fills mip 0 of a (TRANSFER_DST-capable) image with tightly packed texels and leaves it
+    /// in `final_access`.
+    pub fn image(
+        &mut self,
+        image: &Image,
+        bytes: &[u8],
+        final_access: Access,
+        name: &str,
+    ) -> Result<()> {
+        let staging = self.stage(bytes, name)?;
+        self.copies.push(Copy::Image {
+            staging,
+            dst: image.raw,
+            extent: image.extent(),
+            final_access,
+        });
+        Ok(())
+    }
+
+    pub fn finish(self) -> Result<()> {
+        if self.copies.is_empty() {
+            return Ok(());
+        }
+        let device = &self.device;
+        submit_and_wait(device, "upload", |cmd| {
+            for copy in &self.copies {
+                match *copy {
+                    Copy::Buffer { staging, dst, size } => {
+                        let region = vk::BufferCopy {
+                            src_offset: 0,
+                            dst_offset: 0,
+                            size,
+                        };
+                        // SAFETY: both buffers are alive and large enough; cmd is recording.
+                        unsafe {
+                            device.raw.cmd_copy_buffer(
+                                cmd,
+                                self.staging[staging].raw,
+                                dst,
+                                &[region],
+                            )
+                        };
+                    }
+                    Copy::Image {
+                        staging,
+                        dst,
+                        extent,
+                        final_access,
+                    } => {
+                        let color = vk::ImageAspectFlags::COLOR;
+                        let to_dst = ImageBarrier {
+                            image: dst,
+                            aspect: color,
+                            from: Access::UNDEFINED,
+                            to: Access::TRANSFER_DST,
+                        };
+                        image_barriers(device, cmd, &[to_dst]);
+                        let region = image_region(extent);
+                        // SAFETY: the image is in TRANSFER_DST_OPTIMAL; staging holds the texels.
+                        unsafe {
+                            device.raw.cmd_copy_buffer_to_image(
+                                cmd,
+                                self.staging[staging].raw,
+                                dst,
+                                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                                &[region],
+                            )
+                        };
+                        let to_final = ImageBarrier {
+                            image: dst,
+                            aspect: color,
+                            from: Access::TRANSFER_DST,
+                            to: final_access,
+                        };
+                        image_barriers(device, cmd, &[to_final]);
+                    }
+                }
+            }
+            Ok(())
+        })
+    }
+}
+
+fn image_region(extent: vk::Extent2D) -> vk::BufferImageCopy {
+    vk::BufferImageCopy::default()
+        .image_subresource(
+            vk::ImageSubresourceLayers::default()
+                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .layer_count(1),
+        )
+        .image_extent(vk::Extent3D {
+            width: extent.width,
+            height: extent.height,
+            depth: 1,
+        })
+}
+
+/// Copies mip 0 of a colour image into host memory (tightly packed rows). The image is in
+/// `current` before and after.
+pub fn read_back_image(device: &Arc<Device>, image: &Image, current: Access) -> Result<Vec<u8>> {
+    let texel = bytes_per_texel(image.desc.format).ok_or_else(|| {
+        Error::Unsupported(format!("reading back {:?} images", image.desc.format))
+    })?;
+    let extent = image.extent();
+    let size = extent.width as u64 * extent.height as u64 * texel as u64;
+    let buffer = Buffer::new(device, BufferDesc::readback(size), "read-back")?;
+    submit_and_wait(device, "read-back", |cmd| {
+        image_barriers(
+            device,
+            cmd,
+            &[ImageBarrier::new(image, current, Access::TRANSFER_SRC)],
+        );
+        // SAFETY: the image is in TRANSFER_SRC_OPTIMAL and the buffer holds `size` bytes.
+        unsafe {
+            device.raw.cmd_copy_image_to_buffer(
+                cmd,
+                image.raw,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                buffer.raw,
+                &[image_region(extent)],
+            )
+        };
+        transfer_to_host_barrier(device, cmd);
+        image_barriers(
+            device,
+            cmd,
+            &[ImageBarrier::new(image, Access::TRANSFER_SRC, current)],
+        );
+        Ok(())
+    })?;
+    Ok(buffer.mapped().expect("read-back buffers are host visible")[..size as usize].to_vec())
+}

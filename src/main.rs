@@ -1,0 +1,87 @@
+//! The `glint` binary: parses the command line and dispatches; nothing else.
+
+mod cli;
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::error::ErrorKind;
+use clap::Parser;
+
+fn main() -> ExitCode {
+    let clock = cli::stats::ProcessClock(Instant::now());
+    env_logger::Builder::from_env(
+        env_logger::Env::new()
+            .filter_or("GLINT_LOG", "warn")
+            .write_style("GLINT_LOG_STYLE"),
+    )
+    .format_timestamp(None)
+    .format_target(false)
+    .init();
+    std::panic::set_hook(Box::new(|info| {
+        let location = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        let payload = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        eprintln!("glint: internal error{location}: {payload} (this is a bug; please report it)");
+    }));
+
+    let cli = match cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(e),
+    };
+    let validation = glint::gpu::DeviceDesc::from_env().validation;
+    let result = cli::run(cli, &clock);
+    // Every GPU object is gone by now, so validation messages from destruction are counted.
+    let messages = glint::gpu::instance::messages_reported();
+    match result {
+        Err(e) => {
+            eprintln!("glint: {}", one_sentence(&e));
+            ExitCode::FAILURE
+        }
+        Ok(()) if validation && messages > 0 => {
+            eprintln!("glint: the Vulkan validation layer reported {messages} error(s) or warning(s) (see above)");
+            ExitCode::from(3)
+        }
+        Ok(()) => ExitCode::SUCCESS,
+    }
+}
+
+/// Help and version go to stdout with status 0; anything else is one line on stderr.
+fn usage_error(e: clap::Error) -> ExitCode {
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = e.print();
+            ExitCode::SUCCESS
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            ExitCode::from(2)
+        }
+        _ => {
+            let rendered = e.render().to_string();
+            let first = rendered.lines().next().unwrap_or("invalid command line");
+            eprintln!("glint: {}", first.trim_start_matches("error: "));
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// The error and its causes joined into one line, without repeating a cause already quoted.
+fn one_sentence(e: &anyhow::Error) -> String {
+    let mut text = e.to_string();
+    for cause in e.chain().skip(1) {
+        let cause = cause.to_string();
+        if !text.contains(&cause) {
+            text.push_str(": ");
+            text.push_str(&cause);
+        }
+    }
+    text
+}

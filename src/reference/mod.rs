@@ -1,0 +1,9 @@
+//! The CPU oracle: an independent f64 implementation of every shading formula, from the same
+//! papers as the shaders, and an analytic ray-cast renderer. Builds without `ash`; tests
+//! compare GPU output against it.
+
+pub mod brdf;
+pub mod lights;
+pub mod quadrature;
+pub mod raycast;
+pub mod tonemap;

@@ -1,0 +1,109 @@
+//! Analytic ray caster for "one sphere + punctual lights + camera": the exact radiance each
+//! pixel centre sees, in f64, with the renderer's camera conventions (DESIGN.md).
+
+use glam::DVec3;
+
+use super::brdf::{clamp_roughness, Surface};
+use super::lights::shade;
+use crate::scene::{Camera, Light, Material};
+use crate::settings::BrdfVariant;
+
+pub struct Sphere {
+    pub center: DVec3,
+    pub radius: f64,
+}
+
+/// Radiance × exposure per pixel; `None` where the ray misses the sphere.
+pub struct RadianceImage {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<Option<DVec3>>,
+}
+
+impl RadianceImage {
+    pub fn get(&self, x: u32, y: u32) -> Option<DVec3> {
+        self.pixels[(y * self.width + x) as usize]
+    }
+
+    /// True if the pixel and its 8 neighbours all hit the sphere (i.e. not on the silhouette).
+    pub fn is_interior(&self, x: u32, y: u32) -> bool {
+        (-1i64..=1).all(|dy| {
+            (-1i64..=1).all(|dx| {
+                let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                nx >= 0
+                    && ny >= 0
+                    && nx < self.width as i64
+                    && ny < self.height as i64
+                    && self.get(nx as u32, ny as u32).is_some()
+            })
+        })
+    }
+}
+
+/// Primary ray direction through the centre of pixel (x, y), row 0 at the top.
+pub fn pixel_ray(camera: &Camera, width: u32, height: u32, x: u32, y: u32) -> DVec3 {
+    let eye = camera.eye.as_dvec3();
+    let forward = (camera.target.as_dvec3() - eye).normalize();
+    assert!(
+        forward.dot(DVec3::Y).abs() < 0.9999,
+        "the oracle supports non-vertical views only"
+    );
+    let right = forward.cross(DVec3::Y).normalize();
+    let up = right.cross(forward);
+    let tan_half = (camera.fov_y as f64 * 0.5).tan();
+    let aspect = width as f64 / height as f64;
+    let ndc_x = 2.0 * (x as f64 + 0.5) / width as f64 - 1.0;
+    let ndc_y = 1.0 - 2.0 * (y as f64 + 0.5) / height as f64;
+    (forward + right * (ndc_x * tan_half * aspect) + up * (ndc_y * tan_half)).normalize()
+}
+
+/// Nearest positive intersection distance of a ray with the sphere.
+fn intersect(origin: DVec3, direction: DVec3, sphere: &Sphere) -> Option<f64> {
+    let oc = origin - sphere.center;
+    let b = oc.dot(direction);
+    let c = oc.length_squared() - sphere.radius * sphere.radius;
+    let discriminant = b * b - c;
+    if discriminant < 0.0 {
+        return None;
+    }
+    let t = -b - discriminant.sqrt();
+    (t > 0.0).then_some(t)
+}
+
+#[allow(clippy::too_many_arguments)]
+pub fn render_sphere(
+    sphere: &Sphere,
+    material: &Material,
+    lights: &[Light],
+    camera: &Camera,
+    width: u32,
+    height: u32,
+    variant: BrdfVariant,
+    exposure: f64,
+) -> RadianceImage {
+    let eye = camera.eye.as_dvec3();
+    let surface = |normal| Surface {
+        normal,
+        base_color: material.base_color.truncate().as_dvec3(),
+        metallic: (material.metallic as f64).clamp(0.0, 1.0),
+        roughness: clamp_roughness(material.roughness as f64),
+    };
+    let mut pixels = Vec::with_capacity((width * height) as usize);
+    for y in 0..height {
+        for x in 0..width {
+            let direction = pixel_ray(camera, width, height, x, y);
+            pixels.push(intersect(eye, direction, sphere).map(|t| {
+                let position = eye + direction * t;
+                let normal = (position - sphere.center).normalize();
+                let radiance = shade(variant, &surface(normal), position, -direction, lights)
+                    + material.emissive.as_dvec3();
+                radiance * exposure
+            }));
+        }
+    }
+    RadianceImage {
+        width,
+        height,
+        pixels,
+    }
+}

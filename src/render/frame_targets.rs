@@ -1,0 +1,63 @@
+//! The renderer's intermediate images for one output size: MSAA colour, depth and the
+//! resolved HDR image (R16G16B16A16_SFLOAT, radiance × exposure, premultiplied coverage).
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::gpu::{Device, Image, ImageDesc, Result};
+
+pub const HDR_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
+pub const DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
+
+pub struct FrameTargets {
+    /// Multisampled colour, `None` at one sample per pixel (the pass renders into `hdr`).
+    pub msaa_color: Option<Image>,
+    pub depth: Image,
+    pub hdr: Image,
+    pub samples: vk::SampleCountFlags,
+}
+
+impl FrameTargets {
+    pub fn new(
+        device: &Arc<Device>,
+        extent: vk::Extent2D,
+        samples: vk::SampleCountFlags,
+    ) -> Result<Self> {
+        let (w, h) = (extent.width, extent.height);
+        let msaa_color = if samples == vk::SampleCountFlags::TYPE_1 {
+            None
+        } else {
+            let desc = ImageDesc::d2(w, h, HDR_FORMAT).samples(samples).usage(
+                vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT,
+            );
+            Some(Image::new(device, desc, "msaa colour")?)
+        };
+        let depth = Image::new(
+            device,
+            ImageDesc::d2(w, h, DEPTH_FORMAT)
+                .samples(samples)
+                .usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT),
+            "depth",
+        )?;
+        let hdr = Image::new(
+            device,
+            ImageDesc::d2(w, h, HDR_FORMAT).usage(
+                vk::ImageUsageFlags::COLOR_ATTACHMENT
+                    | vk::ImageUsageFlags::SAMPLED
+                    | vk::ImageUsageFlags::TRANSFER_SRC,
+            ),
+            "hdr resolve",
+        )?;
+        Ok(Self {
+            msaa_color,
+            depth,
+            hdr,
+            samples,
+        })
+    }
+
+    pub fn matches(&self, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> bool {
+        self.hdr.extent() == extent && self.samples == samples
+    }
+}

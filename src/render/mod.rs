@@ -1,0 +1,329 @@
+//! `Renderer`: owns the passes and the frame slots, and draws a `GpuScene` into a
+//! `RenderTarget` the caller owns: pbr_forward → tonemap, in that fixed order.
+
+pub mod frame_targets;
+pub mod gpu_scene;
+pub mod gpu_types;
+pub mod passes;
+pub mod shaders;
+pub mod target;
+
+use std::sync::Arc;
+
+use ash::vk;
+use glam::Vec3;
+
+use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
+use crate::gpu::format::sample_count_flags;
+use crate::gpu::upload::{read_back_image, Uploader};
+use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, FRAMES_IN_FLIGHT};
+use crate::scene::{Camera, Light, Scene};
+use crate::settings::{BrdfVariant, Tonemap};
+use crate::shader_interface as si;
+use frame_targets::FrameTargets;
+pub use gpu_scene::GpuScene;
+use gpu_types::{FrameUniforms, GpuLight};
+use passes::pbr_forward::{clear_value, PbrForwardPass};
+use passes::tonemap::TonemapPass;
+use passes::FrameCtx;
+pub use target::{OffscreenTarget, RenderTarget};
+
+/// Per-frame choices that are not part of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameSettings {
+    pub brdf: BrdfVariant,
+    pub tonemap: Tonemap,
+    /// Linear multiplier applied to radiance before tone mapping.
+    pub exposure: f32,
+    /// Background radiance (linear); `None` is transparent (alpha = coverage).
+    pub background: Option<Vec3>,
+    /// Samples per pixel; must be one `Renderer::supported_sample_count` accepts.
+    pub msaa: u32,
+}
+
+impl Default for FrameSettings {
+    fn default() -> Self {
+        Self {
+            brdf: BrdfVariant::Khronos,
+            tonemap: Tonemap::Neutral,
+            exposure: 1.0,
+            background: None,
+            msaa: 4,
+        }
+    }
+}
+
+pub struct Renderer {
+    forward: PbrForwardPass,
+    tonemap: TonemapPass,
+    targets: Option<FrameTargets>,
+    slots: Vec<FrameSlot>,
+    frame_index: usize,
+    gpu_times_ms: Vec<f64>,
+    frame_layout: DescriptorSetLayout,
+    scene_layout: DescriptorSetLayout,
+    device: Arc<Device>,
+}
+
+impl Renderer {
+    pub fn new(device: &Arc<Device>) -> Result<Self> {
+        let frame_layout = DescriptorSetLayout::new(
+            device,
+            &[
+                (
+                    si::BINDING_FRAME_UNIFORMS,
+                    vk::DescriptorType::UNIFORM_BUFFER,
+                    vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
+                ),
+                (
+                    si::BINDING_LIGHTS,
+                    vk::DescriptorType::STORAGE_BUFFER,
+                    vk::ShaderStageFlags::FRAGMENT,
+                ),
+            ],
+            "frame set layout",
+        )?;
+        let scene_layout = DescriptorSetLayout::new(
+            device,
+            &[(
+                si::BINDING_MATERIALS,
+                vk::DescriptorType::STORAGE_BUFFER,
+                vk::ShaderStageFlags::FRAGMENT,
+            )],
+            "scene set layout",
+        )?;
+        let forward = PbrForwardPass::new(device, &frame_layout, &scene_layout)?;
+        let tonemap = TonemapPass::new(device)?;
+        let slots = (0..FRAMES_IN_FLIGHT)
+            .map(|i| FrameSlot::new(device, i))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Self {
+            forward,
+            tonemap,
+            targets: None,
+            slots,
+            frame_index: 0,
+            gpu_times_ms: Vec::new(),
+            frame_layout,
+            scene_layout,
+            device: device.clone(),
+        })
+    }
+
+    pub fn device(&self) -> &Arc<Device> {
+        &self.device
+    }
+
+    /// The supported sample count nearest to `requested` (ties go to the larger count).
+    pub fn supported_sample_count(&self, requested: u32) -> u32 {
+        let supported = self.device.info.color_sample_counts;
+        let mut best: u32 = 1;
+        for candidate in [1u32, 2, 4, 8, 16, 32, 64] {
+            let flags =
+                sample_count_flags(candidate).expect("powers of two up to 64 are sample counts");
+            if supported.contains(flags)
+                && candidate.abs_diff(requested) <= best.abs_diff(requested)
+            {
+                best = candidate;
+            }
+        }
+        best
+    }
+
+    /// Uploads a scene (vertex/index buffers and the material table); waits for the upload.
+    pub fn upload(&self, scene: &Scene) -> Result<GpuScene> {
+        GpuScene::upload(&self.device, scene, &self.scene_layout)
+    }
+
+    /// Records and submits one frame into `target`. Returns once submitted; the slot's previous
+    /// frame (FRAMES_IN_FLIGHT ago) is waited for first.
+    pub fn render(
+        &mut self,
+        scene: &GpuScene,
+        camera: &Camera,
+        lights: &[Light],
+        settings: &FrameSettings,
+        target: &RenderTarget,
+    ) -> Result<()> {
+        let samples = sample_count_flags(settings.msaa)
+            .filter(|s| self.device.info.color_sample_counts.contains(*s))
+            .ok_or_else(|| {
+                Error::Unsupported(format!(
+                    "{}x MSAA is not supported by this device",
+                    settings.msaa
+                ))
+            })?;
+        if lights.len() > si::MAX_LIGHTS as usize {
+            return Err(Error::Unsupported(format!(
+                "{} lights exceed the limit of {} per frame",
+                lights.len(),
+                si::MAX_LIGHTS
+            )));
+        }
+        if !self
+            .targets
+            .as_ref()
+            .is_some_and(|t| t.matches(target.extent, samples))
+        {
+            // Old targets are dropped into the deletion queue, never waited on here.
+            self.targets = Some(FrameTargets::new(&self.device, target.extent, samples)?);
+        }
+
+        let slot_index = self.frame_index % FRAMES_IN_FLIGHT;
+        self.frame_index += 1;
+        let slot = &mut self.slots[slot_index];
+        let had_frame = slot.submitted != 0;
+        let cmd = slot.begin(&self.device)?;
+        if had_frame {
+            self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+        }
+
+        // Per-frame data from the slot's ring.
+        let aspect = target.extent.width as f32 / target.extent.height as f32;
+        let uniforms = FrameUniforms {
+            view_proj: (camera.projection(aspect) * camera.view()).to_cols_array_2d(),
+            camera_position: camera.eye.extend(1.0).to_array(),
+            light_count: lights.len() as u32,
+            exposure: settings.exposure,
+            _pad0: 0,
+            _pad1: 0,
+        };
+        let gpu_lights: Vec<GpuLight> = lights.iter().map(GpuLight::from).collect();
+        let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
+        let light_bytes: &[u8] = if gpu_lights.is_empty() {
+            &[0u8; 64]
+        } else {
+            bytemuck::cast_slice(&gpu_lights)
+        };
+        let (light_offset, light_size) = slot.ring.push(light_bytes)?;
+        let frame_set = slot.descriptors.allocate(&self.frame_layout, "frame set")?;
+        write_descriptors(
+            &self.device,
+            frame_set,
+            &[
+                DescriptorWrite::UniformBuffer {
+                    binding: si::BINDING_FRAME_UNIFORMS,
+                    buffer: &slot.ring.buffer,
+                    offset: uniform_offset,
+                    range: uniform_size,
+                },
+                DescriptorWrite::StorageBuffer {
+                    binding: si::BINDING_LIGHTS,
+                    buffer: &slot.ring.buffer,
+                    offset: light_offset,
+                    range: light_size,
+                },
+            ],
+        );
+
+        let targets = self
+            .targets
+            .as_ref()
+            .expect("frame targets were created above");
+        let ctx = FrameCtx {
+            cmd,
+            descriptors: &slot.descriptors,
+            extent: target.extent,
+        };
+        if let Some(t) = &slot.timestamps {
+            t.begin(cmd);
+        }
+        let clear = clear_value(settings.background, settings.exposure);
+        self.forward
+            .record(&ctx, targets, scene, frame_set, settings.brdf, clear)?;
+        self.tonemap
+            .record(&ctx, &targets.hdr, target, settings.tonemap)?;
+        if let Some(t) = &slot.timestamps {
+            t.end(cmd);
+        }
+        slot.commands.end()?;
+        slot.submitted = self.device.submit(&[cmd], &[], &[])?;
+        Ok(())
+    }
+
+    /// Waits for every frame in flight and returns the GPU time of each completed frame since
+    /// the last call, in submission order.
+    pub fn finish(&mut self) -> Result<Vec<f64>> {
+        let start = self.frame_index;
+        for i in 0..FRAMES_IN_FLIGHT {
+            let slot = &mut self.slots[(start + i) % FRAMES_IN_FLIGHT];
+            slot.finish(&self.device)?;
+            self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+        }
+        Ok(std::mem::take(&mut self.gpu_times_ms))
+    }
+
+    /// The last frame's HDR image (radiance × exposure, premultiplied alpha = coverage) as
+    /// RGBA f32, rows top to bottom.
+    pub fn read_back_hdr(&mut self) -> Result<Vec<[f32; 4]>> {
+        self.finish()?;
+        let targets = self
+            .targets
+            .as_ref()
+            .ok_or_else(|| Error::Unsupported("no frame was rendered yet".into()))?;
+        let bytes = read_back_image(&self.device, &targets.hdr, Access::FRAGMENT_SAMPLED)?;
+        Ok(bytes
+            .chunks_exact(8)
+            .map(|t| {
+                std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32())
+            })
+            .collect())
+    }
+
+    /// Runs only the tone-map pass over caller-supplied linear RGBA pixels (premultiplied
+    /// alpha, rows top to bottom), returning RGBA8. For tests and tools.
+    pub fn tonemap_pixels(
+        &mut self,
+        pixels: &[[f32; 4]],
+        width: u32,
+        height: u32,
+        op: Tonemap,
+    ) -> Result<Vec<u8>> {
+        assert_eq!(
+            pixels.len(),
+            (width * height) as usize,
+            "tonemap_pixels: pixel count matches size"
+        );
+        let source = Image::new(
+            &self.device,
+            ImageDesc::d2(width, height, vk::Format::R32G32B32A32_SFLOAT)
+                .usage(vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST),
+            "tonemap test source",
+        )?;
+        let mut uploader = Uploader::new(&self.device);
+        uploader.image(
+            &source,
+            bytemuck::cast_slice(pixels),
+            Access::FRAGMENT_SAMPLED,
+            "tonemap test source",
+        )?;
+        uploader.finish()?;
+        let output = OffscreenTarget::new(&self.device, width, height)?;
+
+        let slot_index = self.frame_index % FRAMES_IN_FLIGHT;
+        self.frame_index += 1;
+        let slot = &mut self.slots[slot_index];
+        let cmd = slot.begin(&self.device)?;
+        self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+        let ctx = FrameCtx {
+            cmd,
+            descriptors: &slot.descriptors,
+            extent: output.image.extent(),
+        };
+        self.tonemap.record(&ctx, &source, &output.target(), op)?;
+        slot.commands.end()?;
+        slot.submitted = self.device.submit(&[cmd], &[], &[])?;
+        self.finish()?;
+        output.read_back(&self.device)
+    }
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        // Not a wait-in-Drop: slots' resources are deferred like any other. This only makes
+        // sure timestamps of frames in flight are not read after their pools are queued.
+        for slot in &mut self.slots {
+            slot.submitted = 0;
+        }
+    }
+}

@@ -1,0 +1,33 @@
+//! The passes the Renderer runs in a fixed order: pbr_forward → tonemap.
+
+pub mod pbr_forward;
+pub mod tonemap;
+
+use ash::vk;
+
+/// What a pass gets to record one frame (STYLE.md: never `&mut Renderer`).
+pub struct FrameCtx<'a> {
+    pub cmd: vk::CommandBuffer,
+    pub descriptors: &'a crate::gpu::descriptors::DescriptorPool,
+    pub extent: vk::Extent2D,
+}
+
+/// Full-target viewport with negative height, so clip-space +Y is up (VK_KHR_maintenance1,
+/// core since Vulkan 1.1).
+pub fn flipped_viewport(extent: vk::Extent2D) -> vk::Viewport {
+    vk::Viewport {
+        x: 0.0,
+        y: extent.height as f32,
+        width: extent.width as f32,
+        height: -(extent.height as f32),
+        min_depth: 0.0,
+        max_depth: 1.0,
+    }
+}
+
+pub fn full_scissor(extent: vk::Extent2D) -> vk::Rect2D {
+    vk::Rect2D {
+        offset: vk::Offset2D::default(),
+        extent,
+    }
+}

@@ -1,0 +1,52 @@
+//! Where a frame ends up: an image the caller owns. Offscreen images for `glint render` and
+//! tests; the viewer will hand in acquired swapchain images the same way.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::gpu::upload::read_back_image;
+use crate::gpu::{Access, Device, Image, ImageDesc, Result};
+
+/// The final, display-referred image of a frame.
+#[derive(Clone, Copy, Debug)]
+pub struct RenderTarget {
+    pub image: vk::Image,
+    pub view: vk::ImageView,
+    pub format: vk::Format,
+    pub extent: vk::Extent2D,
+    /// The state the image is left in after the frame (e.g. TRANSFER_SRC, or PRESENT).
+    pub final_access: Access,
+}
+
+/// An RGBA8 image for headless rendering, read back after the frame.
+pub struct OffscreenTarget {
+    pub image: Image,
+}
+
+impl OffscreenTarget {
+    pub const FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
+
+    pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self> {
+        let desc = ImageDesc::d2(width, height, Self::FORMAT)
+            .usage(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC);
+        Ok(Self {
+            image: Image::new(device, desc, "offscreen target")?,
+        })
+    }
+
+    pub fn target(&self) -> RenderTarget {
+        RenderTarget {
+            image: self.image.raw(),
+            view: self.image.view(),
+            format: Self::FORMAT,
+            extent: self.image.extent(),
+            final_access: Access::TRANSFER_SRC,
+        }
+    }
+
+    /// RGBA8 pixels, rows top to bottom, straight (not premultiplied) alpha.
+    pub fn read_back(&self, device: &Arc<Device>) -> Result<Vec<u8>> {
+        read_back_image(device, &self.image, Access::TRANSFER_SRC)
+    }
+}

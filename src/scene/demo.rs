@@ -1,0 +1,91 @@
+//! The built-in demo scene and the single-sphere test scene.
+
+use glam::{Mat4, Vec3};
+
+use super::{Instance, Light, Material, Mesh, Scene};
+
+/// Rows and columns of the demo's sphere grid.
+pub const GRID: usize = 7;
+/// Warm dielectric base colour (linear) of the metalness-0 row.
+pub const DIELECTRIC_COLOR: Vec3 = Vec3::new(0.80, 0.28, 0.12);
+/// Gold-ish base colour (linear) of the metalness-1 row — gold's F0 (Naty Hoffman's table).
+pub const METAL_COLOR: Vec3 = Vec3::new(1.0, 0.71, 0.29);
+/// The neutral grey background the demo asks for (linear radiance).
+pub const BACKGROUND: Vec3 = Vec3::splat(0.05);
+
+const SPHERE_RADIUS: f32 = 0.42;
+const SPACING: f32 = 1.0;
+
+/// A 7×7 grid of spheres in the XY plane facing +Z: metalness 0 → 1 down the rows, roughness
+/// 0 → 1 across the columns, base colour from a warm dielectric to gold along metalness; lit
+/// by one directional, one point and one spot light.
+pub fn demo_scene() -> Scene {
+    let mut scene = Scene {
+        background: Some(BACKGROUND),
+        ..Default::default()
+    };
+    scene.meshes.push(Mesh::uv_sphere(SPHERE_RADIUS, 128, 64));
+    let half = (GRID - 1) as f32 * 0.5;
+    for row in 0..GRID {
+        let metallic = row as f32 / (GRID - 1) as f32;
+        let base_color = DIELECTRIC_COLOR.lerp(METAL_COLOR, metallic);
+        for column in 0..GRID {
+            let roughness = column as f32 / (GRID - 1) as f32;
+            let material = scene.materials.len();
+            scene.materials.push(Material::new(
+                format!("metallic {metallic:.2} roughness {roughness:.2}"),
+                base_color,
+                metallic,
+                roughness,
+            ));
+            let position = Vec3::new(
+                (column as f32 - half) * SPACING,
+                (half - row as f32) * SPACING,
+                0.0,
+            );
+            scene.instances.push(Instance {
+                mesh: 0,
+                material,
+                transform: Mat4::from_translation(position),
+            });
+        }
+    }
+    scene.lights = vec![
+        // Key: a warm-white sun from the upper left, in front of the grid.
+        Light::directional(Vec3::new(0.5, -0.6, -0.62), Vec3::new(1.0, 0.96, 0.9), 2.2),
+        // Fill: a cool point light to the lower right.
+        Light::point(
+            Vec3::new(4.0, -2.5, 4.0),
+            Vec3::new(0.75, 0.85, 1.0),
+            25.0,
+            None,
+        ),
+        // Rim/top: a spot light from above aimed at the grid's centre.
+        Light::spot(
+            Vec3::new(-1.0, 6.0, 3.0),
+            Vec3::new(1.0, -6.0, -3.0),
+            Vec3::ONE,
+            60.0,
+            Some(30.0),
+            20f32.to_radians(),
+            35f32.to_radians(),
+        ),
+    ];
+    scene
+}
+
+/// One sphere of radius 1 at the origin with the given material and lights (the analytic
+/// oracle's scene, see `reference::raycast`).
+pub fn single_sphere(material: Material, lights: Vec<Light>, segments: u32) -> Scene {
+    Scene {
+        meshes: vec![Mesh::uv_sphere(1.0, segments, segments / 2)],
+        materials: vec![material],
+        instances: vec![Instance {
+            mesh: 0,
+            material: 0,
+            transform: Mat4::IDENTITY,
+        }],
+        lights,
+        background: None,
+    }
+}

@@ -1,0 +1,89 @@
+//! Triangle geometry on the CPU, and the procedural UV sphere.
+
+use glam::{Vec2, Vec3};
+
+use super::bounds::Aabb;
+
+/// One indexed triangle list with smooth per-vertex attributes (counter-clockwise front faces).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    pub positions: Vec<Vec3>,
+    pub normals: Vec<Vec3>,
+    pub uvs: Vec<Vec2>,
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    /// A UV sphere centred at the origin. `segments` around the equator, `rings` from pole to
+    /// pole; normals are the exact sphere normals at the vertices.
+    ///
+    /// Tessellation: a chord of angle 2π/segments on a sphere of projected radius r pixels
+    /// deviates from the silhouette by r(1 − cos(π/segments)); 128 segments keep that under
+    /// 0.1 px for spheres up to 300 px in radius, so faceting is invisible at 1280×720.
+    pub fn uv_sphere(radius: f32, segments: u32, rings: u32) -> Self {
+        assert!(
+            segments >= 3 && rings >= 2,
+            "a sphere needs at least 3 segments and 2 rings"
+        );
+        let mut mesh = Mesh::default();
+        for ring in 0..=rings {
+            let v = ring as f32 / rings as f32;
+            let phi = v * std::f32::consts::PI; // polar angle from +Y
+            for segment in 0..=segments {
+                let u = segment as f32 / segments as f32;
+                let theta = u * std::f32::consts::TAU; // azimuth from +Z towards +X
+                let normal = Vec3::new(phi.sin() * theta.sin(), phi.cos(), phi.sin() * theta.cos());
+                mesh.positions.push(normal * radius);
+                mesh.normals.push(normal);
+                mesh.uvs.push(Vec2::new(u, v));
+            }
+        }
+        let row = segments + 1;
+        for ring in 0..rings {
+            for segment in 0..segments {
+                let a = ring * row + segment; // upper left
+                let b = a + row; // lower left
+                                 // Counter-clockwise seen from outside: upper-left, lower-left, lower-right, …
+                if ring != 0 {
+                    mesh.indices.extend_from_slice(&[a, b, a + 1]);
+                }
+                if ring != rings - 1 {
+                    mesh.indices.extend_from_slice(&[a + 1, b, b + 1]);
+                }
+            }
+        }
+        mesh
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        Aabb::from_points(self.positions.iter().copied())
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sphere_faces_point_outwards() {
+        let mesh = Mesh::uv_sphere(2.0, 16, 8);
+        for tri in mesh.indices.chunks(3) {
+            let [a, b, c] = [0, 1, 2].map(|i| mesh.positions[tri[i] as usize]);
+            let face_normal = (b - a).cross(c - a);
+            assert!(face_normal.length() > 0.0, "no degenerate triangles");
+            assert!(
+                face_normal.dot(a + b + c) > 0.0,
+                "triangle {tri:?} faces inwards"
+            );
+        }
+        assert!(mesh
+            .positions
+            .iter()
+            .all(|p| (p.length() - 2.0).abs() < 1e-5));
+        assert_eq!(mesh.triangle_count(), 16 * (8 - 1) * 2);
+    }
+}

@@ -1,0 +1,57 @@
+//! The CPU scene: meshes, materials, instances, lights and cameras. Never imports `ash`, so a
+//! scene can be built and inspected in tests without a GPU.
+
+pub mod bounds;
+pub mod camera;
+pub mod demo;
+pub mod light;
+pub mod material;
+pub mod mesh;
+
+use glam::{Mat4, Vec3};
+
+pub use bounds::Aabb;
+pub use camera::Camera;
+pub use light::{Light, LightKind};
+pub use material::Material;
+pub use mesh::Mesh;
+
+/// One draw: a mesh placed in the world with a material (a glTF node's primitive).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Instance {
+    /// Index into `Scene::meshes`.
+    pub mesh: usize,
+    /// Index into `Scene::materials`.
+    pub material: usize,
+    pub transform: Mat4,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    pub meshes: Vec<Mesh>,
+    pub materials: Vec<Material>,
+    pub instances: Vec<Instance>,
+    pub lights: Vec<Light>,
+    /// A background the scene asks for when the user gives none (linear radiance).
+    pub background: Option<Vec3>,
+}
+
+impl Scene {
+    /// World-space bounds of every instance.
+    pub fn bounds(&self) -> Aabb {
+        self.instances.iter().fold(Aabb::EMPTY, |b, instance| {
+            b.union(
+                &self.meshes[instance.mesh]
+                    .bounds()
+                    .transformed(&instance.transform),
+            )
+        })
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.instances
+            .iter()
+            .map(|i| self.meshes[i.mesh].triangle_count())
+            .sum()
+    }
+}

@@ -1,0 +1,51 @@
+//! Shading settings shared by the renderer, the CPU reference and the CLI (no `ash`).
+
+use crate::shader_interface as si;
+
+/// Which BRDF the forward pass evaluates (DESIGN.md, "Shading").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum BrdfVariant {
+    /// glTF 2.0 Appendix B: GGX, height-correlated Smith, Schlick, dielectric `fresnel_mix`.
+    #[default]
+    Khronos,
+    /// The design notes' listing: Schlick-GGX G with k = (r + 1)² / 8, kD = (1 − F)(1 − m).
+    Seed,
+}
+
+impl BrdfVariant {
+    pub fn shader_id(self) -> u32 {
+        match self {
+            BrdfVariant::Khronos => si::BRDF_KHRONOS,
+            BrdfVariant::Seed => si::BRDF_SEED,
+        }
+    }
+}
+
+/// Display transform applied after exposure (DESIGN.md, "Conventions").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Tonemap {
+    Aces,
+    #[default]
+    Neutral,
+    Agx,
+    /// Clamp only.
+    Linear,
+}
+
+impl Tonemap {
+    pub const ALL: [Tonemap; 4] = [
+        Tonemap::Aces,
+        Tonemap::Neutral,
+        Tonemap::Agx,
+        Tonemap::Linear,
+    ];
+
+    pub fn shader_id(self) -> u32 {
+        match self {
+            Tonemap::Aces => si::TONEMAP_ACES,
+            Tonemap::Neutral => si::TONEMAP_NEUTRAL,
+            Tonemap::Agx => si::TONEMAP_AGX,
+            Tonemap::Linear => si::TONEMAP_LINEAR,
+        }
+    }
+}

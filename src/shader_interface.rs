@@ -1,0 +1,72 @@
+// Constants shared by Rust and GLSL: the single source of truth.
+//
+// build.rs `include!`s this file and writes `glint_constants.glsl` (one `#define` per entry of
+// `GLSL_UINT_CONSTANTS` / `GLSL_FLOAT_CONSTANTS`) into OUT_DIR, so a binding number, a light type
+// id or a capacity can never drift between the two languages. Keep this file free of `use`
+// statements and of anything but plain constants: build.rs compiles it without the crate.
+
+/// Capacity of the light storage buffer (lights per frame).
+pub const MAX_LIGHTS: u32 = 1024;
+
+/// `GpuLight::kind` values (KHR_lights_punctual light types).
+pub const LIGHT_DIRECTIONAL: u32 = 0;
+pub const LIGHT_POINT: u32 = 1;
+pub const LIGHT_SPOT: u32 = 2;
+
+/// Values of the `BRDF_VARIANT` specialization constant.
+pub const BRDF_KHRONOS: u32 = 0;
+pub const BRDF_SEED: u32 = 1;
+
+/// Values of the `TONEMAP_OPERATOR` specialization constant.
+pub const TONEMAP_LINEAR: u32 = 0;
+pub const TONEMAP_ACES: u32 = 1;
+pub const TONEMAP_NEUTRAL: u32 = 2;
+pub const TONEMAP_AGX: u32 = 3;
+
+/// Specialization constant ids.
+pub const SPEC_BRDF_VARIANT: u32 = 0;
+pub const SPEC_TONEMAP_OPERATOR: u32 = 0;
+
+/// Descriptor sets and bindings. Set 0: per-frame data; set 1: the scene's material table.
+pub const SET_FRAME: u32 = 0;
+pub const BINDING_FRAME_UNIFORMS: u32 = 0;
+pub const BINDING_LIGHTS: u32 = 1;
+pub const SET_SCENE: u32 = 1;
+pub const BINDING_MATERIALS: u32 = 0;
+/// The tone-map pass reads the resolved HDR image through set 0, binding 0.
+pub const BINDING_TONEMAP_SOURCE: u32 = 0;
+
+/// Vertex input locations.
+pub const LOCATION_POSITION: u32 = 0;
+pub const LOCATION_NORMAL: u32 = 1;
+pub const LOCATION_UV0: u32 = 2;
+
+/// Smallest perceptual roughness the shading uses: below it α² underflows in fp32 and GGX's D
+/// becomes a NaN-producing 0/0 at N·H = 1 (Filament's MIN_PERCEPTUAL_ROUGHNESS).
+pub const MIN_ROUGHNESS: f32 = 0.045;
+
+pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
+    ("MAX_LIGHTS", MAX_LIGHTS),
+    ("LIGHT_DIRECTIONAL", LIGHT_DIRECTIONAL),
+    ("LIGHT_POINT", LIGHT_POINT),
+    ("LIGHT_SPOT", LIGHT_SPOT),
+    ("BRDF_KHRONOS", BRDF_KHRONOS),
+    ("BRDF_SEED", BRDF_SEED),
+    ("TONEMAP_LINEAR", TONEMAP_LINEAR),
+    ("TONEMAP_ACES", TONEMAP_ACES),
+    ("TONEMAP_NEUTRAL", TONEMAP_NEUTRAL),
+    ("TONEMAP_AGX", TONEMAP_AGX),
+    ("SPEC_BRDF_VARIANT", SPEC_BRDF_VARIANT),
+    ("SPEC_TONEMAP_OPERATOR", SPEC_TONEMAP_OPERATOR),
+    ("SET_FRAME", SET_FRAME),
+    ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
+    ("BINDING_LIGHTS", BINDING_LIGHTS),
+    ("SET_SCENE", SET_SCENE),
+    ("BINDING_MATERIALS", BINDING_MATERIALS),
+    ("BINDING_TONEMAP_SOURCE", BINDING_TONEMAP_SOURCE),
+    ("LOCATION_POSITION", LOCATION_POSITION),
+    ("LOCATION_NORMAL", LOCATION_NORMAL),
+    ("LOCATION_UV0", LOCATION_UV0),
+];
+
+pub const GLSL_FLOAT_CONSTANTS: &[(&str, f32)] = &[("MIN_ROUGHNESS", MIN_ROUGHNESS)];

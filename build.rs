@@ -116,7 +116,10 @@ fn compile(
         shaderc::EnvVersion::Vulkan1_3 as u32,
     );
     options.set_source_language(shaderc::SourceLanguage::GLSL);
-    options.set_optimization_level(shaderc::OptimizationLevel::Performance);
+    // No spirv-opt pass: drivers (LLVM in lavapipe, NVIDIA's compiler) optimise anyway, and
+    // unoptimised SPIR-V keeps OpName/OpMemberName, which tests/layouts.rs reflects over and
+    // debugging tools display.
+    options.set_optimization_level(shaderc::OptimizationLevel::Zero);
     options.set_warnings_as_errors();
     let include_dir = include_dir.to_path_buf();
     let constants = constants.to_string();

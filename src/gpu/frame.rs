@@ -21,7 +21,9 @@ pub struct FrameSlot {
     pub commands: CommandPool,
     pub descriptors: DescriptorPool,
     pub ring: FrameRing,
-    pub timestamps: Option<TimestampPair>,
+    timestamps: Option<TimestampPair>,
+    /// Whether the recorded submission wrote both timestamps.
+    timed: bool,
     /// Timeline value of this slot's last submission (0: never submitted).
     pub submitted: u64,
     /// GPU milliseconds of the last completed submission, once read.
@@ -45,6 +47,7 @@ impl FrameSlot {
             )?,
             ring: FrameRing::new(device, &format!("{name} ring"))?,
             timestamps: TimestampPair::new(device, &format!("{name} timestamps"))?,
+            timed: false,
             submitted: 0,
             last_gpu_ms: None,
         })
@@ -55,6 +58,7 @@ impl FrameSlot {
     pub fn begin(&mut self, device: &Device) -> Result<vk::CommandBuffer> {
         self.finish(device)?;
         self.ring.reset();
+        self.timed = false;
         // SAFETY: finish() waited for the last submission that used the pool's sets and
         // command buffer.
         unsafe {
@@ -67,12 +71,29 @@ impl FrameSlot {
     pub fn finish(&mut self, device: &Device) -> Result<()> {
         if self.submitted != 0 {
             device.wait_for(self.submitted)?;
-            if let Some(timestamps) = &self.timestamps {
+            if let (Some(timestamps), true) = (&self.timestamps, self.timed) {
                 self.last_gpu_ms = Some(timestamps.read_ms()?);
             }
             self.submitted = 0;
         }
         Ok(())
+    }
+}
+
+impl FrameSlot {
+    /// Records the frame's start timestamp (if the device has timestamps).
+    pub fn time_begin(&self, cmd: vk::CommandBuffer) {
+        if let Some(t) = &self.timestamps {
+            t.begin(cmd);
+        }
+    }
+
+    /// Records the frame's end timestamp; the GPU time is read when the slot is next waited on.
+    pub fn time_end(&mut self, cmd: vk::CommandBuffer) {
+        if let Some(t) = &self.timestamps {
+            t.end(cmd);
+            self.timed = true;
+        }
     }
 }
 

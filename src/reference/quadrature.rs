@@ -39,8 +39,11 @@ pub fn ndf_projected_area(alpha: f64) -> f64 {
         .sum()
 }
 
-/// Directional albedo ∫ f(l, v) (n·l) dω_l for a view at `n_dot_v` (n = +Z), integrated over
-/// half vectors with dω_l = 4 (v·h) dω_h.
+/// Directional albedo ∫ f(l, v) (n·l) dω_l for a view at `n_dot_v` (n = +Z). Integrated over
+/// light directions in polar coordinates about the mirror direction r = reflect(−v, n), where
+/// the specular peak sits, with polar breakpoints from α: both the narrow lobe and the smooth
+/// diffuse remainder are resolved. (Half-vector coordinates are not used here: at grazing view
+/// they fold backward-grazing light directions onto h ≈ n, next to the peak.)
 pub fn directional_albedo(variant: BrdfVariant, surface: &Surface, n_dot_v: f64) -> DVec3 {
     let n = DVec3::Z;
     let s = Surface {
@@ -48,26 +51,33 @@ pub fn directional_albedo(variant: BrdfVariant, surface: &Surface, n_dot_v: f64)
         ..*surface
     };
     let v = DVec3::new((1.0 - n_dot_v * n_dot_v).max(0.0).sqrt(), 0.0, n_dot_v);
+    let r = DVec3::new(-v.x, -v.y, v.z);
+    let t1 = r.cross(DVec3::Y).normalize();
+    let t2 = r.cross(t1);
     let alpha = s.roughness * s.roughness;
-    let azimuths = 192;
+    let azimuths = 256;
     let mut sum = DVec3::ZERO;
-    for (theta, w_theta) in polar_nodes(alpha, 96) {
+    for (theta, w_theta) in polar_nodes(alpha, 96)
+        .into_iter()
+        .chain(polar_nodes_far(128))
+    {
         let (sin_t, cos_t) = theta.sin_cos();
         for j in 0..azimuths {
             let phi = (j as f64 + 0.5) * TAU / azimuths as f64;
-            let h = DVec3::new(sin_t * phi.cos(), sin_t * phi.sin(), cos_t);
-            let v_dot_h = v.dot(h);
-            if v_dot_h <= 0.0 {
-                continue;
-            }
-            let l = 2.0 * v_dot_h * h - v;
+            let l = r * cos_t + (t1 * phi.cos() + t2 * phi.sin()) * sin_t;
             let n_dot_l = n.dot(l);
             if n_dot_l <= 0.0 {
                 continue;
             }
-            let d_omega_h = sin_t * w_theta * TAU / azimuths as f64;
-            sum += brdf(variant, &s, v, l) * n_dot_l * 4.0 * v_dot_h * d_omega_h;
+            let d_omega = sin_t * w_theta * TAU / azimuths as f64;
+            sum += brdf(variant, &s, v, l) * n_dot_l * d_omega;
         }
     }
     sum
+}
+
+/// Midpoint nodes covering the far half [π/2, π] of the polar range.
+fn polar_nodes_far(count: usize) -> impl Iterator<Item = (f64, f64)> {
+    let h = FRAC_PI_2 / count as f64;
+    (0..count).map(move |i| (FRAC_PI_2 + (i as f64 + 0.5) * h, h))
 }

@@ -225,17 +225,13 @@ impl Renderer {
             descriptors: &slot.descriptors,
             extent: target.extent,
         };
-        if let Some(t) = &slot.timestamps {
-            t.begin(cmd);
-        }
+        slot.time_begin(cmd);
         let clear = clear_value(settings.background, settings.exposure);
         self.forward
             .record(&ctx, targets, scene, frame_set, settings.brdf, clear)?;
         self.tonemap
             .record(&ctx, &targets.hdr, target, settings.tonemap)?;
-        if let Some(t) = &slot.timestamps {
-            t.end(cmd);
-        }
+        slot.time_end(cmd);
         slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], &[], &[])?;
         Ok(())

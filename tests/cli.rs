@@ -1,0 +1,291 @@
+//! The `glint` command line as a user meets it: help, bad input, outputs, determinism.
+//! GPU-using runs set GLINT_VALIDATION=1, under which any validation message fails the run.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn glint(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(args)
+        .env("GLINT_VALIDATION", "1")
+        .env("XDG_RUNTIME_DIR", common::runtime_dir())
+        .env_remove("RUST_BACKTRACE")
+        .output()
+        .expect("run the glint binary")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Whether a GPU is there for runs that render (same skip rule as common::gpu).
+fn have_gpu() -> bool {
+    common::gpu().is_some()
+}
+
+#[track_caller]
+fn assert_one_sentence_error(args: &[&str], expect_in_message: &str) {
+    let out = glint(args);
+    let err = stderr(&out);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    assert!(
+        !err.contains("panicked") && !err.contains("backtrace"),
+        "{args:?} panicked: {err}"
+    );
+    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(
+        lines.len(),
+        1,
+        "{args:?}: expected one line on stderr, got:\n{err}"
+    );
+    assert!(lines[0].starts_with("glint: "), "{args:?}: {err}");
+    assert!(
+        lines[0].contains(expect_in_message),
+        "{args:?}: '{}' does not mention '{expect_in_message}'",
+        lines[0]
+    );
+}
+
+#[test]
+fn bad_options_give_one_sentence_and_fail() {
+    let dir = common::artefact_dir("cli-bad-input");
+    let out = dir.join("never.png");
+    let out = out.to_str().unwrap();
+    assert_one_sentence_error(&["render", "-o", out, "--tonemap", "filmic"], "filmic");
+    assert_one_sentence_error(&["render", "-o", out, "--size", "0x0"], "at least 1 pixel");
+    assert_one_sentence_error(&["render", "-o", out, "--size", "wide"], "WIDTHxHEIGHT");
+    assert_one_sentence_error(&["render", "-o", out, "--msaa", "3"], "1, 2, 4 or 8");
+    assert_one_sentence_error(&["render", "-o", out, "--brdf", "phong"], "phong");
+    assert_one_sentence_error(
+        &["render", "-o", out, "--light", "dir:0,0,0:3"],
+        "non-zero direction",
+    );
+    assert_one_sentence_error(&["render", "-o", out, "--fov", "180"], "field of view");
+    assert_one_sentence_error(
+        &["render", "-o", out, "--orbit", "0,90,1", "--eye", "0,0,3"],
+        "--eye",
+    );
+    assert_one_sentence_error(
+        &["render", "-o", out, "--env", "studio"],
+        "not supported yet",
+    );
+    assert_one_sentence_error(
+        &["render", "-o", &dir.join("x.jpg").to_string_lossy()],
+        ".png or .exr",
+    );
+    assert_one_sentence_error(
+        &["render", "-o", "/proc/glint-no-such-dir/out.png"],
+        "/proc/glint-no-such-dir/out.png",
+    );
+    assert_one_sentence_error(
+        &["render", "-o", "/proc/out.png"],
+        "cannot write '/proc/out.png'",
+    );
+    assert_one_sentence_error(&["render", "missing.glb", "-o", out], "missing.glb");
+    assert_one_sentence_error(&["render"], "--output");
+    assert!(!Path::new(out).exists(), "a failed run left an output file");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().flatten().collect();
+    assert!(
+        leftovers.is_empty(),
+        "temporary files left behind: {leftovers:?}"
+    );
+}
+
+#[test]
+fn failed_run_keeps_existing_output() {
+    let dir = common::artefact_dir("cli-keep-output");
+    let path = dir.join("precious.png");
+    std::fs::write(&path, b"user data").unwrap();
+    assert_one_sentence_error(
+        &["render", "-o", path.to_str().unwrap(), "--env", "park.hdr"],
+        "not supported yet",
+    );
+    assert_eq!(std::fs::read(&path).unwrap(), b"user data");
+}
+
+#[test]
+fn help_documents_every_option() {
+    let top = glint(&["--help"]);
+    assert!(top.status.success());
+    let text = String::from_utf8_lossy(&top.stdout);
+    for word in ["render", "bench", "GLINT_VALIDATION", "GLINT_DEVICE"] {
+        assert!(text.contains(word), "glint --help lacks {word}");
+    }
+    let render = glint(&["render", "--help"]);
+    assert!(render.status.success());
+    let text = String::from_utf8_lossy(&render.stdout);
+    for option in [
+        "--size",
+        "--env",
+        "--orbit",
+        "--eye",
+        "--target",
+        "--fov",
+        "--exposure",
+        "--tonemap",
+        "--brdf",
+        "--msaa",
+        "--light",
+        "--no-lights",
+        "--background",
+        "--stats",
+        "--output",
+        "aces",
+        "neutral",
+        "agx",
+        "linear",
+        "khronos",
+        "seed",
+    ] {
+        assert!(text.contains(option), "glint render --help lacks {option}");
+    }
+}
+
+#[test]
+fn demo_renders_are_bit_identical() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = common::artefact_dir("cli-determinism");
+    let (a, b) = (dir.join("a.png"), dir.join("b.png"));
+    for path in [&a, &b] {
+        let out = glint(&["render", "-o", path.to_str().unwrap()]);
+        assert!(out.status.success(), "render failed: {}", stderr(&out));
+    }
+    let (img_a, img_b) = (
+        image::open(&a).unwrap().to_rgba8(),
+        image::open(&b).unwrap().to_rgba8(),
+    );
+    assert_eq!(
+        img_a.dimensions(),
+        (1280, 720),
+        "the default size is 1280x720"
+    );
+    assert!(
+        img_a.as_raw() == img_b.as_raw(),
+        "two renders of the demo differ"
+    );
+    // Not a blank frame: the demo's grey background and lit spheres give many distinct colours.
+    let distinct: std::collections::HashSet<_> = img_a.pixels().map(|p| p.0).collect();
+    assert!(
+        distinct.len() > 1000,
+        "only {} distinct colours",
+        distinct.len()
+    );
+}
+
+#[test]
+fn exr_holds_linear_radiance_times_exposure() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = common::artefact_dir("cli-exr");
+    let path = dir.join("demo.exr");
+    let out = glint(&[
+        "render",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "160x90",
+        "--background",
+        "0.25,0.5,1",
+        "--exposure",
+        "2",
+        "--tonemap",
+        "aces",
+    ]);
+    assert!(out.status.success(), "render failed: {}", stderr(&out));
+    let image = exr::prelude::read_first_rgba_layer_from_file(
+        &path,
+        |resolution, _| vec![[0f32; 4]; resolution.width() * resolution.height()],
+        |pixels, position, (r, g, b, a): (f32, f32, f32, f32)| {
+            pixels[position.y() * 160 + position.x()] = [r, g, b, a]
+        },
+    )
+    .expect("read the EXR back");
+    let pixels = &image.layer_data.channel_data.pixels;
+    // A background corner: exactly background × exposure, before any tone mapping.
+    assert_eq!(pixels[0], [0.5, 1.0, 2.0, 1.0]);
+    // The image centre is a sphere, lit, and not the background.
+    let centre = pixels[45 * 160 + 80];
+    assert!(
+        centre[3] == 1.0 && centre != pixels[0],
+        "centre pixel {centre:?}"
+    );
+}
+
+#[test]
+fn transparent_background_gives_coverage_alpha() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = common::artefact_dir("cli-alpha");
+    let path = dir.join("alpha.png");
+    let out = glint(&[
+        "render",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "320x180",
+        "--background",
+        "transparent",
+    ]);
+    assert!(out.status.success(), "render failed: {}", stderr(&out));
+    let img = image::open(&path).unwrap().to_rgba8();
+    assert_eq!(
+        img.get_pixel(0, 0).0,
+        [0, 0, 0, 0],
+        "background is transparent black"
+    );
+    assert_eq!(
+        img.get_pixel(160, 90).0[3],
+        255,
+        "a sphere covers the centre"
+    );
+    let partial = img.pixels().filter(|p| p.0[3] > 0 && p.0[3] < 255).count();
+    assert!(
+        partial > 100,
+        "4x MSAA gives partially covered silhouette pixels ({partial})"
+    );
+}
+
+#[test]
+fn stats_prints_one_json_line() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = common::artefact_dir("cli-stats");
+    let path = dir.join("s.png");
+    let out = glint(&[
+        "render",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "160x90",
+        "--frames",
+        "3",
+        "--stats",
+    ]);
+    assert!(out.status.success(), "render failed: {}", stderr(&out));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout.lines().next().expect("a stats line");
+    for key in [
+        "load_ms",
+        "upload_ms",
+        "first_frame_ms",
+        "frame_ms",
+        "frame_cpu_ms",
+        "peak_rss_mb",
+    ] {
+        let value = line
+            .split(&format!("\"{key}\":"))
+            .nth(1)
+            .and_then(|rest| rest.split([',', '}']).next())
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap_or_else(|| panic!("{key} missing in {line}"));
+        assert!(value >= 0.0 && value.is_finite(), "{key} = {value}");
+    }
+    assert!(line.contains("\"frames\":3"), "{line}");
+}

@@ -1,0 +1,74 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::sync::Arc;
+
+use glint::gpu::{Device, DeviceDesc};
+
+/// A device with the Khronos validation layer on, or `None` (test skipped) when no Vulkan
+/// device exists — except under `CI=true`, where a missing device fails the test.
+pub fn gpu() -> Option<Arc<Device>> {
+    std::env::set_var("XDG_RUNTIME_DIR", runtime_dir());
+    let desc = DeviceDesc {
+        validation: true,
+        preferred_name: std::env::var("GLINT_DEVICE").ok(),
+    };
+    match Device::new(&desc) {
+        Ok(device) => Some(device),
+        Err(e) if std::env::var("CI").is_ok_and(|v| v == "true") => {
+            panic!("CI=true but no usable Vulkan device: {e}")
+        }
+        Err(e) => {
+            eprintln!("SKIPPED: no usable Vulkan device ({e})");
+            None
+        }
+    }
+}
+
+/// Fails the test if the validation layer reported anything on this device.
+pub fn assert_validation_clean(device: &Device) {
+    let counters = device.validation_counters();
+    assert_eq!(
+        (counters.errors(), counters.warnings()),
+        (0, 0),
+        "the validation layer reported errors/warnings (printed above)"
+    );
+}
+
+/// A private XDG_RUNTIME_DIR so the Vulkan loader does not complain.
+pub fn runtime_dir() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("glint-xdg-{}", unsafe_uid()));
+    let _ = std::fs::create_dir_all(&dir);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let _ = std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700));
+    }
+    dir
+}
+
+fn unsafe_uid() -> String {
+    std::env::var("USER").unwrap_or_else(|_| "user".into())
+}
+
+/// Output directory for test artefacts under target/.
+pub fn artefact_dir(test: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
+    std::fs::create_dir_all(&dir).expect("create artefact dir under target/");
+    dir
+}
+
+/// A small deterministic PRNG (xorshift64*) so tests need no extra crate.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed.max(1))
+    }
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

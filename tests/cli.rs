@@ -289,3 +289,21 @@ fn stats_prints_one_json_line() {
     }
     assert!(line.contains("\"frames\":3"), "{line}");
 }
+
+#[test]
+fn no_vulkan_device_says_how_to_install_lavapipe() {
+    let dir = common::artefact_dir("cli-no-device");
+    let out = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["render", "-o", dir.join("x.png").to_str().unwrap()])
+        .env("VK_ICD_FILENAMES", "/nonexistent/icd.json")
+        .env("VK_DRIVER_FILES", "/nonexistent/icd.json")
+        .env("XDG_RUNTIME_DIR", common::runtime_dir())
+        .output()
+        .expect("run glint");
+    assert!(!out.status.success());
+    let err = stderr(&out);
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("glint: ")).collect();
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(lines[0].contains("mesa-vulkan-drivers"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}

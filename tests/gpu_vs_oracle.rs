@@ -192,4 +192,72 @@ fn forward_pass_matches_analytic_sphere() {
         "over the 0.5 % mean / 3 % p99 limits: {failures:?}"
     );
     common::assert_validation_clean(&device);
+    drop((renderer, target));
+    device.wait_for_all().expect("idle");
+    assert_eq!(
+        device.live_objects(),
+        0,
+        "every GPU object is released once its owner is dropped"
+    );
+}
+
+#[test]
+fn many_lights_match_the_oracle() {
+    // 256 coloured point and spot lights around the sphere: the light buffer, the loop and the
+    // range window at scale.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.0, 0.5, 3.2), Vec3::ZERO, 45f32.to_radians());
+    let mut rng = common::Rng::new(99);
+    let mut next = || rng.next_f64() as f32;
+    let lights: Vec<Light> = (0..256)
+        .map(|i| {
+            let dir = Vec3::new(next() - 0.5, next() - 0.2, next()).normalize();
+            let position = dir * (1.5 + 2.0 * next());
+            let color = Vec3::new(next(), next(), next());
+            if i % 2 == 0 {
+                Light::point(position, color, 0.3, Some(4.0))
+            } else {
+                let (inner, outer) = (15f32.to_radians(), 40f32.to_radians());
+                Light::spot(position, -position, color, 0.6, None, inner, outer)
+            }
+        })
+        .collect();
+    let material = Material::new("grey dielectric", Vec3::splat(0.7), 0.0, 0.5);
+    let scene = single_sphere(material.clone(), lights.clone(), 512);
+    let gpu_scene = renderer.upload(&scene).expect("upload");
+    let settings = FrameSettings {
+        tonemap: Tonemap::Linear,
+        background: None,
+        msaa: 1,
+        ..Default::default()
+    };
+    renderer
+        .render(&gpu_scene, &camera, &lights, &settings, &target.target())
+        .expect("render");
+    let gpu = renderer.read_back_hdr().expect("read back");
+    let sphere = Sphere {
+        center: DVec3::ZERO,
+        radius: 1.0,
+    };
+    let oracle = render_sphere(
+        &sphere,
+        &material,
+        &lights,
+        &camera,
+        SIZE,
+        SIZE,
+        BrdfVariant::Khronos,
+        1.0,
+    );
+    let e = compare(&gpu, &oracle);
+    println!(
+        "256 lights: mean {:.3} %, p99 {:.3} % over {} px",
+        e.mean * 100.0,
+        e.p99 * 100.0,
+        e.pixels
+    );
+    assert!(e.mean <= 0.005 && e.p99 <= 0.03);
+    common::assert_validation_clean(&device);
 }

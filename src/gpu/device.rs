@@ -368,7 +368,6 @@ impl Drop for Device {
             let leaked = self.live_objects();
             if leaked != 0 {
                 log::error!("{leaked} GPU objects are still alive at device destruction");
-                debug_assert_eq!(leaked, 0, "every gpu owner is dropped before the device");
             }
             ManuallyDrop::drop(&mut self.allocator);
             self.raw.destroy_semaphore(self.timeline, None);

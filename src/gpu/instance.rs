@@ -107,8 +107,17 @@ impl Instance {
             create_info = create_info.push_next(&mut messenger_info);
         }
         // SAFETY: every pointer in create_info refers to locals that live across the call.
-        let raw =
-            unsafe { entry.create_instance(&create_info, None) }.context("vkCreateInstance")?;
+        let raw = match unsafe { entry.create_instance(&create_info, None) } {
+            Ok(raw) => raw,
+            // The loader's answer when no driver (ICD) is installed at all.
+            Err(vk::Result::ERROR_INCOMPATIBLE_DRIVER) => return Err(Error::NoSuitableDevice),
+            Err(result) => {
+                return Err(Error::Vulkan {
+                    context: "vkCreateInstance",
+                    result,
+                })
+            }
+        };
 
         let debug = if validation {
             let loader = ext::debug_utils::Instance::new(&entry, &raw);

@@ -24,7 +24,10 @@ pub fn demo_scene() -> Scene {
         background: Some(BACKGROUND),
         ..Default::default()
     };
-    scene.meshes.push(Mesh::uv_sphere(SPHERE_RADIUS, 128, 64));
+    // Each sphere is ~85 px across at 1280×720; with 64 segments a silhouette chord deviates
+    // r·(1 − cos(π/64)) ≈ 0.05 px from the true circle (see Mesh::uv_sphere), so 64×32 is
+    // visually exact and a quarter of the triangles of 128×64.
+    scene.meshes.push(Mesh::uv_sphere(SPHERE_RADIUS, 64, 32));
     let half = (GRID - 1) as f32 * 0.5;
     for row in 0..GRID {
         let metallic = row as f32 / (GRID - 1) as f32;

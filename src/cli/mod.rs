@@ -2,6 +2,7 @@
 
 pub mod bench;
 mod frames;
+pub mod info;
 pub mod options;
 pub mod output;
 pub mod render;
@@ -46,11 +47,8 @@ pub enum Command {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
         rest: Vec<String>,
     },
-    /// Describe a glTF file (not available yet: issue #3)
-    Info {
-        #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
-        rest: Vec<String>,
-    },
+    /// Describe a glTF file: contents, textures, extensions and import warnings
+    Info(info::InfoArgs),
 }
 
 pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
@@ -61,6 +59,6 @@ pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
             bail!("'glint view' is not supported yet (issue #5); use 'glint render'")
         }
         Command::Bake { .. } => bail!("'glint bake' is not supported yet (issue #4)"),
-        Command::Info { .. } => bail!("'glint info' is not supported yet (issue #3)"),
+        Command::Info(args) => info::run(args),
     }
 }

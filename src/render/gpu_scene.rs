@@ -118,7 +118,7 @@ fn upload_mesh(uploader: &mut Uploader, mesh: &Mesh, index: usize) -> Result<Gpu
                 .copied()
                 .unwrap_or(glam::Vec3::Z)
                 .to_array(),
-            uv0: mesh.uvs.get(i).copied().unwrap_or_default().to_array(),
+            uv0: mesh.uv0.get(i).copied().unwrap_or_default().to_array(),
         })
         .collect();
     let vertex_buffer = uploader.buffer(

@@ -9,10 +9,16 @@ use super::bounds::Aabb;
 pub struct Camera {
     pub eye: Vec3,
     pub target: Vec3,
-    /// Vertical field of view in radians.
+    /// World-space up hint (+Y for orbit cameras; a glTF camera's own +Y).
+    pub up: Vec3,
+    /// Vertical field of view in radians (perspective).
     pub fov_y: f32,
-    /// Near plane distance; the projection is infinite reverse-Z, so there is no far plane.
+    /// Near plane distance.
     pub near: f32,
+    /// Far plane distance; `None` is an infinite (reverse-Z) perspective.
+    pub far: Option<f32>,
+    /// Orthographic half-extents (glTF xmag, ymag) instead of a perspective projection.
+    pub orthographic: Option<glam::Vec2>,
 }
 
 /// Orbit angles in DESIGN.md's convention: θ = azimuth about +Y measured from +Z towards +X,
@@ -29,8 +35,11 @@ impl Camera {
         Self {
             eye,
             target,
+            up: Vec3::Y,
             fov_y,
             near: (radius * 1e-3).max(1e-4),
+            far: None,
+            orthographic: None,
         }
     }
 
@@ -39,8 +48,11 @@ impl Camera {
         Self {
             eye,
             target,
+            up: Vec3::Y,
             fov_y,
             near: (distance * 1e-3).max(1e-4),
+            far: None,
+            orthographic: None,
         }
     }
 
@@ -85,14 +97,40 @@ impl Camera {
 
     pub fn view(&self) -> Mat4 {
         let forward = (self.target - self.eye).normalize_or(Vec3::NEG_Z);
-        look_at_rh(self.eye, self.target, up_for(-forward))
+        let up = if forward.cross(self.up).length_squared() > 1e-8 {
+            self.up
+        } else {
+            up_for(-forward)
+        };
+        look_at_rh(self.eye, self.target, up)
     }
 
     /// Infinite reverse-Z perspective (depth 1 at the near plane, 0 at infinity).
     pub fn projection(&self, aspect: f32) -> Mat4 {
         // Right-handed view space (camera looks down −Z), Vulkan depth range [0, 1]: clip
         // z = near and w = −z_view, so depth = near / distance. Y stays up; the viewport flips it.
+        if let Some(mag) = self.orthographic {
+            // Reverse-Z orthographic: depth 1 at near, 0 at far.
+            let far = self.far.unwrap_or(self.near + 1000.0);
+            let depth_scale = 1.0 / (far - self.near);
+            return Mat4::from_cols(
+                Vec4::new(1.0 / mag.x, 0.0, 0.0, 0.0),
+                Vec4::new(0.0, 1.0 / mag.y, 0.0, 0.0),
+                Vec4::new(0.0, 0.0, depth_scale, 0.0),
+                Vec4::new(0.0, 0.0, far * depth_scale, 1.0),
+            );
+        }
         let f = 1.0 / (self.fov_y * 0.5).tan();
+        if let Some(far) = self.far {
+            // Finite reverse-Z: depth = near·(far − d) / (d·(far − near)) for view distance d.
+            let a = self.near / (far - self.near);
+            return Mat4::from_cols(
+                Vec4::new(f / aspect, 0.0, 0.0, 0.0),
+                Vec4::new(0.0, f, 0.0, 0.0),
+                Vec4::new(0.0, 0.0, a, -1.0),
+                Vec4::new(0.0, 0.0, far * a, 0.0),
+            );
+        }
         Mat4::from_cols(
             Vec4::new(f / aspect, 0.0, 0.0, 0.0),
             Vec4::new(0.0, f, 0.0, 0.0),

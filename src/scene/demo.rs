@@ -89,6 +89,6 @@ pub fn single_sphere(material: Material, lights: Vec<Light>, segments: u32) -> S
             transform: Mat4::IDENTITY,
         }],
         lights,
-        background: None,
+        ..Default::default()
     }
 }

@@ -1,15 +1,21 @@
 //! Triangle geometry on the CPU, and the procedural UV sphere.
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 
 use super::bounds::Aabb;
 
-/// One indexed triangle list with smooth per-vertex attributes (counter-clockwise front faces).
+/// One indexed triangle list (counter-clockwise front faces). Every attribute vector is either
+/// empty (absent) or as long as `positions`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     pub positions: Vec<Vec3>,
     pub normals: Vec<Vec3>,
-    pub uvs: Vec<Vec2>,
+    /// xyz tangent, w = bitangent sign (glTF TANGENT).
+    pub tangents: Vec<Vec4>,
+    pub uv0: Vec<Vec2>,
+    pub uv1: Vec<Vec2>,
+    /// Linear RGBA vertex colour (COLOR_0).
+    pub colors: Vec<Vec4>,
     pub indices: Vec<u32>,
 }
 
@@ -35,7 +41,7 @@ impl Mesh {
                 let normal = Vec3::new(phi.sin() * theta.sin(), phi.cos(), phi.sin() * theta.cos());
                 mesh.positions.push(normal * radius);
                 mesh.normals.push(normal);
-                mesh.uvs.push(Vec2::new(u, v));
+                mesh.uv0.push(Vec2::new(u, v));
             }
         }
         let row = segments + 1;
@@ -53,6 +59,39 @@ impl Mesh {
             }
         }
         mesh
+    }
+
+    /// The same triangles with three private vertices each (indices 0, 1, 2, …), so that
+    /// per-face attributes (flat normals, split tangents) can be assigned.
+    pub fn unindexed(&self) -> Self {
+        fn expand<T: Copy>(v: &[T], indices: &[u32]) -> Vec<T> {
+            if v.is_empty() {
+                Vec::new()
+            } else {
+                indices.iter().map(|&i| v[i as usize]).collect()
+            }
+        }
+        Self {
+            positions: expand(&self.positions, &self.indices),
+            normals: expand(&self.normals, &self.indices),
+            tangents: expand(&self.tangents, &self.indices),
+            uv0: expand(&self.uv0, &self.indices),
+            uv1: expand(&self.uv1, &self.indices),
+            colors: expand(&self.colors, &self.indices),
+            indices: (0..self.indices.len() as u32).collect(),
+        }
+    }
+
+    /// Per-vertex face normals of an unindexed mesh (counter-clockwise winding).
+    pub fn face_normals(&self) -> Vec<Vec3> {
+        self.indices
+            .chunks_exact(3)
+            .flat_map(|t| {
+                let [a, b, c] = [0, 1, 2].map(|i| self.positions[t[i] as usize]);
+                let n = (b - a).cross(c - a).normalize_or(Vec3::Z);
+                [n, n, n]
+            })
+            .collect()
     }
 
     pub fn bounds(&self) -> Aabb {

@@ -4,9 +4,12 @@
 pub mod bounds;
 pub mod camera;
 pub mod demo;
+pub mod gltf;
 pub mod light;
 pub mod material;
 pub mod mesh;
+pub mod tangents;
+pub mod texture;
 
 use glam::{Mat4, Vec3};
 
@@ -14,7 +17,9 @@ pub use bounds::Aabb;
 pub use camera::Camera;
 pub use light::{Light, LightKind};
 pub use material::Material;
+pub use material::{AlphaMode, TextureRef, UvTransform};
 pub use mesh::Mesh;
+pub use texture::{Image, ImageData, SamplerInfo, Texture};
 
 /// One draw: a mesh placed in the world with a material (a glTF node's primitive).
 #[derive(Clone, Debug, PartialEq)]
@@ -32,6 +37,10 @@ pub struct Scene {
     pub materials: Vec<Material>,
     pub instances: Vec<Instance>,
     pub lights: Vec<Light>,
+    pub textures: Vec<Texture>,
+    pub images: Vec<Image>,
+    /// The scene's cameras (glTF cameras placed by their nodes), in document order.
+    pub cameras: Vec<Camera>,
     /// A background the scene asks for when the user gives none (linear radiance).
     pub background: Option<Vec3>,
 }

@@ -1,0 +1,187 @@
+//! glTF materials, textures and samplers → `scene::Material`, `scene::Texture`.
+
+use glam::{Vec2, Vec3, Vec4};
+
+use crate::scene::material::{AlphaMode, Material, TextureRef, UvTransform};
+use crate::scene::texture::{Filter, SamplerInfo, Texture, Wrap};
+
+fn wrap(mode: gltf::texture::WrappingMode) -> Wrap {
+    match mode {
+        gltf::texture::WrappingMode::ClampToEdge => Wrap::ClampToEdge,
+        gltf::texture::WrappingMode::MirroredRepeat => Wrap::MirroredRepeat,
+        gltf::texture::WrappingMode::Repeat => Wrap::Repeat,
+    }
+}
+
+pub fn sampler(s: &gltf::texture::Sampler<'_>) -> SamplerInfo {
+    use gltf::texture::{MagFilter, MinFilter};
+    let default = SamplerInfo::default();
+    let mag = match s.mag_filter() {
+        Some(MagFilter::Nearest) => Filter::Nearest,
+        Some(MagFilter::Linear) => Filter::Linear,
+        None => default.mag,
+    };
+    let (min, mipmap) = match s.min_filter() {
+        Some(MinFilter::Nearest) => (Filter::Nearest, None),
+        Some(MinFilter::Linear) => (Filter::Linear, None),
+        Some(MinFilter::NearestMipmapNearest) => (Filter::Nearest, Some(Filter::Nearest)),
+        Some(MinFilter::LinearMipmapNearest) => (Filter::Linear, Some(Filter::Nearest)),
+        Some(MinFilter::NearestMipmapLinear) => (Filter::Nearest, Some(Filter::Linear)),
+        Some(MinFilter::LinearMipmapLinear) => (Filter::Linear, Some(Filter::Linear)),
+        None => (default.min, default.mipmap),
+    };
+    SamplerInfo {
+        mag,
+        min,
+        mipmap,
+        wrap_u: wrap(s.wrap_s()),
+        wrap_v: wrap(s.wrap_t()),
+    }
+}
+
+/// glTF textures whose image decoded; index i is `Some(scene texture index)`.
+pub fn textures(
+    document: &gltf::Document,
+    image_ok: &[bool],
+    out: &mut Vec<Texture>,
+    warnings: &mut Vec<String>,
+) -> Vec<Option<usize>> {
+    document
+        .textures()
+        .map(|t| {
+            let image = t.source().index();
+            if !image_ok.get(image).copied().unwrap_or(false) {
+                warnings.push(format!(
+                    "texture {} uses image {image}, which could not be loaded",
+                    t.index()
+                ));
+                return None;
+            }
+            out.push(Texture {
+                image,
+                sampler: sampler(&t.sampler()),
+            });
+            Some(out.len() - 1)
+        })
+        .collect()
+}
+
+fn texture_ref(
+    texture: gltf::Texture<'_>,
+    tex_coord: u32,
+    transform: Option<gltf::texture::TextureTransform<'_>>,
+    map: &[Option<usize>],
+) -> Option<TextureRef> {
+    let scene_texture = (*map.get(texture.index())?)?;
+    let (transform, tex_coord) = match transform {
+        Some(t) => (
+            UvTransform {
+                offset: Vec2::from(t.offset()),
+                rotation: t.rotation(),
+                scale: Vec2::from(t.scale()),
+            },
+            t.tex_coord().unwrap_or(tex_coord),
+        ),
+        None => (UvTransform::default(), tex_coord),
+    };
+    Some(TextureRef {
+        texture: scene_texture,
+        tex_coord,
+        transform,
+    })
+}
+
+fn info_ref(info: Option<gltf::texture::Info<'_>>, map: &[Option<usize>]) -> Option<TextureRef> {
+    let info = info?;
+    texture_ref(
+        info.texture(),
+        info.tex_coord(),
+        info.texture_transform(),
+        map,
+    )
+}
+
+/// Perceived brightness used by the specular-glossiness conversion (KHR_materials_pbrSpecularGlossiness
+/// archive, "Converting to metallic-roughness").
+fn perceived_brightness(c: Vec3) -> f32 {
+    (0.299 * c.x * c.x + 0.587 * c.y * c.y + 0.114 * c.z * c.z).sqrt()
+}
+
+fn solve_metallic(diffuse: f32, specular: f32, one_minus_specular_strength: f32) -> f32 {
+    const DIELECTRIC: f32 = 0.04;
+    if specular < DIELECTRIC {
+        return 0.0;
+    }
+    let a = DIELECTRIC;
+    let b =
+        diffuse * one_minus_specular_strength / (1.0 - DIELECTRIC) + specular - 2.0 * DIELECTRIC;
+    let c = DIELECTRIC - specular;
+    let d = (b * b - 4.0 * a * c).max(0.0);
+    ((-b + d.sqrt()) / (2.0 * a)).clamp(0.0, 1.0)
+}
+
+pub fn material(
+    m: &gltf::Material<'_>,
+    map: &[Option<usize>],
+    warnings: &mut Vec<String>,
+) -> Material {
+    let pbr = m.pbr_metallic_roughness();
+    let mut out = Material {
+        name: m.name().map_or_else(
+            || format!("material {}", m.index().unwrap_or(0)),
+            str::to_string,
+        ),
+        base_color: Vec4::from(pbr.base_color_factor()),
+        metallic: pbr.metallic_factor(),
+        roughness: pbr.roughness_factor(),
+        emissive: Vec3::from(m.emissive_factor()) * m.emissive_strength().unwrap_or(1.0),
+        base_color_texture: info_ref(pbr.base_color_texture(), map),
+        metallic_roughness_texture: info_ref(pbr.metallic_roughness_texture(), map),
+        emissive_texture: info_ref(m.emissive_texture(), map),
+        double_sided: m.double_sided(),
+        unlit: m.unlit(),
+        ior: m.ior().unwrap_or(1.5),
+        ..Default::default()
+    };
+    if let Some(normal) = m.normal_texture() {
+        out.normal_texture = texture_ref(normal.texture(), normal.tex_coord(), None, map);
+        out.normal_scale = normal.scale();
+    }
+    if let Some(occlusion) = m.occlusion_texture() {
+        out.occlusion_texture = texture_ref(occlusion.texture(), occlusion.tex_coord(), None, map);
+        out.occlusion_strength = occlusion.strength();
+    }
+    out.alpha_mode = match m.alpha_mode() {
+        gltf::material::AlphaMode::Opaque => AlphaMode::Opaque,
+        gltf::material::AlphaMode::Mask => AlphaMode::Mask(m.alpha_cutoff().unwrap_or(0.5)),
+        gltf::material::AlphaMode::Blend => AlphaMode::Blend,
+    };
+    if let Some(sg) = m.pbr_specular_glossiness() {
+        let diffuse = Vec4::from(sg.diffuse_factor());
+        let specular = Vec3::from(sg.specular_factor());
+        let one_minus = 1.0 - specular.max_element();
+        let metallic = solve_metallic(
+            perceived_brightness(diffuse.truncate()),
+            perceived_brightness(specular),
+            one_minus,
+        );
+        let from_diffuse =
+            diffuse.truncate() * (one_minus / (1.0 - 0.04) / (1.0 - metallic).max(1e-4));
+        let from_specular = (specular - Vec3::splat(0.04 * (1.0 - metallic))) / metallic.max(1e-4);
+        let base = from_diffuse
+            .lerp(from_specular, metallic * metallic)
+            .clamp(Vec3::ZERO, Vec3::ONE);
+        out.base_color = base.extend(diffuse.w);
+        out.metallic = metallic;
+        out.roughness = 1.0 - sg.glossiness_factor();
+        out.metallic_roughness_texture = None;
+        out.base_color_texture = info_ref(sg.diffuse_texture(), map);
+        if sg.specular_glossiness_texture().is_some() {
+            warnings.push(format!(
+                "material '{}': the specularGlossinessTexture of KHR_materials_pbrSpecularGlossiness is not converted; factors only",
+                out.name
+            ));
+        }
+    }
+    out
+}

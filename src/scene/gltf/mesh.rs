@@ -1,0 +1,174 @@
+//! glTF primitives → `scene::Mesh`: attributes, topology, generated normals and tangents.
+
+use glam::{Vec2, Vec3, Vec4};
+
+use super::accessor::{read_f32, read_indices};
+use crate::scene::mesh::Mesh;
+use crate::scene::tangents::generate_tangents;
+
+fn attribute<const N: usize>(
+    primitive: &gltf::Primitive<'_>,
+    semantic: gltf::Semantic,
+    buffers: &[Vec<u8>],
+    vertex_count: usize,
+) -> Result<Option<Vec<[f32; N]>>, String> {
+    let Some(accessor) = primitive.get(&semantic) else {
+        return Ok(None);
+    };
+    let (values, n) = read_f32(&accessor, buffers)?;
+    if accessor.count() != vertex_count {
+        return Err(format!(
+            "attribute {semantic:?} has {} elements but POSITION has {vertex_count}",
+            accessor.count()
+        ));
+    }
+    if n < N.min(3) || n > 4 {
+        return Err(format!("attribute {semantic:?} has {n} components"));
+    }
+    Ok(Some(
+        values
+            .chunks_exact(n)
+            .map(|c| {
+                std::array::from_fn(|i| {
+                    if i < n {
+                        c[i]
+                    } else if i == 3 {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                })
+            })
+            .collect(),
+    ))
+}
+
+/// Triangle-list indices for any triangle topology; `None` for points and lines.
+fn triangle_list(mode: gltf::mesh::Mode, indices: Vec<u32>) -> Option<Vec<u32>> {
+    use gltf::mesh::Mode;
+    match mode {
+        Mode::Triangles => Some(indices[..indices.len() / 3 * 3].to_vec()),
+        Mode::TriangleStrip => Some(
+            (2..indices.len())
+                .flat_map(|i| {
+                    // Every other triangle of a strip is reversed to keep the winding.
+                    if i % 2 == 0 {
+                        [indices[i - 2], indices[i - 1], indices[i]]
+                    } else {
+                        [indices[i - 1], indices[i - 2], indices[i]]
+                    }
+                })
+                .collect(),
+        ),
+        Mode::TriangleFan => Some(
+            (2..indices.len())
+                .flat_map(|i| [indices[0], indices[i - 1], indices[i]])
+                .collect(),
+        ),
+        Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip => None,
+    }
+}
+
+/// Reads one primitive. `needs_tangents`: the material has a normal texture, read through UV set
+/// `normal_uv`.
+pub fn primitive(
+    primitive: &gltf::Primitive<'_>,
+    buffers: &[Vec<u8>],
+    needs_tangents: Option<u32>,
+    warnings: &mut Vec<String>,
+) -> Result<Option<Mesh>, String> {
+    let Some(position_accessor) = primitive.get(&gltf::Semantic::Positions) else {
+        warnings.push("a primitive without POSITION was skipped".into());
+        return Ok(None);
+    };
+    let vertex_count = position_accessor.count();
+    let positions: Vec<[f32; 3]> =
+        attribute(primitive, gltf::Semantic::Positions, buffers, vertex_count)?
+            .expect("POSITION was found above");
+    if let Some(bad) = positions
+        .iter()
+        .position(|p| p.iter().any(|c| !c.is_finite()))
+    {
+        return Err(format!("POSITION {bad} is not finite (NaN or infinity)"));
+    }
+    let indices = match primitive.indices() {
+        Some(accessor) => read_indices(&accessor, buffers)?,
+        None => (0..vertex_count as u32).collect(),
+    };
+    if let Some(bad) = indices.iter().find(|&&i| i as usize >= vertex_count) {
+        return Err(format!(
+            "index {bad} is out of range for {vertex_count} vertices"
+        ));
+    }
+    let Some(indices) = triangle_list(primitive.mode(), indices) else {
+        warnings.push(format!(
+            "a {:?} primitive was skipped (only triangles are drawn)",
+            primitive.mode()
+        ));
+        return Ok(None);
+    };
+
+    let mut mesh = Mesh {
+        positions: positions.into_iter().map(Vec3::from).collect(),
+        indices,
+        ..Default::default()
+    };
+    let finite = |v: &[f32]| v.iter().all(|c| c.is_finite());
+    if let Some(n) = attribute::<3>(primitive, gltf::Semantic::Normals, buffers, vertex_count)? {
+        mesh.normals = n
+            .iter()
+            .map(|c| {
+                if finite(c) {
+                    Vec3::from(*c).normalize_or(Vec3::Z)
+                } else {
+                    Vec3::Z
+                }
+            })
+            .collect();
+    }
+    if let Some(t) = attribute::<4>(primitive, gltf::Semantic::Tangents, buffers, vertex_count)? {
+        mesh.tangents = t.into_iter().map(Vec4::from).collect();
+    }
+    if let Some(uv) = attribute::<2>(
+        primitive,
+        gltf::Semantic::TexCoords(0),
+        buffers,
+        vertex_count,
+    )? {
+        mesh.uv0 = uv.into_iter().map(Vec2::from).collect();
+    }
+    if let Some(uv) = attribute::<2>(
+        primitive,
+        gltf::Semantic::TexCoords(1),
+        buffers,
+        vertex_count,
+    )? {
+        mesh.uv1 = uv.into_iter().map(Vec2::from).collect();
+    }
+    if let Some(c) = attribute::<4>(primitive, gltf::Semantic::Colors(0), buffers, vertex_count)? {
+        mesh.colors = c.into_iter().map(Vec4::from).collect();
+    }
+    if mesh.normals.is_empty() {
+        // glTF 2.0 §3.7.2.1: without normals, flat normals are used.
+        mesh = mesh.unindexed();
+        mesh.normals = mesh.face_normals();
+    }
+    if let Some(uv_set) = needs_tangents {
+        if mesh.tangents.is_empty() {
+            let has_uv = if uv_set == 0 {
+                !mesh.uv0.is_empty()
+            } else {
+                !mesh.uv1.is_empty()
+            };
+            if has_uv {
+                mesh = generate_tangents(mesh.unindexed(), uv_set);
+            } else {
+                warnings.push(
+                    "a normal-mapped primitive has no texture coordinates; normal map ignored"
+                        .into(),
+                );
+            }
+        }
+    }
+    Ok(Some(mesh))
+}

@@ -1,0 +1,164 @@
+//! glTF 2.0 import into a `scene::Scene` (no GPU involved): `.gltf`, `.glb`, `data:` URIs,
+//! the core specification and the KHR extensions listed in `SUPPORTED_EXTENSIONS`.
+//! Problems that stop the import are one-sentence `ImportError`s naming the file; problems a
+//! render can survive (a broken texture, a skipped primitive) are warnings in the report.
+
+mod accessor;
+mod container;
+pub mod guard;
+mod images;
+mod materials;
+mod mesh;
+mod nodes;
+
+use std::path::{Path, PathBuf};
+
+pub use container::SUPPORTED_EXTENSIONS;
+
+use super::texture::ImageData;
+use super::{Material, Scene};
+
+#[derive(Debug, thiserror::Error)]
+#[error("'{}': {message}", path.display())]
+pub struct ImportError {
+    pub path: PathBuf,
+    pub message: String,
+}
+
+/// What `glint info` prints: counts, textures, extensions and every warning.
+#[derive(Clone, Debug, Default)]
+pub struct ImportReport {
+    pub scenes: usize,
+    pub nodes: usize,
+    pub meshes: usize,
+    pub primitives: usize,
+    pub triangles: usize,
+    pub materials: usize,
+    /// (name, width, height, format) of each decoded image.
+    pub images: Vec<(String, u32, u32, &'static str)>,
+    pub cameras: usize,
+    pub lights: usize,
+    pub animations: usize,
+    pub extensions_used: Vec<String>,
+    pub extensions_required: Vec<String>,
+    pub warnings: Vec<String>,
+}
+
+pub struct Import {
+    pub scene: Scene,
+    pub report: ImportReport,
+}
+
+/// Imports a `.gltf` or `.glb` file; external files resolve relative to it.
+pub fn load(path: &Path) -> Result<Import, ImportError> {
+    let error = |message: String| ImportError {
+        path: path.to_path_buf(),
+        message,
+    };
+    let bytes = std::fs::read(path).map_err(|e| error(format!("cannot read it: {e}")))?;
+    load_slice(&bytes, path.parent(), path)
+}
+
+/// Imports from memory; `base_dir` resolves external URIs, `name` is used in errors.
+pub fn load_slice(
+    bytes: &[u8],
+    base_dir: Option<&Path>,
+    name: &Path,
+) -> Result<Import, ImportError> {
+    let error = |message: String| ImportError {
+        path: name.to_path_buf(),
+        message,
+    };
+    let container = container::parse(bytes, base_dir).map_err(error)?;
+    build(&container).map_err(error)
+}
+
+fn build(container: &container::Container) -> Result<Import, String> {
+    let document = &container.document;
+    let mut warnings = Vec::new();
+    for used in document.extensions_used() {
+        if !SUPPORTED_EXTENSIONS.contains(&used) {
+            warnings.push(format!("extension {used} is not supported and is ignored"));
+        }
+    }
+
+    let decoded = images::decode_all(container, &mut warnings);
+    let image_ok: Vec<bool> = decoded.iter().map(Option::is_some).collect();
+    let mut scene = Scene::default();
+    let texture_map = materials::textures(document, &image_ok, &mut scene.textures, &mut warnings);
+    let mut report = ImportReport::default();
+    for image in decoded.into_iter() {
+        let image =
+            image.unwrap_or_else(|| super::texture::Image::solid("fallback", [255, 255, 255, 255]));
+        let format = match image.data {
+            ImageData::Rgba8(_) => "RGBA8",
+            ImageData::Rgba16(_) => "RGBA16",
+        };
+        report
+            .images
+            .push((image.name.clone(), image.width, image.height, format));
+        scene.images.push(image);
+    }
+
+    scene.materials = document
+        .materials()
+        .map(|m| materials::material(&m, &texture_map, &mut warnings))
+        .collect();
+    let default_material = scene.materials.len();
+    scene.materials.push(Material::default());
+
+    let mut mesh_primitives = Vec::new();
+    for gltf_mesh in document.meshes() {
+        let mut primitives = Vec::new();
+        for (p, primitive) in gltf_mesh.primitives().enumerate() {
+            report.primitives += 1;
+            let material = primitive.material().index().unwrap_or(default_material);
+            let normal_uv = scene.materials[material]
+                .normal_texture
+                .map(|t| t.tex_coord);
+            let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
+            if let Some(mesh) =
+                mesh::primitive(&primitive, &container.buffers, normal_uv, &mut warnings)
+                    .map_err(context)?
+            {
+                scene.meshes.push(mesh);
+                primitives.push((scene.meshes.len() - 1, material));
+            }
+        }
+        mesh_primitives.push(primitives);
+    }
+
+    let gltf_scene = document
+        .default_scene()
+        .or_else(|| document.scenes().next());
+    let mut cameras = Vec::new();
+    if let Some(gltf_scene) = gltf_scene {
+        let placed = nodes::place(&gltf_scene, &mesh_primitives, &mut warnings)?;
+        scene.instances = placed.instances;
+        scene.lights = placed.lights;
+        cameras = placed.cameras;
+    } else {
+        warnings.push("the file has no scene; nothing is drawn".into());
+    }
+    cameras.sort_by_key(|(index, _)| *index);
+    scene.cameras = cameras.into_iter().map(|(_, c)| c).collect();
+
+    report.scenes = document.scenes().count();
+    report.nodes = document.nodes().count();
+    report.meshes = document.meshes().count();
+    report.triangles = scene.triangle_count();
+    report.materials = document.materials().count();
+    report.cameras = document.cameras().count();
+    report.lights = document.lights().map_or(0, |l| l.count());
+    report.animations = document.animations().count();
+    if report.animations > 0 {
+        warnings.push(format!(
+            "{} animation(s) are not played yet (issue #6)",
+            report.animations
+        ));
+    }
+    report.extensions_used = document.extensions_used().map(str::to_string).collect();
+    report.extensions_required = container.extensions_required.clone();
+    report.warnings = warnings;
+    Ok(Import { scene, report })
+}

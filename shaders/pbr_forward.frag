@@ -1,38 +1,72 @@
 #version 450
-// Forward PBR pass, fragment stage: punctual lights through the BRDF variant chosen by the
-// BRDF_VARIANT specialization constant, plus emission; writes radiance × exposure.
+// Forward PBR pass, fragment stage: glTF metallic-roughness material inputs, punctual lights
+// through the BRDF variant chosen by the BRDF_VARIANT specialization constant, plus emission.
+// Writes radiance × exposure; blended materials write premultiplied colour.
 
 #include "bindings.glsl"
 #include "lights.glsl"
+#include "material_inputs.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
-layout(location = 2) in vec2 in_uv0;
+layout(location = 2) in vec4 in_world_tangent;
+layout(location = 3) in vec2 in_uv0;
+layout(location = 4) in vec2 in_uv1;
+layout(location = 5) in vec4 in_color;
 
 layout(location = 0) out vec4 out_radiance;
 
-void main() {
-    GpuMaterial material = materials[draw.material_index];
-    Surface s;
-    s.normal = normalize(in_world_normal);
-    if (!gl_FrontFacing) {
-        s.normal = -s.normal;  // back faces are lit with the flipped normal
+// Normal mapping in MikkTSpace: n = normalize(T·x + B·y + N·z), B = cross(N, T)·w, with the
+// tangent-space normal scaled in x and y by normalTexture.scale (glTF 2.0 §3.9.3).
+vec3 shading_normal(GpuMaterial m, vec3 geometric, UvFrame f) {
+    vec3 t = in_world_tangent.xyz;
+    if (dot(t, t) < 1e-12) {
+        return geometric;
     }
-    s.base_color = material.base_color.rgb;
-    s.metallic = saturate(material.metallic);
-    s.roughness = clamp_roughness(material.roughness);
+    t = normalize(t - geometric * dot(geometric, t));
+    vec3 b = cross(geometric, t) * (in_world_tangent.w < 0.0 ? -1.0 : 1.0);
+    vec3 n = sample_slot(normal_texture, m, TEX_NORMAL, f).xyz * 2.0 - 1.0;
+    n.xy *= m.normal_scale;
+    return normalize(mat3(t, b, geometric) * n);
+}
 
-    vec3 V = normalize(frame.camera_position.xyz - in_world_position);
-    vec3 radiance = material.emissive;
-    for (uint i = 0u; i < frame.light_count; ++i) {
-        vec3 L;
-        vec3 incident = light_incident(lights[i], in_world_position, L);
-        float NoL = dot(s.normal, L);
-        if (NoL > 0.0) {
-            radiance += evaluate_brdf(BRDF_VARIANT, s, V, L) * incident * NoL;
+void main() {
+    UvFrame f = uv_frame(in_uv0, in_uv1);
+    GpuMaterial m = materials[draw.material_index];
+    vec4 base = m.base_color * sample_slot(base_color_texture, m, TEX_BASE_COLOR, f) * in_color;
+    if ((m.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < m.alpha_cutoff) {
+        discard;
+    }
+    float alpha = (m.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0;
+
+    vec3 radiance;
+    if ((m.flags & MATERIAL_UNLIT) != 0u) {
+        radiance = base.rgb;
+    } else {
+        vec3 geometric = normalize(in_world_normal);
+        if (!gl_FrontFacing) {
+            geometric = -geometric;  // double-sided: back faces lit with the flipped normal
+        }
+        Surface s;
+        s.normal = shading_normal(m, geometric, f);
+        vec4 mr = sample_slot(metallic_roughness_texture, m, TEX_METALLIC_ROUGHNESS, f);
+        s.base_color = base.rgb;
+        s.metallic = saturate(m.metallic * mr.b);
+        s.roughness = clamp_roughness(m.roughness * mr.g);
+        s.f0 = m.dielectric_f0;
+
+        vec3 V = normalize(frame.camera_position.xyz - in_world_position);
+        radiance = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
+        for (uint i = 0u; i < frame.light_count; ++i) {
+            vec3 L;
+            vec3 incident = light_incident(lights[i], in_world_position, L);
+            float NoL = dot(s.normal, L);
+            if (NoL > 0.0) {
+                radiance += evaluate_brdf(BRDF_VARIANT, s, V, L) * incident * NoL;
+            }
         }
     }
-    out_radiance = vec4(radiance * frame.exposure, 1.0);
+    out_radiance = vec4(radiance * frame.exposure * alpha, alpha);
 }

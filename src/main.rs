@@ -10,19 +10,12 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let clock = cli::stats::ProcessClock(Instant::now());
-    env_logger::Builder::from_env(
-        env_logger::Env::new()
-            .filter_or("GLINT_LOG", "warn")
-            .write_style("GLINT_LOG_STYLE"),
-    )
-    .format_timestamp(None)
-    .format_target(false)
-    .init();
+    env_logger::Builder::from_env(env_logger::Env::new().filter_or("GLINT_LOG", "warn").write_style("GLINT_LOG_STYLE"))
+        .format_timestamp(None)
+        .format_target(false)
+        .init();
     std::panic::set_hook(Box::new(|info| {
-        let location = info
-            .location()
-            .map(|l| format!(" at {}:{}", l.file(), l.line()))
-            .unwrap_or_default();
+        let location = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
         let payload = info
             .payload()
             .downcast_ref::<&str>()

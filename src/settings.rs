@@ -33,12 +33,7 @@ pub enum Tonemap {
 }
 
 impl Tonemap {
-    pub const ALL: [Tonemap; 4] = [
-        Tonemap::Aces,
-        Tonemap::Neutral,
-        Tonemap::Agx,
-        Tonemap::Linear,
-    ];
+    pub const ALL: [Tonemap; 4] = [Tonemap::Aces, Tonemap::Neutral, Tonemap::Agx, Tonemap::Linear];
 
     pub fn shader_id(self) -> u32 {
         match self {

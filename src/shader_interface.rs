@@ -27,19 +27,33 @@ pub const TONEMAP_AGX: u32 = 3;
 pub const SPEC_BRDF_VARIANT: u32 = 0;
 pub const SPEC_TONEMAP_OPERATOR: u32 = 0;
 
-/// Descriptor sets and bindings. Set 0: per-frame data; set 1: the scene's material table.
+/// Descriptor sets and bindings. Set 0: per-frame data; set 1: one material (table + textures).
 pub const SET_FRAME: u32 = 0;
 pub const BINDING_FRAME_UNIFORMS: u32 = 0;
 pub const BINDING_LIGHTS: u32 = 1;
-pub const SET_SCENE: u32 = 1;
+pub const SET_MATERIAL: u32 = 1;
 pub const BINDING_MATERIALS: u32 = 0;
+/// Material textures in set 1; every binding always holds a texture (a neutral 1×1 fallback
+/// when the material has none), so the shader samples unconditionally.
+pub const BINDING_BASE_COLOR_TEXTURE: u32 = 1;
+pub const BINDING_METALLIC_ROUGHNESS_TEXTURE: u32 = 2;
+pub const BINDING_NORMAL_TEXTURE: u32 = 3;
+pub const BINDING_OCCLUSION_TEXTURE: u32 = 4;
+pub const BINDING_EMISSIVE_TEXTURE: u32 = 5;
+/// `GpuMaterial::flags` bits.
+pub const MATERIAL_UNLIT: u32 = 1;
+pub const MATERIAL_ALPHA_MASK: u32 = 2;
+pub const MATERIAL_ALPHA_BLEND: u32 = 4;
 /// The tone-map pass reads the resolved HDR image through set 0, binding 0.
 pub const BINDING_TONEMAP_SOURCE: u32 = 0;
 
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;
 pub const LOCATION_NORMAL: u32 = 1;
-pub const LOCATION_UV0: u32 = 2;
+pub const LOCATION_TANGENT: u32 = 2;
+pub const LOCATION_UV0: u32 = 3;
+pub const LOCATION_UV1: u32 = 4;
+pub const LOCATION_COLOR: u32 = 5;
 
 /// Smallest perceptual roughness the shading uses: below it α² underflows in fp32 and GGX's D
 /// becomes a NaN-producing 0/0 at N·H = 1 (Filament's MIN_PERCEPTUAL_ROUGHNESS).
@@ -61,12 +75,23 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),
-    ("SET_SCENE", SET_SCENE),
+    ("SET_MATERIAL", SET_MATERIAL),
     ("BINDING_MATERIALS", BINDING_MATERIALS),
+    ("BINDING_BASE_COLOR_TEXTURE", BINDING_BASE_COLOR_TEXTURE),
+    ("BINDING_METALLIC_ROUGHNESS_TEXTURE", BINDING_METALLIC_ROUGHNESS_TEXTURE),
+    ("BINDING_NORMAL_TEXTURE", BINDING_NORMAL_TEXTURE),
+    ("BINDING_OCCLUSION_TEXTURE", BINDING_OCCLUSION_TEXTURE),
+    ("BINDING_EMISSIVE_TEXTURE", BINDING_EMISSIVE_TEXTURE),
+    ("MATERIAL_UNLIT", MATERIAL_UNLIT),
+    ("MATERIAL_ALPHA_MASK", MATERIAL_ALPHA_MASK),
+    ("MATERIAL_ALPHA_BLEND", MATERIAL_ALPHA_BLEND),
     ("BINDING_TONEMAP_SOURCE", BINDING_TONEMAP_SOURCE),
     ("LOCATION_POSITION", LOCATION_POSITION),
     ("LOCATION_NORMAL", LOCATION_NORMAL),
+    ("LOCATION_TANGENT", LOCATION_TANGENT),
     ("LOCATION_UV0", LOCATION_UV0),
+    ("LOCATION_UV1", LOCATION_UV1),
+    ("LOCATION_COLOR", LOCATION_COLOR),
 ];
 
 pub const GLSL_FLOAT_CONSTANTS: &[(&str, f32)] = &[("MIN_ROUGHNESS", MIN_ROUGHNESS)];

@@ -30,22 +30,11 @@ fn assert_one_sentence_error(args: &[&str], expect_in_message: &str) {
     let out = glint(args);
     let err = stderr(&out);
     assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(
-        !err.contains("panicked") && !err.contains("backtrace"),
-        "{args:?} panicked: {err}"
-    );
+    assert!(!err.contains("panicked") && !err.contains("backtrace"), "{args:?} panicked: {err}");
     let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
-    assert_eq!(
-        lines.len(),
-        1,
-        "{args:?}: expected one line on stderr, got:\n{err}"
-    );
+    assert_eq!(lines.len(), 1, "{args:?}: expected one line on stderr, got:\n{err}");
     assert!(lines[0].starts_with("glint: "), "{args:?}: {err}");
-    assert!(
-        lines[0].contains(expect_in_message),
-        "{args:?}: '{}' does not mention '{expect_in_message}'",
-        lines[0]
-    );
+    assert!(lines[0].contains(expect_in_message), "{args:?}: '{}' does not mention '{expect_in_message}'", lines[0]);
 }
 
 #[test]
@@ -58,39 +47,18 @@ fn bad_options_give_one_sentence_and_fail() {
     assert_one_sentence_error(&["render", "-o", out, "--size", "wide"], "WIDTHxHEIGHT");
     assert_one_sentence_error(&["render", "-o", out, "--msaa", "3"], "1, 2, 4 or 8");
     assert_one_sentence_error(&["render", "-o", out, "--brdf", "phong"], "phong");
-    assert_one_sentence_error(
-        &["render", "-o", out, "--light", "dir:0,0,0:3"],
-        "non-zero direction",
-    );
+    assert_one_sentence_error(&["render", "-o", out, "--light", "dir:0,0,0:3"], "non-zero direction");
     assert_one_sentence_error(&["render", "-o", out, "--fov", "180"], "field of view");
-    assert_one_sentence_error(
-        &["render", "-o", out, "--orbit", "0,90,1", "--eye", "0,0,3"],
-        "--eye",
-    );
-    assert_one_sentence_error(
-        &["render", "-o", out, "--env", "studio"],
-        "not supported yet",
-    );
-    assert_one_sentence_error(
-        &["render", "-o", &dir.join("x.jpg").to_string_lossy()],
-        ".png or .exr",
-    );
-    assert_one_sentence_error(
-        &["render", "-o", "/proc/glint-no-such-dir/out.png"],
-        "/proc/glint-no-such-dir/out.png",
-    );
-    assert_one_sentence_error(
-        &["render", "-o", "/proc/out.png"],
-        "cannot write '/proc/out.png'",
-    );
+    assert_one_sentence_error(&["render", "-o", out, "--orbit", "0,90,1", "--eye", "0,0,3"], "--eye");
+    assert_one_sentence_error(&["render", "-o", out, "--env", "studio"], "not supported yet");
+    assert_one_sentence_error(&["render", "-o", &dir.join("x.jpg").to_string_lossy()], ".png or .exr");
+    assert_one_sentence_error(&["render", "-o", "/proc/glint-no-such-dir/out.png"], "/proc/glint-no-such-dir/out.png");
+    assert_one_sentence_error(&["render", "-o", "/proc/out.png"], "cannot write '/proc/out.png'");
     assert_one_sentence_error(&["render", "missing.glb", "-o", out], "missing.glb");
     assert_one_sentence_error(&["render"], "--output");
     assert!(!Path::new(out).exists(), "a failed run left an output file");
     let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().flatten().collect();
-    assert!(
-        leftovers.is_empty(),
-        "temporary files left behind: {leftovers:?}"
-    );
+    assert!(leftovers.is_empty(), "temporary files left behind: {leftovers:?}");
 }
 
 #[test]
@@ -98,10 +66,7 @@ fn failed_run_keeps_existing_output() {
     let dir = common::artefact_dir("cli-keep-output");
     let path = dir.join("precious.png");
     std::fs::write(&path, b"user data").unwrap();
-    assert_one_sentence_error(
-        &["render", "-o", path.to_str().unwrap(), "--env", "park.hdr"],
-        "not supported yet",
-    );
+    assert_one_sentence_error(&["render", "-o", path.to_str().unwrap(), "--env", "park.hdr"], "not supported yet");
     assert_eq!(std::fs::read(&path).unwrap(), b"user data");
 }
 
@@ -154,26 +119,12 @@ fn demo_renders_are_bit_identical() {
         let out = glint(&["render", "-o", path.to_str().unwrap()]);
         assert!(out.status.success(), "render failed: {}", stderr(&out));
     }
-    let (img_a, img_b) = (
-        image::open(&a).unwrap().to_rgba8(),
-        image::open(&b).unwrap().to_rgba8(),
-    );
-    assert_eq!(
-        img_a.dimensions(),
-        (1280, 720),
-        "the default size is 1280x720"
-    );
-    assert!(
-        img_a.as_raw() == img_b.as_raw(),
-        "two renders of the demo differ"
-    );
+    let (img_a, img_b) = (image::open(&a).unwrap().to_rgba8(), image::open(&b).unwrap().to_rgba8());
+    assert_eq!(img_a.dimensions(), (1280, 720), "the default size is 1280x720");
+    assert!(img_a.as_raw() == img_b.as_raw(), "two renders of the demo differ");
     // Not a blank frame: the demo's grey background and lit spheres give many distinct colours.
     let distinct: std::collections::HashSet<_> = img_a.pixels().map(|p| p.0).collect();
-    assert!(
-        distinct.len() > 1000,
-        "only {} distinct colours",
-        distinct.len()
-    );
+    assert!(distinct.len() > 1000, "only {} distinct colours", distinct.len());
 }
 
 #[test]
@@ -200,9 +151,7 @@ fn exr_holds_linear_radiance_times_exposure() {
     let image = exr::prelude::read_first_rgba_layer_from_file(
         &path,
         |resolution, _| vec![[0f32; 4]; resolution.width() * resolution.height()],
-        |pixels, position, (r, g, b, a): (f32, f32, f32, f32)| {
-            pixels[position.y() * 160 + position.x()] = [r, g, b, a]
-        },
+        |pixels, position, (r, g, b, a): (f32, f32, f32, f32)| pixels[position.y() * 160 + position.x()] = [r, g, b, a],
     )
     .expect("read the EXR back");
     let pixels = &image.layer_data.channel_data.pixels;
@@ -210,10 +159,7 @@ fn exr_holds_linear_radiance_times_exposure() {
     assert_eq!(pixels[0], [0.5, 1.0, 2.0, 1.0]);
     // The image centre is a sphere, lit, and not the background.
     let centre = pixels[45 * 160 + 80];
-    assert!(
-        centre[3] == 1.0 && centre != pixels[0],
-        "centre pixel {centre:?}"
-    );
+    assert!(centre[3] == 1.0 && centre != pixels[0], "centre pixel {centre:?}");
 }
 
 #[test]
@@ -223,32 +169,13 @@ fn transparent_background_gives_coverage_alpha() {
     }
     let dir = common::artefact_dir("cli-alpha");
     let path = dir.join("alpha.png");
-    let out = glint(&[
-        "render",
-        "-o",
-        path.to_str().unwrap(),
-        "--size",
-        "320x180",
-        "--background",
-        "transparent",
-    ]);
+    let out = glint(&["render", "-o", path.to_str().unwrap(), "--size", "320x180", "--background", "transparent"]);
     assert!(out.status.success(), "render failed: {}", stderr(&out));
     let img = image::open(&path).unwrap().to_rgba8();
-    assert_eq!(
-        img.get_pixel(0, 0).0,
-        [0, 0, 0, 0],
-        "background is transparent black"
-    );
-    assert_eq!(
-        img.get_pixel(160, 90).0[3],
-        255,
-        "a sphere covers the centre"
-    );
+    assert_eq!(img.get_pixel(0, 0).0, [0, 0, 0, 0], "background is transparent black");
+    assert_eq!(img.get_pixel(160, 90).0[3], 255, "a sphere covers the centre");
     let partial = img.pixels().filter(|p| p.0[3] > 0 && p.0[3] < 255).count();
-    assert!(
-        partial > 100,
-        "4x MSAA gives partially covered silhouette pixels ({partial})"
-    );
+    assert!(partial > 100, "4x MSAA gives partially covered silhouette pixels ({partial})");
 }
 
 #[test]
@@ -258,27 +185,11 @@ fn stats_prints_one_json_line() {
     }
     let dir = common::artefact_dir("cli-stats");
     let path = dir.join("s.png");
-    let out = glint(&[
-        "render",
-        "-o",
-        path.to_str().unwrap(),
-        "--size",
-        "160x90",
-        "--frames",
-        "3",
-        "--stats",
-    ]);
+    let out = glint(&["render", "-o", path.to_str().unwrap(), "--size", "160x90", "--frames", "3", "--stats"]);
     assert!(out.status.success(), "render failed: {}", stderr(&out));
     let stdout = String::from_utf8_lossy(&out.stdout);
     let line = stdout.lines().next().expect("a stats line");
-    for key in [
-        "load_ms",
-        "upload_ms",
-        "first_frame_ms",
-        "frame_ms",
-        "frame_cpu_ms",
-        "peak_rss_mb",
-    ] {
+    for key in ["load_ms", "upload_ms", "first_frame_ms", "frame_ms", "frame_cpu_ms", "peak_rss_mb"] {
         let value = line
             .split(&format!("\"{key}\":"))
             .nth(1)

@@ -7,27 +7,14 @@ mod common;
 use glam::{DVec3, Vec3};
 use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
-use glint::{
-    BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap,
-};
+use glint::{BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap};
 
 const SIZE: u32 = 256;
 
 fn lights() -> Vec<(&'static str, Light)> {
     vec![
-        (
-            "directional",
-            Light::directional(Vec3::new(-0.4, -0.7, -0.6), Vec3::new(1.0, 0.95, 0.9), 3.0),
-        ),
-        (
-            "point",
-            Light::point(
-                Vec3::new(1.5, 2.0, 2.5),
-                Vec3::new(0.9, 0.95, 1.0),
-                20.0,
-                Some(12.0),
-            ),
-        ),
+        ("directional", Light::directional(Vec3::new(-0.4, -0.7, -0.6), Vec3::new(1.0, 0.95, 0.9), 3.0)),
+        ("point", Light::point(Vec3::new(1.5, 2.0, 2.5), Vec3::new(0.9, 0.95, 1.0), 20.0, Some(12.0))),
         (
             "spot",
             // Aimed slightly off-centre so the cone's soft edge crosses the sphere.
@@ -46,22 +33,10 @@ fn lights() -> Vec<(&'static str, Light)> {
 
 fn materials() -> Vec<(&'static str, Material)> {
     vec![
-        (
-            "rough dielectric",
-            Material::new("rough dielectric", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.8),
-        ),
-        (
-            "smooth dielectric",
-            Material::new("smooth dielectric", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.3),
-        ),
-        (
-            "rough metal",
-            Material::new("rough metal", Vec3::new(1.0, 0.71, 0.29), 1.0, 0.8),
-        ),
-        (
-            "smooth metal",
-            Material::new("smooth metal", Vec3::new(1.0, 0.71, 0.29), 1.0, 0.3),
-        ),
+        ("rough dielectric", Material::new("rough dielectric", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.8)),
+        ("smooth dielectric", Material::new("smooth dielectric", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.3)),
+        ("rough metal", Material::new("rough metal", Vec3::new(1.0, 0.71, 0.29), 1.0, 0.8)),
+        ("smooth metal", Material::new("smooth metal", Vec3::new(1.0, 0.71, 0.29), 1.0, 0.3)),
     ]
 }
 
@@ -74,12 +49,7 @@ struct Errors {
 /// Relative error per pixel: Σ|gpu − ref| / max(Σ ref, 1 % of the image's brightest Σ ref),
 /// over pixels the sphere covers in both images, excluding the 1-pixel silhouette rim.
 fn compare(gpu: &[[f32; 4]], oracle: &glint::reference::raycast::RadianceImage) -> Errors {
-    let brightest = oracle
-        .pixels
-        .iter()
-        .flatten()
-        .map(|r| r.element_sum())
-        .fold(0.0, f64::max);
+    let brightest = oracle.pixels.iter().flatten().map(|r| r.element_sum()).fold(0.0, f64::max);
     let floor = 0.01 * brightest;
     let mut errors = Vec::new();
     for y in 0..SIZE {
@@ -93,19 +63,11 @@ fn compare(gpu: &[[f32; 4]], oracle: &glint::reference::raycast::RadianceImage) 
             errors.push((g - r).abs().element_sum() / r.element_sum().max(floor));
         }
     }
-    assert!(
-        errors.len() > 20_000,
-        "the sphere covers too few pixels: {}",
-        errors.len()
-    );
+    assert!(errors.len() > 20_000, "the sphere covers too few pixels: {}", errors.len());
     let mean = errors.iter().sum::<f64>() / errors.len() as f64;
     errors.sort_by(f64::total_cmp);
     let p99 = errors[(errors.len() as f64 * 0.99) as usize];
-    Errors {
-        mean,
-        p99,
-        pixels: errors.len(),
-    }
+    Errors { mean, p99, pixels: errors.len() }
 }
 
 #[test]
@@ -114,10 +76,7 @@ fn forward_pass_matches_analytic_sphere() {
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
     let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
-    let sphere = Sphere {
-        center: DVec3::ZERO,
-        radius: 1.0,
-    };
+    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
     let mut failures = Vec::new();
     let mut cases = 0;
     for variant in [BrdfVariant::Khronos, BrdfVariant::Seed] {
@@ -125,27 +84,11 @@ fn forward_pass_matches_analytic_sphere() {
             for (light_name, light) in lights() {
                 let scene = single_sphere(material.clone(), vec![light], 512);
                 let gpu_scene = renderer.upload(&scene).expect("upload");
-                let settings = FrameSettings {
-                    brdf: variant,
-                    tonemap: Tonemap::Linear,
-                    exposure: 1.0,
-                    background: None,
-                    msaa: 1,
-                };
-                renderer
-                    .render(&gpu_scene, &camera, &[light], &settings, &target.target())
-                    .expect("render");
+                let settings =
+                    FrameSettings { brdf: variant, tonemap: Tonemap::Linear, exposure: 1.0, background: None, msaa: 1 };
+                renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
                 let gpu = renderer.read_back_hdr().expect("read back");
-                let oracle = render_sphere(
-                    &sphere,
-                    &material,
-                    &[light],
-                    &camera,
-                    SIZE,
-                    SIZE,
-                    variant,
-                    1.0,
-                );
+                let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, variant, 1.0);
                 let e = compare(&gpu, &oracle);
                 println!(
                     "{variant:?} {material_name} / {light_name}: mean {:.3} %, p99 {:.3} % over {} px",
@@ -156,49 +99,28 @@ fn forward_pass_matches_analytic_sphere() {
                 if e.mean > 0.005 || e.p99 > 0.03 {
                     failures.push(format!("{variant:?} {material_name} / {light_name}"));
                 }
-                if variant == BrdfVariant::Khronos
-                    && material_name == "rough metal"
-                    && light_name == "directional"
-                {
+                if variant == BrdfVariant::Khronos && material_name == "rough metal" && light_name == "directional" {
                     // Negative control: the metric must tell the two BRDFs apart.
-                    let other = render_sphere(
-                        &sphere,
-                        &material,
-                        &[light],
-                        &camera,
-                        SIZE,
-                        SIZE,
-                        BrdfVariant::Seed,
-                        1.0,
-                    );
+                    let other =
+                        render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Seed, 1.0);
                     let e = compare(&gpu, &other);
                     println!(
                         "  control, against the Seed oracle: mean {:.3} %, p99 {:.3} %",
                         e.mean * 100.0,
                         e.p99 * 100.0
                     );
-                    assert!(
-                        e.mean > 0.005 || e.p99 > 0.03,
-                        "the comparison cannot distinguish the BRDF variants"
-                    );
+                    assert!(e.mean > 0.005 || e.p99 > 0.03, "the comparison cannot distinguish the BRDF variants");
                 }
                 cases += 1;
             }
         }
     }
     assert_eq!(cases, 24);
-    assert!(
-        failures.is_empty(),
-        "over the 0.5 % mean / 3 % p99 limits: {failures:?}"
-    );
+    assert!(failures.is_empty(), "over the 0.5 % mean / 3 % p99 limits: {failures:?}");
     common::assert_validation_clean(&device);
     drop((renderer, target));
     device.wait_for_all().expect("idle");
-    assert_eq!(
-        device.live_objects(),
-        0,
-        "every GPU object is released once its owner is dropped"
-    );
+    assert_eq!(device.live_objects(), 0, "every GPU object is released once its owner is dropped");
 }
 
 #[test]
@@ -227,37 +149,13 @@ fn many_lights_match_the_oracle() {
     let material = Material::new("grey dielectric", Vec3::splat(0.7), 0.0, 0.5);
     let scene = single_sphere(material.clone(), lights.clone(), 512);
     let gpu_scene = renderer.upload(&scene).expect("upload");
-    let settings = FrameSettings {
-        tonemap: Tonemap::Linear,
-        background: None,
-        msaa: 1,
-        ..Default::default()
-    };
-    renderer
-        .render(&gpu_scene, &camera, &lights, &settings, &target.target())
-        .expect("render");
+    let settings = FrameSettings { tonemap: Tonemap::Linear, background: None, msaa: 1, ..Default::default() };
+    renderer.render(&gpu_scene, &camera, &lights, &settings, &target.target()).expect("render");
     let gpu = renderer.read_back_hdr().expect("read back");
-    let sphere = Sphere {
-        center: DVec3::ZERO,
-        radius: 1.0,
-    };
-    let oracle = render_sphere(
-        &sphere,
-        &material,
-        &lights,
-        &camera,
-        SIZE,
-        SIZE,
-        BrdfVariant::Khronos,
-        1.0,
-    );
+    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
+    let oracle = render_sphere(&sphere, &material, &lights, &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
     let e = compare(&gpu, &oracle);
-    println!(
-        "256 lights: mean {:.3} %, p99 {:.3} % over {} px",
-        e.mean * 100.0,
-        e.p99 * 100.0,
-        e.pixels
-    );
+    println!("256 lights: mean {:.3} %, p99 {:.3} % over {} px", e.mean * 100.0, e.p99 * 100.0, e.pixels);
     assert!(e.mean <= 0.005 && e.p99 <= 0.03);
     common::assert_validation_clean(&device);
 }

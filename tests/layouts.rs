@@ -13,20 +13,13 @@ const OP_MEMBER_DECORATE: u32 = 72;
 const DECORATION_OFFSET: u32 = 35;
 
 fn literal_string(words: &[u32]) -> String {
-    let bytes: Vec<u8> = words
-        .iter()
-        .flat_map(|w| w.to_le_bytes())
-        .take_while(|&b| b != 0)
-        .collect();
+    let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).take_while(|&b| b != 0).collect();
     String::from_utf8(bytes).expect("SPIR-V strings are UTF-8")
 }
 
 /// struct name → member name → byte offset, for every struct in the module.
 fn struct_offsets(spirv: &[u8]) -> HashMap<String, HashMap<String, u32>> {
-    let words: Vec<u32> = spirv
-        .chunks_exact(4)
-        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-        .collect();
+    let words: Vec<u32> = spirv.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
     assert_eq!(words[0], 0x0723_0203, "SPIR-V magic number");
     let mut names = HashMap::new();
     let mut member_names = HashMap::new();
@@ -51,14 +44,10 @@ fn struct_offsets(spirv: &[u8]) -> HashMap<String, HashMap<String, u32>> {
     }
     let mut result: HashMap<String, HashMap<String, u32>> = HashMap::new();
     for ((id, member), offset) in offsets {
-        let (Some(name), Some(member_name)) = (names.get(&id), member_names.get(&(id, member)))
-        else {
+        let (Some(name), Some(member_name)) = (names.get(&id), member_names.get(&(id, member))) else {
             continue;
         };
-        result
-            .entry(name.clone())
-            .or_default()
-            .insert(member_name.clone(), offset);
+        result.entry(name.clone()).or_default().insert(member_name.clone(), offset);
     }
     result
 }
@@ -68,10 +57,7 @@ fn all_structs() -> HashMap<String, HashMap<String, u32>> {
     for shader in shaders::ALL {
         for (name, members) in struct_offsets(shader.spirv) {
             if let Some(previous) = all.get(&name) {
-                assert_eq!(
-                    previous, &members,
-                    "{name} has different layouts in different shaders"
-                );
+                assert_eq!(previous, &members, "{name} has different layouts in different shaders");
             }
             all.insert(name, members);
         }
@@ -81,20 +67,10 @@ fn all_structs() -> HashMap<String, HashMap<String, u32>> {
 
 #[track_caller]
 fn check(structs: &HashMap<String, HashMap<String, u32>>, name: &str, rust: &[(&str, usize)]) {
-    let members = structs
-        .get(name)
-        .unwrap_or_else(|| panic!("no struct {name} in the SPIR-V (names stripped?)"));
-    assert_eq!(
-        members.len(),
-        rust.len(),
-        "{name}: shader members {members:?}"
-    );
+    let members = structs.get(name).unwrap_or_else(|| panic!("no struct {name} in the SPIR-V (names stripped?)"));
+    assert_eq!(members.len(), rust.len(), "{name}: shader members {members:?}");
     for &(member, offset) in rust {
-        assert_eq!(
-            members.get(member).copied(),
-            Some(offset as u32),
-            "{name}.{member}"
-        );
+        assert_eq!(members.get(member).copied(), Some(offset as u32), "{name}.{member}");
     }
 }
 
@@ -106,10 +82,7 @@ fn rust_mirrors_match_spirv_offsets() {
         "FrameUniforms",
         &[
             ("view_proj", offset_of!(FrameUniforms, view_proj)),
-            (
-                "camera_position",
-                offset_of!(FrameUniforms, camera_position),
-            ),
+            ("camera_position", offset_of!(FrameUniforms, camera_position)),
             ("light_count", offset_of!(FrameUniforms, light_count)),
             ("exposure", offset_of!(FrameUniforms, exposure)),
             ("_pad0", offset_of!(FrameUniforms, _pad0)),
@@ -140,9 +113,16 @@ fn rust_mirrors_match_spirv_offsets() {
             ("emissive", offset_of!(GpuMaterial, emissive)),
             ("metallic", offset_of!(GpuMaterial, metallic)),
             ("roughness", offset_of!(GpuMaterial, roughness)),
+            ("normal_scale", offset_of!(GpuMaterial, normal_scale)),
+            ("occlusion_strength", offset_of!(GpuMaterial, occlusion_strength)),
+            ("alpha_cutoff", offset_of!(GpuMaterial, alpha_cutoff)),
+            ("flags", offset_of!(GpuMaterial, flags)),
+            ("dielectric_f0", offset_of!(GpuMaterial, dielectric_f0)),
             ("_pad0", offset_of!(GpuMaterial, _pad0)),
             ("_pad1", offset_of!(GpuMaterial, _pad1)),
-            ("_pad2", offset_of!(GpuMaterial, _pad2)),
+            ("tex_coords", offset_of!(GpuMaterial, tex_coords)),
+            ("tex_coords_emissive", offset_of!(GpuMaterial, tex_coords_emissive)),
+            ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
         ],
     );
     check(

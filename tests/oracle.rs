@@ -17,20 +17,13 @@ fn ggx_ndf_projected_area_is_one() {
     for i in 0..=19 {
         let roughness = 0.05 + 0.95 * i as f64 / 19.0;
         let area = ndf_projected_area(roughness * roughness);
-        assert!(
-            (area - 1.0).abs() <= 1e-3,
-            "roughness {roughness:.3}: ∫D(n·h)dω = {area:.6}"
-        );
+        assert!((area - 1.0).abs() <= 1e-3, "roughness {roughness:.3}: ∫D(n·h)dω = {area:.6}");
     }
 }
 
 fn random_unit_upper(rng: &mut Rng, min_cos: f64) -> DVec3 {
     loop {
-        let v = DVec3::new(
-            rng.next_f64() * 2.0 - 1.0,
-            rng.next_f64() * 2.0 - 1.0,
-            rng.next_f64(),
-        );
+        let v = DVec3::new(rng.next_f64() * 2.0 - 1.0, rng.next_f64() * 2.0 - 1.0, rng.next_f64());
         let len = v.length();
         if len > 1e-3 && len <= 1.0 && v.z / len >= min_cos {
             return v / len;
@@ -44,6 +37,7 @@ fn random_surface(rng: &mut Rng) -> Surface {
         base_color: DVec3::new(rng.next_f64(), rng.next_f64(), rng.next_f64()),
         metallic: rng.next_f64(),
         roughness: 0.05 + 0.95 * rng.next_f64(),
+        f0: 0.04,
     }
 }
 
@@ -53,10 +47,7 @@ fn brdfs_are_reciprocal() {
     for variant in [BrdfVariant::Khronos, BrdfVariant::Seed] {
         for _ in 0..1000 {
             let s = random_surface(&mut rng);
-            let (l, v) = (
-                random_unit_upper(&mut rng, 0.01),
-                random_unit_upper(&mut rng, 0.01),
-            );
+            let (l, v) = (random_unit_upper(&mut rng, 0.01), random_unit_upper(&mut rng, 0.01));
             let (a, b) = (brdf(variant, &s, v, l), brdf(variant, &s, l, v));
             let err = (a - b).abs().max_element() / a.abs().max_element().max(1e-12);
             assert!(err < 1e-12, "{variant:?}: f(l,v)={a:?} f(v,l)={b:?}");
@@ -66,18 +57,11 @@ fn brdfs_are_reciprocal() {
 
 /// N·V × roughness grid of the energy tests.
 fn albedo_grid() -> impl Iterator<Item = (f64, f64)> {
-    (0..8).flat_map(|i| {
-        (0..8).map(move |j| (0.05 + 0.95 * i as f64 / 7.0, 0.05 + 0.95 * j as f64 / 7.0))
-    })
+    (0..8).flat_map(|i| (0..8).map(move |j| (0.05 + 0.95 * i as f64 / 7.0, 0.05 + 0.95 * j as f64 / 7.0)))
 }
 
 fn white(metallic: f64, roughness: f64) -> Surface {
-    Surface {
-        normal: DVec3::Z,
-        base_color: DVec3::ONE,
-        metallic,
-        roughness,
-    }
+    Surface { normal: DVec3::Z, base_color: DVec3::ONE, metallic, roughness, f0: 0.04 }
 }
 
 #[test]
@@ -90,10 +74,7 @@ fn specular_lobes_never_create_energy() {
         for (n_dot_v, roughness) in albedo_grid() {
             let e = directional_albedo(variant, &white(1.0, roughness), n_dot_v).max_element();
             worst = worst.max(e);
-            assert!(
-                e <= 1.0 + 1e-3,
-                "{variant:?} N·V {n_dot_v:.3} roughness {roughness:.3}: albedo {e:.5}"
-            );
+            assert!(e <= 1.0 + 1e-3, "{variant:?} N·V {n_dot_v:.3} roughness {roughness:.3}: albedo {e:.5}");
         }
         println!("{variant:?} white metal: largest directional albedo {worst:.5}");
     }
@@ -111,10 +92,7 @@ fn dielectric_energy_gain_is_bounded_by_view_fresnel() {
         for (n_dot_v, roughness) in albedo_grid() {
             let e = directional_albedo(variant, &white(0.0, roughness), n_dot_v).max_element();
             let bound = 1.0 + glint::reference::brdf::F_Schlick_scalar(0.04, n_dot_v);
-            assert!(
-                e <= bound,
-                "{variant:?} N·V {n_dot_v:.3} roughness {roughness:.3}: albedo {e:.5} > {bound:.5}"
-            );
+            assert!(e <= bound, "{variant:?} N·V {n_dot_v:.3} roughness {roughness:.3}: albedo {e:.5} > {bound:.5}");
             if e > worst.0 {
                 worst = (e, n_dot_v, roughness);
             }
@@ -122,10 +100,7 @@ fn dielectric_energy_gain_is_bounded_by_view_fresnel() {
         for j in 0..8 {
             let roughness = 0.05 + 0.95 * j as f64 / 7.0;
             let e = directional_albedo(variant, &white(0.0, roughness), 1.0).max_element();
-            assert!(
-                e <= 1.0 + 1e-3,
-                "{variant:?} normal incidence, roughness {roughness:.3}: albedo {e:.5}"
-            );
+            assert!(e <= 1.0 + 1e-3, "{variant:?} normal incidence, roughness {roughness:.3}: albedo {e:.5}");
         }
         println!(
             "{variant:?} white dielectric: largest directional albedo {:.4} at N·V {:.3}, roughness {:.3}",
@@ -135,14 +110,7 @@ fn dielectric_energy_gain_is_bounded_by_view_fresnel() {
 }
 
 /// The design notes' `PBR()` listing, transcribed literally (f64), including its N·L factor.
-fn design_notes_pbr(
-    N: DVec3,
-    V: DVec3,
-    L: DVec3,
-    albedo: DVec3,
-    roughness: f64,
-    metalness: f64,
-) -> DVec3 {
+fn design_notes_pbr(N: DVec3, V: DVec3, L: DVec3, albedo: DVec3, roughness: f64, metalness: f64) -> DVec3 {
     #[allow(clippy::approx_constant)] // the listing's own constant, transcribed as printed
     const PI: f64 = 3.14159265359;
     let d_ggx = |NdotH: f64, roughness: f64| {
@@ -177,17 +145,11 @@ fn seed_variant_equals_design_notes_listing() {
     let mut rng = Rng::new(2024);
     for _ in 0..20 {
         let s = random_surface(&mut rng);
-        let (l, v) = (
-            random_unit_upper(&mut rng, 0.0),
-            random_unit_upper(&mut rng, 0.0),
-        );
+        let (l, v) = (random_unit_upper(&mut rng, 0.0), random_unit_upper(&mut rng, 0.0));
         let ours = brdf_seed(&s, v, l) * s.normal.dot(l).max(0.0);
         let listing = design_notes_pbr(s.normal, v, l, s.base_color, s.roughness, s.metallic);
         let err = (ours - listing).abs().max_element();
-        assert!(
-            err <= 1e-6 * listing.max_element().max(1.0),
-            "ours {ours:?} listing {listing:?}"
-        );
+        assert!(err <= 1e-6 * listing.max_element().max(1.0), "ours {ours:?} listing {listing:?}");
     }
 }
 

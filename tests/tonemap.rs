@@ -11,20 +11,11 @@ const WIDTH: u32 = 256;
 
 /// Rows: grey, warm, cool and saturated ramps, log-spaced from 1e-4 to 64, plus a zero.
 fn ramp() -> Vec<DVec3> {
-    let tints = [
-        DVec3::ONE,
-        DVec3::new(1.0, 0.5, 0.1),
-        DVec3::new(0.1, 0.6, 1.0),
-        DVec3::new(1.0, 0.02, 0.3),
-    ];
+    let tints = [DVec3::ONE, DVec3::new(1.0, 0.5, 0.1), DVec3::new(0.1, 0.6, 1.0), DVec3::new(1.0, 0.02, 0.3)];
     let mut pixels = Vec::new();
     for tint in tints {
         for i in 0..WIDTH {
-            let x = if i == 0 {
-                0.0
-            } else {
-                1e-4 * (64.0f64 / 1e-4).powf((i - 1) as f64 / (WIDTH - 2) as f64)
-            };
+            let x = if i == 0 { 0.0 } else { 1e-4 * (64.0f64 / 1e-4).powf((i - 1) as f64 / (WIDTH - 2) as f64) };
             pixels.push(tint * x);
         }
     }
@@ -38,14 +29,9 @@ fn tone_mappers_match_published_formulas() {
     let inputs = ramp();
     let height = inputs.len() as u32 / WIDTH;
     // Inputs go up as f32; the reference sees the same f32-rounded values.
-    let pixels: Vec<[f32; 4]> = inputs
-        .iter()
-        .map(|c| [c.x as f32, c.y as f32, c.z as f32, 1.0])
-        .collect();
+    let pixels: Vec<[f32; 4]> = inputs.iter().map(|c| [c.x as f32, c.y as f32, c.z as f32, 1.0]).collect();
     for op in Tonemap::ALL {
-        let out = renderer
-            .tonemap_pixels(&pixels, WIDTH, height, op)
-            .expect("tonemap");
+        let out = renderer.tonemap_pixels(&pixels, WIDTH, height, op).expect("tonemap");
         let mut worst = 0;
         for (i, p) in pixels.iter().enumerate() {
             let input = DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64);
@@ -62,10 +48,7 @@ fn tone_mappers_match_published_formulas() {
             }
             assert_eq!(out[4 * i + 3], 255, "opaque input keeps alpha 255");
         }
-        println!(
-            "{op:?}: max |GPU − formula| = {worst}/255 over {} pixels",
-            pixels.len()
-        );
+        println!("{op:?}: max |GPU − formula| = {worst}/255 over {} pixels", pixels.len());
     }
     common::assert_validation_clean(&device);
 }
@@ -81,14 +64,8 @@ fn coverage_is_unpremultiplied_before_tone_mapping() {
         [radiance[0] * 0.5, radiance[1] * 0.5, radiance[2] * 0.5, 0.5],
         [0.0; 4],
     ];
-    let out = renderer
-        .tonemap_pixels(&pixels, 3, 1, Tonemap::Neutral)
-        .expect("tonemap");
+    let out = renderer.tonemap_pixels(&pixels, 3, 1, Tonemap::Neutral).expect("tonemap");
     assert_eq!(&out[0..3], &out[4..7], "half coverage changes the colour");
-    assert_eq!(
-        (out[3], out[7], out[11]),
-        (255, 128, 0),
-        "alpha is coverage"
-    );
+    assert_eq!((out[3], out[7], out[11]), (255, 128, 0), "alpha is coverage");
     common::assert_validation_clean(&device);
 }

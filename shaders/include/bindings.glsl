@@ -12,9 +12,14 @@ layout(set = SET_FRAME, binding = BINDING_LIGHTS, std430) readonly buffer LightB
     GpuLight lights[];
 };
 
-layout(set = SET_SCENE, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
+layout(set = SET_MATERIAL, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
 };
+layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D base_color_texture;
+layout(set = SET_MATERIAL, binding = BINDING_METALLIC_ROUGHNESS_TEXTURE) uniform sampler2D metallic_roughness_texture;
+layout(set = SET_MATERIAL, binding = BINDING_NORMAL_TEXTURE) uniform sampler2D normal_texture;
+layout(set = SET_MATERIAL, binding = BINDING_OCCLUSION_TEXTURE) uniform sampler2D occlusion_texture;
+layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_TEXTURE) uniform sampler2D emissive_texture;
 
 // Per-draw data.
 layout(push_constant, std430) uniform DrawConstants {

@@ -15,10 +15,12 @@ struct Surface {
     vec3 base_color;    // linear
     float metallic;
     float roughness;    // perceptual, already clamped with clamp_roughness
+    float f0;           // dielectric reflectance at normal incidence (0.04 for IOR 1.5)
 };
 
 // glTF 2.0 Appendix B: f = (1-m)·mix(diffuse, spec, F_d) + m·F_m·spec, where F_d is the
-// dielectric Fresnel (F0 = 0.04) and F_m the base-colour-tinted metal Fresnel.
+// dielectric Fresnel (F0 = s.f0, 0.04 unless KHR_materials_ior says otherwise) and F_m the
+// base-colour-tinted metal Fresnel.
 vec3 brdf_khronos(Surface s, vec3 V, vec3 L) {
     vec3 H = normalize(V + L);
     float NoV = max(dot(s.normal, V), MIN_N_DOT_V);
@@ -27,7 +29,7 @@ vec3 brdf_khronos(Surface s, vec3 V, vec3 L) {
     float VoH = saturate(dot(V, H));
     float alpha = s.roughness * s.roughness;
     float specular = D_GGX(NoH, alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha);
-    float f_dielectric = F_Schlick(0.04, VoH);
+    float f_dielectric = F_Schlick(s.f0, VoH);
     vec3 f_metal = F_Schlick(s.base_color, VoH);
     vec3 dielectric = (1.0 - f_dielectric) * s.base_color * Fd_Lambert() + f_dielectric * specular;
     vec3 metal = f_metal * specular;
@@ -43,7 +45,7 @@ vec3 brdf_seed(Surface s, vec3 V, vec3 L) {
     float NoH = max(dot(s.normal, H), 0.0);
     float VoH = max(dot(V, H), 0.0);
     float alpha = s.roughness * s.roughness;
-    vec3 f0 = mix(vec3(0.04), s.base_color, s.metallic);
+    vec3 f0 = mix(vec3(s.f0), s.base_color, s.metallic);
     vec3 F = F_Schlick(f0, VoH);
     float G = G_Smith(NoV, NoL, k_punctual(s.roughness));
     vec3 specular = D_GGX(NoH, alpha) * G * F / (4.0 * NoV * NoL + 0.001);

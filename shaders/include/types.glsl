@@ -28,15 +28,23 @@ struct GpuLight {
     float _pad1;
 };
 
-// Metallic-roughness material factors (std430).
+// Metallic-roughness material (std430). Texture i's UV transform is the 3×2 matrix
+// (uv_transforms[2i].xyz, uv_transforms[2i+1].xyz) applied as vec3(uv, 1) · rows.
 struct GpuMaterial {
     vec4 base_color;        // linear RGBA factor
     vec3 emissive;          // linear, already multiplied by KHR_materials_emissive_strength
     float metallic;
     float roughness;        // perceptual (artist) roughness
-    float _pad0;
-    float _pad1;
-    float _pad2;
+    float normal_scale;
+    float occlusion_strength;
+    float alpha_cutoff;
+    uint flags;             // MATERIAL_UNLIT | MATERIAL_ALPHA_MASK | MATERIAL_ALPHA_BLEND
+    float dielectric_f0;    // from KHR_materials_ior; 0.04 by default
+    uint _pad0;
+    uint _pad1;
+    uvec4 tex_coords;       // UV set of base colour, metallic-roughness, normal, occlusion
+    uvec4 tex_coords_emissive; // x: UV set of emissive
+    vec4 uv_transforms[10];
 };
 
 #endif

@@ -40,20 +40,14 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     );
     println!("  {:<22}{:>10.1} ms", "load", stats.load_ms);
     println!("  {:<22}{:>10.1} ms", "upload", stats.upload_ms);
-    println!(
-        "  {:<22}{:>10.1} ms",
-        "start to first frame", stats.first_frame_ms
-    );
+    println!("  {:<22}{:>10.1} ms", "start to first frame", stats.first_frame_ms);
     println!(
         "  {:<22}{:>10.1} ms  (median of {}, min {min:.1}, max {max:.1})",
         "frame, GPU",
         stats.frame_ms,
         gpu_ms.len()
     );
-    println!(
-        "  {:<22}{:>10.1} ms  (record + submit + wait)",
-        "frame, CPU wall", stats.frame_cpu_ms
-    );
+    println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
     println!("  {:<22}{:>10.1} MiB", "peak RSS", stats.peak_rss_mb);
     if args.frame.stats {
         println!("{}", stats.to_json());

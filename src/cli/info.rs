@@ -23,20 +23,10 @@ pub fn run(args: InfoArgs) -> Result<()> {
         "  scenes {}, nodes {}, meshes {}, primitives {}, triangles {}",
         r.scenes, r.nodes, r.meshes, r.primitives, r.triangles
     );
-    println!(
-        "  draws {} (mesh instances after flattening the node tree)",
-        import.scene.instances.len()
-    );
-    println!(
-        "  materials {}, cameras {}, lights {}, animations {}",
-        r.materials, r.cameras, r.lights, r.animations
-    );
+    println!("  draws {} (mesh instances after flattening the node tree)", import.scene.instances.len());
+    println!("  materials {}, cameras {}, lights {}, animations {}", r.materials, r.cameras, r.lights, r.animations);
     if !bounds.is_empty() {
-        println!(
-            "  bounds min {:.4?} max {:.4?} (metres)",
-            bounds.min.to_array(),
-            bounds.max.to_array()
-        );
+        println!("  bounds min {:.4?} max {:.4?} (metres)", bounds.min.to_array(), bounds.max.to_array());
     }
     println!("  textures {}", r.images.len());
     for (i, (name, w, h, format)) in r.images.iter().enumerate() {

@@ -63,6 +63,10 @@ pub struct FrameOptions {
     #[arg(long, value_name = "PATH|studio|none", default_value = "none")]
     pub env: String,
 
+    /// Use the scene's glTF camera N (0-based) [default: camera 0 if the scene has one]
+    #[arg(long, value_name = "N", conflicts_with_all = ["orbit", "eye"])]
+    pub camera: Option<usize>,
+
     /// Orbit camera around the target: azimuth θ from +Z towards +X and polar angle φ from +Y
     /// in degrees, distance in metres
     #[arg(long, value_name = "THETA,PHI,RADIUS", value_parser = parse_orbit, conflicts_with = "eye")]
@@ -126,10 +130,7 @@ pub struct SceneArg {
 }
 
 fn parse_f32(s: &str, what: &str) -> Result<f32, String> {
-    let v: f32 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{what} must be a number, got '{s}'"))?;
+    let v: f32 = s.trim().parse().map_err(|_| format!("{what} must be a number, got '{s}'"))?;
     if v.is_finite() {
         Ok(v)
     } else {
@@ -140,9 +141,7 @@ fn parse_f32(s: &str, what: &str) -> Result<f32, String> {
 fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f32; N], String> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != N {
-        return Err(format!(
-            "expected {N} comma-separated numbers for {what}, got '{s}'"
-        ));
+        return Err(format!("expected {N} comma-separated numbers for {what}, got '{s}'"));
     }
     let mut out = [0.0; N];
     for (o, p) in out.iter_mut().zip(parts) {
@@ -152,25 +151,17 @@ fn parse_list<const N: usize>(s: &str, what: &str) -> Result<[f32; N], String> {
 }
 
 pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("expected WIDTHxHEIGHT such as 1280x720, got '{s}'"))?;
-    let parse = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("expected WIDTHxHEIGHT such as 1280x720, got '{s}'"))
-    };
+    let (w, h) =
+        s.split_once(['x', 'X']).ok_or_else(|| format!("expected WIDTHxHEIGHT such as 1280x720, got '{s}'"))?;
+    let parse =
+        |v: &str| v.trim().parse::<u32>().map_err(|_| format!("expected WIDTHxHEIGHT such as 1280x720, got '{s}'"));
     let (w, h) = (parse(w)?, parse(h)?);
     if w == 0 || h == 0 {
-        return Err(format!(
-            "width and height must be at least 1 pixel, got '{s}'"
-        ));
+        return Err(format!("width and height must be at least 1 pixel, got '{s}'"));
     }
     const MAX: u32 = 16384;
     if w > MAX || h > MAX {
-        return Err(format!(
-            "width and height must be at most {MAX} pixels, got '{s}'"
-        ));
+        return Err(format!("width and height must be at most {MAX} pixels, got '{s}'"));
     }
     Ok((w, h))
 }
@@ -192,9 +183,7 @@ fn parse_fov(s: &str) -> Result<f32, String> {
     if v > 0.0 && v < 180.0 {
         Ok(v)
     } else {
-        Err(format!(
-            "the field of view must be between 0 and 180 degrees, got '{s}'"
-        ))
+        Err(format!("the field of view must be between 0 and 180 degrees, got '{s}'"))
     }
 }
 
@@ -231,9 +220,7 @@ fn parse_light(s: &str) -> Result<Light, String> {
     match kind {
         "dir" | "directional" => {
             if v.length_squared() == 0.0 {
-                return Err(format!(
-                    "a directional light needs a non-zero direction, got '{s}'"
-                ));
+                return Err(format!("a directional light needs a non-zero direction, got '{s}'"));
             }
             Ok(Light::directional(v, Vec3::ONE, intensity))
         }
@@ -246,12 +233,9 @@ fn parse_background(s: &str) -> Result<Background, String> {
     if s.eq_ignore_ascii_case("transparent") {
         return Ok(Background::Transparent);
     }
-    let [r, g, b] = parse_list::<3>(s, "R,G,B")
-        .map_err(|_| format!("expected 'transparent' or R,G,B, got '{s}'"))?;
+    let [r, g, b] = parse_list::<3>(s, "R,G,B").map_err(|_| format!("expected 'transparent' or R,G,B, got '{s}'"))?;
     if r < 0.0 || g < 0.0 || b < 0.0 {
-        return Err(format!(
-            "background radiance must not be negative, got '{s}'"
-        ));
+        return Err(format!("background radiance must not be negative, got '{s}'"));
     }
     Ok(Background::Color(Vec3::new(r, g, b)))
 }
@@ -280,10 +264,7 @@ mod tests {
     #[test]
     fn backgrounds_and_msaa() {
         assert_eq!(parse_background("transparent"), Ok(Background::Transparent));
-        assert_eq!(
-            parse_background("0.1,0.2,0.3"),
-            Ok(Background::Color(Vec3::new(0.1, 0.2, 0.3)))
-        );
+        assert_eq!(parse_background("0.1,0.2,0.3"), Ok(Background::Color(Vec3::new(0.1, 0.2, 0.3))));
         assert!(parse_background("red").is_err());
         assert!(parse_msaa("3").is_err());
         assert_eq!(parse_msaa("8"), Ok(8));

@@ -23,40 +23,23 @@ pub struct OutputFile {
 
 impl OutputFile {
     pub fn create(path: &Path) -> Result<Self> {
-        let format = match path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase)
-            .as_deref()
-        {
+        let format = match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
             Some("png") => OutputFormat::Png,
             Some("exr") => OutputFormat::Exr,
-            _ => bail!(
-                "cannot write '{}': the output must end in .png or .exr",
-                path.display()
-            ),
+            _ => bail!("cannot write '{}': the output must end in .png or .exr", path.display()),
         };
         if path.is_dir() {
             bail!("cannot write '{}': it is a directory", path.display());
         }
-        let file_name = path
-            .file_name()
-            .expect("a path with an extension has a file name")
-            .to_string_lossy();
+        let file_name = path.file_name().expect("a path with an extension has a file name").to_string_lossy();
         let temp = path.with_file_name(format!(".{file_name}.glint-{}.tmp", std::process::id()));
-        File::create(&temp)
-            .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
-        Ok(Self {
-            path: path.to_path_buf(),
-            temp,
-            format,
-        })
+        File::create(&temp).map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+        Ok(Self { path: path.to_path_buf(), temp, format })
     }
 
     /// Straight-alpha RGBA8 rows, top to bottom.
     pub fn write_png(self, width: u32, height: u32, rgba: &[u8]) -> Result<()> {
-        let file = File::create(&self.temp)
-            .with_context(|| format!("cannot write '{}'", self.path.display()))?;
+        let file = File::create(&self.temp).with_context(|| format!("cannot write '{}'", self.path.display()))?;
         image::write_buffer_with_format(
             &mut BufWriter::new(file),
             rgba,
@@ -80,8 +63,7 @@ impl OutputFile {
     }
 
     fn commit(self) -> Result<()> {
-        std::fs::rename(&self.temp, &self.path)
-            .with_context(|| format!("cannot write '{}'", self.path.display()))?;
+        std::fs::rename(&self.temp, &self.path).with_context(|| format!("cannot write '{}'", self.path.display()))?;
         std::mem::forget(self);
         Ok(())
     }

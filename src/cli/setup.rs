@@ -5,7 +5,7 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 
 use super::options::{Background, FrameOptions};
 use glint::gpu::{Device, DeviceDesc};
@@ -41,11 +41,7 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
 
     let msaa = renderer.supported_sample_count(options.msaa);
     if msaa != options.msaa {
-        log::warn!(
-            "--msaa {} is not supported by '{}'; using {msaa}",
-            options.msaa,
-            device.info.name
-        );
+        log::warn!("--msaa {} is not supported by '{}'; using {msaa}", options.msaa, device.info.name);
     }
     let background = match options.background {
         Some(Background::Transparent) => None,
@@ -59,13 +55,13 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         background,
         msaa,
     };
-    let mut lights = if options.no_lights {
-        Vec::new()
-    } else {
-        scene.lights.clone()
-    };
+    let camera = camera_for(&scene, options)?;
+    let mut lights = if options.no_lights { Vec::new() } else { scene.lights.clone() };
     lights.extend(options.light.iter().copied());
-    let camera = camera_for(&scene, options);
+    if lights.is_empty() && !options.no_lights {
+        log::info!("the scene has no lights; adding the default key and fill lights");
+        lights = default_lights(&camera);
+    }
     Ok(Session {
         device,
         renderer,
@@ -91,28 +87,35 @@ fn load_scene(path: Option<&Path>) -> Result<(Scene, String)> {
     let Some(path) = path else {
         return Ok((demo_scene(), "demo".into()));
     };
-    std::fs::metadata(path).with_context(|| format!("cannot read '{}'", path.display()))?;
-    bail!(
-        "'{}': glTF import is not supported yet (issue #3); run without SCENE for the demo",
-        path.display()
-    )
+    let import = glint::scene::gltf::load(path)?;
+    for warning in &import.report.warnings {
+        log::warn!("{}: {warning}", path.display());
+    }
+    let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
+    Ok((import.scene, name))
 }
 
-/// The camera from --eye/--orbit/--target/--fov, or the auto-framing of the scene bounds.
-fn camera_for(scene: &Scene, options: &FrameOptions) -> Camera {
+/// The camera from --camera, --eye/--orbit/--target/--fov, the scene's first camera, or the
+/// auto-framing of the scene bounds — in that order of precedence.
+fn camera_for(scene: &Scene, options: &FrameOptions) -> Result<Camera> {
     let bounds = scene.bounds();
-    let center = if bounds.is_empty() {
-        glam::Vec3::ZERO
-    } else {
-        bounds.center()
-    };
+    let center = if bounds.is_empty() { glam::Vec3::ZERO } else { bounds.center() };
     let target = options.target.unwrap_or(center);
     let fov = options.fov.to_radians();
     let aspect = options.size.0 as f32 / options.size.1 as f32;
-    if let Some(eye) = options.eye {
+    if let Some(index) = options.camera {
+        return scene
+            .cameras
+            .get(index)
+            .copied()
+            .ok_or_else(|| anyhow::anyhow!("--camera {index}: the scene has {} camera(s)", scene.cameras.len()));
+    }
+    Ok(if let Some(eye) = options.eye {
         Camera::look_at(eye, target, fov)
     } else if let Some((theta, phi, radius)) = options.orbit {
         Camera::orbit(target, theta, phi, radius, fov)
+    } else if let (Some(first), None) = (scene.cameras.first(), options.target) {
+        *first
     } else if bounds.is_empty() {
         Camera::orbit(target, 0.0, 90.0, 3.0, fov)
     } else {
@@ -121,7 +124,20 @@ fn camera_for(scene: &Scene, options: &FrameOptions) -> Camera {
             camera = Camera::look_at(camera.eye, target, fov);
         }
         camera
-    }
+    })
+}
+
+/// Without image-based lighting (issue #4) a scene without lights would render black, so one
+/// gets a neutral two-light rig tied to the camera: a key from the upper left and a dimmer fill
+/// from the right, both white directional lights.
+fn default_lights(camera: &Camera) -> Vec<Light> {
+    let forward = (camera.target - camera.eye).normalize_or(glam::Vec3::NEG_Z);
+    let right = forward.cross(camera.up).normalize_or(glam::Vec3::X);
+    let up = right.cross(forward);
+    vec![
+        Light::directional(forward - 0.6 * right - 0.8 * up, glam::Vec3::ONE, 2.5),
+        Light::directional(forward + 0.8 * right + 0.2 * up, glam::Vec3::ONE, 0.8),
+    ]
 }
 
 pub fn ms_since(start: Instant) -> f64 {

@@ -24,8 +24,7 @@ impl Access {
     pub const COLOR_ATTACHMENT: Self = Self {
         stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
         access: vk::AccessFlags2::from_raw(
-            vk::AccessFlags2::COLOR_ATTACHMENT_WRITE.as_raw()
-                | vk::AccessFlags2::COLOR_ATTACHMENT_READ.as_raw(),
+            vk::AccessFlags2::COLOR_ATTACHMENT_WRITE.as_raw() | vk::AccessFlags2::COLOR_ATTACHMENT_READ.as_raw(),
         ),
         layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
     };
@@ -68,12 +67,7 @@ pub struct ImageBarrier {
 
 impl ImageBarrier {
     pub fn new(image: &super::Image, from: Access, to: Access) -> Self {
-        Self {
-            image: image.raw,
-            aspect: image.desc.aspect(),
-            from,
-            to,
-        }
+        Self { image: image.raw, aspect: image.desc.aspect(), from, to }
     }
 }
 

@@ -20,27 +20,15 @@ pub struct BufferDesc {
 impl BufferDesc {
     /// Device-local memory, filled by a transfer.
     pub fn gpu_only(size: u64, usage: vk::BufferUsageFlags) -> Self {
-        Self {
-            size,
-            usage: usage | vk::BufferUsageFlags::TRANSFER_DST,
-            location: MemoryLocation::GpuOnly,
-        }
+        Self { size, usage: usage | vk::BufferUsageFlags::TRANSFER_DST, location: MemoryLocation::GpuOnly }
     }
     /// Host-visible memory written by the CPU every frame or as a staging source.
     pub fn host_to_gpu(size: u64, usage: vk::BufferUsageFlags) -> Self {
-        Self {
-            size,
-            usage,
-            location: MemoryLocation::CpuToGpu,
-        }
+        Self { size, usage, location: MemoryLocation::CpuToGpu }
     }
     /// Host-visible memory the GPU writes and the CPU reads back.
     pub fn readback(size: u64) -> Self {
-        Self {
-            size,
-            usage: vk::BufferUsageFlags::TRANSFER_DST,
-            location: MemoryLocation::GpuToCpu,
-        }
+        Self { size, usage: vk::BufferUsageFlags::TRANSFER_DST, location: MemoryLocation::GpuToCpu }
     }
 }
 
@@ -73,26 +61,14 @@ impl Buffer {
             .map_err(|source| {
                 // SAFETY: raw is unused and unbound.
                 unsafe { device.raw.destroy_buffer(raw, None) };
-                Error::Allocation {
-                    name: name.to_string(),
-                    source,
-                }
+                Error::Allocation { name: name.to_string(), source }
             })?;
         // SAFETY: the allocation satisfies the requirements queried above.
-        unsafe {
-            device
-                .raw
-                .bind_buffer_memory(raw, allocation.memory(), allocation.offset())
-        }
-        .context("vkBindBufferMemory")?;
+        unsafe { device.raw.bind_buffer_memory(raw, allocation.memory(), allocation.offset()) }
+            .context("vkBindBufferMemory")?;
         device.set_name(raw, name);
         device.count_created(ObjectKind::Buffer);
-        Ok(Self {
-            raw,
-            allocation: Some(allocation),
-            desc,
-            device: device.clone(),
-        })
+        Ok(Self { raw, allocation: Some(allocation), desc, device: device.clone() })
     }
 
     pub fn raw(&self) -> vk::Buffer {
@@ -110,9 +86,7 @@ impl Buffer {
 
     /// Copies `bytes` into a host-visible buffer at `offset`.
     pub fn write(&mut self, offset: usize, bytes: &[u8]) {
-        let mapped = self
-            .mapped_mut()
-            .expect("Buffer::write is only called on host-visible buffers");
+        let mapped = self.mapped_mut().expect("Buffer::write is only called on host-visible buffers");
         mapped[offset..offset + bytes.len()].copy_from_slice(bytes);
     }
 }
@@ -120,8 +94,7 @@ impl Buffer {
 impl Drop for Buffer {
     fn drop(&mut self) {
         if let Some(allocation) = self.allocation.take() {
-            self.device
-                .defer_destroy(ObjectKind::Buffer, Garbage::Buffer(self.raw, allocation));
+            self.device.defer_destroy(ObjectKind::Buffer, Garbage::Buffer(self.raw, allocation));
         }
     }
 }

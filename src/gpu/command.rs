@@ -20,8 +20,7 @@ impl CommandPool {
             .queue_family_index(device.queue_family)
             .flags(vk::CommandPoolCreateFlags::TRANSIENT);
         // SAFETY: valid device.
-        let raw = unsafe { device.raw.create_command_pool(&info, None) }
-            .context("vkCreateCommandPool")?;
+        let raw = unsafe { device.raw.create_command_pool(&info, None) }.context("vkCreateCommandPool")?;
         device.count_created(ObjectKind::CommandPool);
         let alloc = vk::CommandBufferAllocateInfo::default()
             .command_pool(raw)
@@ -32,19 +31,12 @@ impl CommandPool {
             Ok(buffers) => buffers[0],
             Err(result) => {
                 device.defer_destroy(ObjectKind::CommandPool, Garbage::CommandPool(raw));
-                return Err(super::Error::Vulkan {
-                    context: "vkAllocateCommandBuffers",
-                    result,
-                });
+                return Err(super::Error::Vulkan { context: "vkAllocateCommandBuffers", result });
             }
         };
         device.set_name(raw, name);
         device.set_name(buffer, name);
-        Ok(Self {
-            raw,
-            buffer,
-            device: device.clone(),
-        })
+        Ok(Self { raw, buffer, device: device.clone() })
     }
 
     /// Resets the pool and begins recording its command buffer for one submission.
@@ -58,12 +50,8 @@ impl CommandPool {
                 .raw
                 .reset_command_pool(self.raw, vk::CommandPoolResetFlags::empty())
                 .context("vkResetCommandPool")?;
-            let info = vk::CommandBufferBeginInfo::default()
-                .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
-            self.device
-                .raw
-                .begin_command_buffer(self.buffer, &info)
-                .context("vkBeginCommandBuffer")?;
+            let info = vk::CommandBufferBeginInfo::default().flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+            self.device.raw.begin_command_buffer(self.buffer, &info).context("vkBeginCommandBuffer")?;
         }
         Ok(self.buffer)
     }
@@ -78,8 +66,7 @@ impl CommandPool {
 impl Drop for CommandPool {
     fn drop(&mut self) {
         // Destroying the pool frees its command buffer.
-        self.device
-            .defer_destroy(ObjectKind::CommandPool, Garbage::CommandPool(self.raw));
+        self.device.defer_destroy(ObjectKind::CommandPool, Garbage::CommandPool(self.raw));
     }
 }
 

@@ -38,9 +38,7 @@ impl Garbage {
                 Garbage::Sampler(raw) => device.destroy_sampler(raw, None),
                 Garbage::Pipeline(raw) => device.destroy_pipeline(raw, None),
                 Garbage::PipelineLayout(raw) => device.destroy_pipeline_layout(raw, None),
-                Garbage::DescriptorSetLayout(raw) => {
-                    device.destroy_descriptor_set_layout(raw, None)
-                }
+                Garbage::DescriptorSetLayout(raw) => device.destroy_descriptor_set_layout(raw, None),
                 Garbage::DescriptorPool(raw) => device.destroy_descriptor_pool(raw, None),
                 Garbage::CommandPool(raw) => device.destroy_command_pool(raw, None),
                 Garbage::QueryPool(raw) => device.destroy_query_pool(raw, None),
@@ -68,18 +66,14 @@ impl DeletionQueue {
 
     /// Removes and returns everything whose tag the GPU has reached.
     pub(crate) fn take_completed(&mut self, completed_value: u64) -> Vec<Garbage> {
-        let (done, waiting): (Vec<_>, Vec<_>) = std::mem::take(&mut self.pending)
-            .into_iter()
-            .partition(|(tag, _)| *tag <= completed_value);
+        let (done, waiting): (Vec<_>, Vec<_>) =
+            std::mem::take(&mut self.pending).into_iter().partition(|(tag, _)| *tag <= completed_value);
         self.pending = waiting;
         done.into_iter().map(|(_, garbage)| garbage).collect()
     }
 
     pub(crate) fn take_all(&mut self) -> Vec<Garbage> {
-        std::mem::take(&mut self.pending)
-            .into_iter()
-            .map(|(_, garbage)| garbage)
-            .collect()
+        std::mem::take(&mut self.pending).into_iter().map(|(_, garbage)| garbage).collect()
     }
 
     pub(crate) fn len(&self) -> usize {

@@ -35,14 +35,11 @@ impl DescriptorSetLayout {
             .collect();
         let info = vk::DescriptorSetLayoutCreateInfo::default().bindings(&bindings);
         // SAFETY: valid device and create info.
-        let raw = unsafe { device.raw.create_descriptor_set_layout(&info, None) }
-            .context("vkCreateDescriptorSetLayout")?;
+        let raw =
+            unsafe { device.raw.create_descriptor_set_layout(&info, None) }.context("vkCreateDescriptorSetLayout")?;
         device.set_name(raw, name);
         device.count_created(ObjectKind::DescriptorSetLayout);
-        Ok(Self {
-            raw,
-            device: device.clone(),
-        })
+        Ok(Self { raw, device: device.clone() })
     }
 
     pub fn raw(&self) -> vk::DescriptorSetLayout {
@@ -52,10 +49,7 @@ impl DescriptorSetLayout {
 
 impl Drop for DescriptorSetLayout {
     fn drop(&mut self) {
-        self.device.defer_destroy(
-            ObjectKind::DescriptorSetLayout,
-            Garbage::DescriptorSetLayout(self.raw),
-        );
+        self.device.defer_destroy(ObjectKind::DescriptorSetLayout, Garbage::DescriptorSetLayout(self.raw));
     }
 }
 
@@ -66,42 +60,23 @@ pub struct DescriptorPool {
 }
 
 impl DescriptorPool {
-    pub fn new(
-        device: &Arc<Device>,
-        max_sets: u32,
-        sizes: &[(vk::DescriptorType, u32)],
-        name: &str,
-    ) -> Result<Self> {
-        let sizes: Vec<_> = sizes
-            .iter()
-            .map(|&(ty, count)| vk::DescriptorPoolSize {
-                ty,
-                descriptor_count: count,
-            })
-            .collect();
-        let info = vk::DescriptorPoolCreateInfo::default()
-            .max_sets(max_sets)
-            .pool_sizes(&sizes);
+    pub fn new(device: &Arc<Device>, max_sets: u32, sizes: &[(vk::DescriptorType, u32)], name: &str) -> Result<Self> {
+        let sizes: Vec<_> =
+            sizes.iter().map(|&(ty, count)| vk::DescriptorPoolSize { ty, descriptor_count: count }).collect();
+        let info = vk::DescriptorPoolCreateInfo::default().max_sets(max_sets).pool_sizes(&sizes);
         // SAFETY: valid device and create info.
-        let raw = unsafe { device.raw.create_descriptor_pool(&info, None) }
-            .context("vkCreateDescriptorPool")?;
+        let raw = unsafe { device.raw.create_descriptor_pool(&info, None) }.context("vkCreateDescriptorPool")?;
         device.set_name(raw, name);
         device.count_created(ObjectKind::DescriptorPool);
-        Ok(Self {
-            raw,
-            device: device.clone(),
-        })
+        Ok(Self { raw, device: device.clone() })
     }
 
     pub fn allocate(&self, layout: &DescriptorSetLayout, name: &str) -> Result<vk::DescriptorSet> {
         let layouts = [layout.raw];
-        let info = vk::DescriptorSetAllocateInfo::default()
-            .descriptor_pool(self.raw)
-            .set_layouts(&layouts);
+        let info = vk::DescriptorSetAllocateInfo::default().descriptor_pool(self.raw).set_layouts(&layouts);
         // SAFETY: pool and layout belong to this device; the pool is externally synchronized by
         // its single owner (&self of a non-Sync use pattern: one FrameSlot or one GpuScene).
-        let set = unsafe { self.device.raw.allocate_descriptor_sets(&info) }
-            .context("vkAllocateDescriptorSets")?[0];
+        let set = unsafe { self.device.raw.allocate_descriptor_sets(&info) }.context("vkAllocateDescriptorSets")?[0];
         self.device.set_name(set, name);
         Ok(set)
     }
@@ -112,65 +87,32 @@ impl DescriptorPool {
     /// No pending GPU work may use the pool's sets.
     pub unsafe fn reset(&self) -> Result<()> {
         // SAFETY: guaranteed by the caller.
-        unsafe {
-            self.device
-                .raw
-                .reset_descriptor_pool(self.raw, vk::DescriptorPoolResetFlags::empty())
-        }
-        .context("vkResetDescriptorPool")
+        unsafe { self.device.raw.reset_descriptor_pool(self.raw, vk::DescriptorPoolResetFlags::empty()) }
+            .context("vkResetDescriptorPool")
     }
 }
 
 impl Drop for DescriptorPool {
     fn drop(&mut self) {
-        self.device.defer_destroy(
-            ObjectKind::DescriptorPool,
-            Garbage::DescriptorPool(self.raw),
-        );
+        self.device.defer_destroy(ObjectKind::DescriptorPool, Garbage::DescriptorPool(self.raw));
     }
 }
 
 /// One write into a descriptor set.
 pub enum DescriptorWrite<'a> {
-    UniformBuffer {
-        binding: u32,
-        buffer: &'a Buffer,
-        offset: u64,
-        range: u64,
-    },
-    StorageBuffer {
-        binding: u32,
-        buffer: &'a Buffer,
-        offset: u64,
-        range: u64,
-    },
-    SampledImage {
-        binding: u32,
-        image: &'a Image,
-        sampler: &'a Sampler,
-    },
+    UniformBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },
+    StorageBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },
+    SampledImage { binding: u32, image: &'a Image, sampler: &'a Sampler },
 }
 
 pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[DescriptorWrite<'_>]) {
     let buffer_infos: Vec<_> = writes
         .iter()
         .map(|w| match w {
-            DescriptorWrite::UniformBuffer {
-                buffer,
-                offset,
-                range,
-                ..
+            DescriptorWrite::UniformBuffer { buffer, offset, range, .. }
+            | DescriptorWrite::StorageBuffer { buffer, offset, range, .. } => {
+                vk::DescriptorBufferInfo { buffer: buffer.raw, offset: *offset, range: *range }
             }
-            | DescriptorWrite::StorageBuffer {
-                buffer,
-                offset,
-                range,
-                ..
-            } => vk::DescriptorBufferInfo {
-                buffer: buffer.raw,
-                offset: *offset,
-                range: *range,
-            },
             DescriptorWrite::SampledImage { .. } => vk::DescriptorBufferInfo::default(),
         })
         .collect();

@@ -26,8 +26,7 @@ impl DeviceDesc {
     /// `GLINT_VALIDATION=1` turns validation on, `GLINT_DEVICE=<substring>` picks a device.
     pub fn from_env() -> Self {
         Self {
-            validation: std::env::var("GLINT_VALIDATION")
-                .is_ok_and(|v| v == "1" || v.eq_ignore_ascii_case("true")),
+            validation: std::env::var("GLINT_VALIDATION").is_ok_and(|v| v == "1" || v.eq_ignore_ascii_case("true")),
             preferred_name: std::env::var("GLINT_DEVICE").ok().filter(|s| !s.is_empty()),
         }
     }
@@ -44,6 +43,8 @@ pub struct DeviceInfo {
     pub color_sample_counts: vk::SampleCountFlags,
     pub min_uniform_offset_alignment: u64,
     pub min_storage_offset_alignment: u64,
+    /// Maximum sampler anisotropy, 0 when the feature is off.
+    pub max_anisotropy: u32,
 }
 
 /// Object kinds with live counters (wgpu-hal's `counters`), checked at device destruction.
@@ -95,8 +96,8 @@ impl Device {
         let queue_infos = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(candidate.queue_family)
             .queue_priorities(&priorities)];
-        let features = vk::PhysicalDeviceFeatures::default()
-            .sampler_anisotropy(supports_anisotropy(&instance, physical));
+        let features =
+            vk::PhysicalDeviceFeatures::default().sampler_anisotropy(supports_anisotropy(&instance, physical));
         let mut features12 = vk::PhysicalDeviceVulkan12Features::default().timeline_semaphore(true);
         // maintenance4: glslang emits LocalSizeId for SPIR-V 1.6 compute shaders (SETUP.md).
         let mut features13 = vk::PhysicalDeviceVulkan13Features::default()
@@ -109,8 +110,7 @@ impl Device {
             .push_next(&mut features12)
             .push_next(&mut features13);
         // SAFETY: physical comes from this instance; create_info points at live locals.
-        let raw = unsafe { instance.raw.create_device(physical, &create_info, None) }
-            .context("vkCreateDevice")?;
+        let raw = unsafe { instance.raw.create_device(physical, &create_info, None) }.context("vkCreateDevice")?;
         // SAFETY: family/index 0 were requested above.
         let queue = unsafe { raw.get_device_queue(candidate.queue_family, 0) };
 
@@ -122,47 +122,35 @@ impl Device {
             buffer_device_address: false,
             allocation_sizes: Default::default(),
         })
-        .map_err(|source| Error::Allocation {
-            name: "allocator".into(),
-            source,
-        })?;
+        .map_err(|source| Error::Allocation { name: "allocator".into(), source })?;
 
-        let mut timeline_info = vk::SemaphoreTypeCreateInfo::default()
-            .semaphore_type(vk::SemaphoreType::TIMELINE)
-            .initial_value(0);
+        let mut timeline_info =
+            vk::SemaphoreTypeCreateInfo::default().semaphore_type(vk::SemaphoreType::TIMELINE).initial_value(0);
         let semaphore_info = vk::SemaphoreCreateInfo::default().push_next(&mut timeline_info);
         // SAFETY: valid device.
-        let timeline =
-            unsafe { raw.create_semaphore(&semaphore_info, None) }.context("vkCreateSemaphore")?;
+        let timeline = unsafe { raw.create_semaphore(&semaphore_info, None) }.context("vkCreateSemaphore")?;
 
         // SAFETY: plain property queries on a valid physical device.
         let properties = unsafe { instance.raw.get_physical_device_properties(physical) };
-        let families = unsafe {
-            instance
-                .raw
-                .get_physical_device_queue_family_properties(physical)
-        };
+        let families = unsafe { instance.raw.get_physical_device_queue_family_properties(physical) };
         let limits = properties.limits;
         let info = DeviceInfo {
             name: candidate.name.clone(),
             device_type: candidate.device_type,
             timestamp_period_ns: limits.timestamp_period,
-            timestamps_supported: families[candidate.queue_family as usize].timestamp_valid_bits
-                > 0,
+            timestamps_supported: families[candidate.queue_family as usize].timestamp_valid_bits > 0,
             max_image_dimension_2d: limits.max_image_dimension2_d,
-            color_sample_counts: limits.framebuffer_color_sample_counts
-                & limits.framebuffer_depth_sample_counts,
+            color_sample_counts: limits.framebuffer_color_sample_counts & limits.framebuffer_depth_sample_counts,
             min_uniform_offset_alignment: limits.min_uniform_buffer_offset_alignment,
             min_storage_offset_alignment: limits.min_storage_buffer_offset_alignment,
+            max_anisotropy: if features.sampler_anisotropy == vk::TRUE {
+                limits.max_sampler_anisotropy as u32
+            } else {
+                0
+            },
         };
-        let debug_utils = instance
-            .debug_utils_enabled
-            .then(|| ext::debug_utils::Device::new(&instance.raw, &raw));
-        log::info!(
-            "using Vulkan device '{}' ({:?})",
-            info.name,
-            info.device_type
-        );
+        let debug_utils = instance.debug_utils_enabled.then(|| ext::debug_utils::Device::new(&instance.raw, &raw));
+        log::info!("using Vulkan device '{}' ({:?})", info.name, info.device_type);
 
         let device = Arc::new(Self {
             raw,
@@ -193,18 +181,14 @@ impl Device {
     }
 
     pub(crate) fn allocator(&self) -> MutexGuard<'_, Allocator> {
-        self.allocator
-            .lock()
-            .expect("allocator mutex is never poisoned: no code panics while holding it")
+        self.allocator.lock().expect("allocator mutex is never poisoned: no code panics while holding it")
     }
 
     /// Gives a Vulkan object a debug-utils name (visible in validation messages and tools).
     pub fn set_name<H: vk::Handle>(&self, handle: H, name: &str) {
         if let Some(debug_utils) = &self.debug_utils {
             let name = std::ffi::CString::new(name.replace('\0', " ")).expect("NULs were replaced");
-            let info = vk::DebugUtilsObjectNameInfoEXT::default()
-                .object_handle(handle)
-                .object_name(&name);
+            let info = vk::DebugUtilsObjectNameInfoEXT::default().object_handle(handle).object_name(&name);
             // SAFETY: handle belongs to this device; naming has no synchronization requirement
             // beyond external sync of the object, which callers hold (they just created it).
             if let Err(e) = unsafe { debug_utils.set_debug_utils_object_name(&info) } {
@@ -222,10 +206,8 @@ impl Device {
     ) -> Result<u64> {
         let queue = self.queue.lock().expect("queue mutex is never poisoned");
         let value = self.last_submitted.load(Ordering::Acquire) + 1;
-        let cmd_infos: Vec<_> = command_buffers
-            .iter()
-            .map(|&cb| vk::CommandBufferSubmitInfo::default().command_buffer(cb))
-            .collect();
+        let cmd_infos: Vec<_> =
+            command_buffers.iter().map(|&cb| vk::CommandBufferSubmitInfo::default().command_buffer(cb)).collect();
         let mut all_signals = signals.to_vec();
         all_signals.push(
             vk::SemaphoreSubmitInfo::default()
@@ -239,8 +221,7 @@ impl Device {
             .signal_semaphore_infos(&all_signals);
         // SAFETY: the queue is externally synchronized by the mutex; the command buffers are
         // fully recorded and their resources are kept alive by the deletion queue.
-        unsafe { self.raw.queue_submit2(*queue, &[submit], vk::Fence::null()) }
-            .context("vkQueueSubmit2")?;
+        unsafe { self.raw.queue_submit2(*queue, &[submit], vk::Fence::null()) }.context("vkQueueSubmit2")?;
         self.last_submitted.store(value, Ordering::Release);
         drop(queue);
         self.collect_garbage();
@@ -258,8 +239,7 @@ impl Device {
 
     pub fn completed_value(&self) -> Result<u64> {
         // SAFETY: timeline is a valid timeline semaphore of this device.
-        unsafe { self.raw.get_semaphore_counter_value(self.timeline) }
-            .context("vkGetSemaphoreCounterValue")
+        unsafe { self.raw.get_semaphore_counter_value(self.timeline) }.context("vkGetSemaphoreCounterValue")
     }
 
     /// Blocks until the GPU has finished the submission that returned `value`.
@@ -269,9 +249,7 @@ impl Device {
         }
         let semaphores = [self.timeline];
         let values = [value];
-        let info = vk::SemaphoreWaitInfo::default()
-            .semaphores(&semaphores)
-            .values(&values);
+        let info = vk::SemaphoreWaitInfo::default().semaphores(&semaphores).values(&values);
         // SAFETY: valid semaphore; u64::MAX timeout waits for completion or device loss.
         unsafe { self.raw.wait_semaphores(&info, u64::MAX) }.context("vkWaitSemaphores")?;
         self.collect_garbage();
@@ -287,19 +265,13 @@ impl Device {
     pub(crate) fn defer_destroy(&self, kind: ObjectKind, garbage: Garbage) {
         self.live[kind as usize].fetch_sub(1, Ordering::Relaxed);
         let tag = self.last_submitted();
-        self.deletion
-            .lock()
-            .expect("deletion mutex is never poisoned")
-            .push(tag, garbage);
+        self.deletion.lock().expect("deletion mutex is never poisoned").push(tag, garbage);
     }
 
     /// Like `defer_destroy`, for parts of an owner that are not counted separately.
     pub(crate) fn defer_destroy_uncounted(&self, garbage: Garbage) {
         let tag = self.last_submitted();
-        self.deletion
-            .lock()
-            .expect("deletion mutex is never poisoned")
-            .push(tag, garbage);
+        self.deletion.lock().expect("deletion mutex is never poisoned").push(tag, garbage);
     }
 
     pub(crate) fn count_created(&self, kind: ObjectKind) {
@@ -316,11 +288,7 @@ impl Device {
         let Ok(completed) = self.completed_value() else {
             return;
         };
-        let ready = self
-            .deletion
-            .lock()
-            .expect("deletion mutex is never poisoned")
-            .take_completed(completed);
+        let ready = self.deletion.lock().expect("deletion mutex is never poisoned").take_completed(completed);
         if ready.is_empty() {
             return;
         }
@@ -338,10 +306,7 @@ impl Device {
 
     /// Dropped objects still waiting for the GPU.
     pub fn pending_deletions(&self) -> usize {
-        self.deletion
-            .lock()
-            .expect("deletion mutex is never poisoned")
-            .len()
+        self.deletion.lock().expect("deletion mutex is never poisoned").len()
     }
 }
 
@@ -353,15 +318,8 @@ impl Drop for Device {
             if let Err(e) = self.raw.device_wait_idle() {
                 log::error!("vkDeviceWaitIdle at shutdown failed: {e}");
             }
-            let garbage = self
-                .deletion
-                .get_mut()
-                .map(|q| q.take_all())
-                .unwrap_or_default();
-            let allocator = self
-                .allocator
-                .get_mut()
-                .expect("allocator mutex is never poisoned");
+            let garbage = self.deletion.get_mut().map(|q| q.take_all()).unwrap_or_default();
+            let allocator = self.allocator.get_mut().expect("allocator mutex is never poisoned");
             for g in garbage {
                 g.destroy(&self.raw, allocator);
             }
@@ -385,27 +343,17 @@ fn supports_anisotropy(instance: &Instance, physical: vk::PhysicalDevice) -> boo
 fn choose_physical_device(instance: &Instance, preferred: Option<&str>) -> Result<Candidate> {
     // SAFETY: plain enumeration on a valid instance.
     let physicals = unsafe { instance.raw.enumerate_physical_devices() }.unwrap_or_default();
-    let mut candidates: Vec<Candidate> = physicals
-        .into_iter()
-        .filter_map(|p| usable(instance, p))
-        .collect();
+    let mut candidates: Vec<Candidate> = physicals.into_iter().filter_map(|p| usable(instance, p)).collect();
     if candidates.is_empty() {
         return Err(Error::NoSuitableDevice);
     }
     if let Some(wanted) = preferred {
         let needle = wanted.to_lowercase();
-        return match candidates
-            .iter()
-            .position(|c| c.name.to_lowercase().contains(&needle))
-        {
+        return match candidates.iter().position(|c| c.name.to_lowercase().contains(&needle)) {
             Some(i) => Ok(candidates.swap_remove(i)),
             None => Err(Error::DeviceNotFound {
                 wanted: wanted.to_string(),
-                available: candidates
-                    .iter()
-                    .map(|c| c.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", "),
+                available: candidates.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", "),
             }),
         };
     }
@@ -423,51 +371,24 @@ fn choose_physical_device(instance: &Instance, preferred: Option<&str>) -> Resul
 fn usable(instance: &Instance, physical: vk::PhysicalDevice) -> Option<Candidate> {
     // SAFETY: plain queries on an enumerated physical device.
     let properties = unsafe { instance.raw.get_physical_device_properties(physical) };
-    let name = properties
-        .device_name_as_c_str()
-        .unwrap_or(c"unknown")
-        .to_string_lossy()
-        .into_owned();
+    let name = properties.device_name_as_c_str().unwrap_or(c"unknown").to_string_lossy().into_owned();
     if properties.api_version < vk::API_VERSION_1_3 {
-        log::info!(
-            "skipping '{name}': Vulkan {} < 1.3",
-            vk::api_version_minor(properties.api_version)
-        );
+        log::info!("skipping '{name}': Vulkan {} < 1.3", vk::api_version_minor(properties.api_version));
         return None;
     }
     let mut f12 = vk::PhysicalDeviceVulkan12Features::default();
     let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
-    let mut features = vk::PhysicalDeviceFeatures2::default()
-        .push_next(&mut f12)
-        .push_next(&mut f13);
+    let mut features = vk::PhysicalDeviceFeatures2::default().push_next(&mut f12).push_next(&mut f13);
     // SAFETY: the chain points at live locals.
-    unsafe {
-        instance
-            .raw
-            .get_physical_device_features2(physical, &mut features)
-    };
-    if f12.timeline_semaphore == 0
-        || f13.dynamic_rendering == 0
-        || f13.synchronization2 == 0
-        || f13.maintenance4 == 0
-    {
+    unsafe { instance.raw.get_physical_device_features2(physical, &mut features) };
+    if f12.timeline_semaphore == 0 || f13.dynamic_rendering == 0 || f13.synchronization2 == 0 || f13.maintenance4 == 0 {
         log::info!("skipping '{name}': missing a required Vulkan 1.2/1.3 feature");
         return None;
     }
     // SAFETY: plain query.
-    let families = unsafe {
-        instance
-            .raw
-            .get_physical_device_queue_family_properties(physical)
-    };
-    let queue_family = families.iter().position(|f| {
-        f.queue_flags
-            .contains(vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE)
-    })? as u32;
-    Some(Candidate {
-        physical,
-        name,
-        device_type: properties.device_type,
-        queue_family,
-    })
+    let families = unsafe { instance.raw.get_physical_device_queue_family_properties(physical) };
+    let queue_family =
+        families.iter().position(|f| f.queue_flags.contains(vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE))?
+            as u32;
+    Some(Candidate { physical, name, device_type: properties.device_type, queue_family })
 }

@@ -9,10 +9,7 @@ pub enum Error {
     )]
     Loader(String),
     #[error("{context} failed: {result}")]
-    Vulkan {
-        context: &'static str,
-        result: vk::Result,
-    },
+    Vulkan { context: &'static str, result: vk::Result },
     #[error("allocating GPU memory for '{name}' failed: {source}")]
     Allocation {
         name: String,

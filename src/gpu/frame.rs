@@ -114,16 +114,8 @@ impl FrameRing {
             ),
             name,
         )?;
-        let alignment = device
-            .info
-            .min_uniform_offset_alignment
-            .max(device.info.min_storage_offset_alignment)
-            .max(16);
-        Ok(Self {
-            buffer,
-            cursor: 0,
-            alignment,
-        })
+        let alignment = device.info.min_uniform_offset_alignment.max(device.info.min_storage_offset_alignment).max(16);
+        Ok(Self { buffer, cursor: 0, alignment })
     }
 
     fn reset(&mut self) {

@@ -34,6 +34,11 @@ impl ImageDesc {
         self.usage = usage;
         self
     }
+    /// A full mip chain down to 1×1.
+    pub fn full_mips(mut self) -> Self {
+        self.mip_levels = 32 - self.extent.width.max(self.extent.height).max(1).leading_zeros();
+        self
+    }
     pub fn samples(mut self, samples: vk::SampleCountFlags) -> Self {
         self.samples = samples;
         self
@@ -56,11 +61,7 @@ impl Image {
         let info = vk::ImageCreateInfo::default()
             .image_type(vk::ImageType::TYPE_2D)
             .format(desc.format)
-            .extent(vk::Extent3D {
-                width: desc.extent.width,
-                height: desc.extent.height,
-                depth: 1,
-            })
+            .extent(vk::Extent3D { width: desc.extent.width, height: desc.extent.height, depth: 1 })
             .mip_levels(desc.mip_levels)
             .array_layers(1)
             .samples(desc.samples)
@@ -84,36 +85,22 @@ impl Image {
             .map_err(|source| {
                 // SAFETY: raw is unused and unbound.
                 unsafe { device.raw.destroy_image(raw, None) };
-                Error::Allocation {
-                    name: name.to_string(),
-                    source,
-                }
+                Error::Allocation { name: name.to_string(), source }
             })?;
         // SAFETY: the allocation satisfies the queried requirements.
-        unsafe {
-            device
-                .raw
-                .bind_image_memory(raw, allocation.memory(), allocation.offset())
-        }
-        .context("vkBindImageMemory")?;
+        unsafe { device.raw.bind_image_memory(raw, allocation.memory(), allocation.offset()) }
+            .context("vkBindImageMemory")?;
         let view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
             .view_type(vk::ImageViewType::TYPE_2D)
             .format(desc.format)
             .subresource_range(full_range(desc.aspect(), desc.mip_levels));
         // SAFETY: raw is bound to memory; the view covers its subresources.
-        let view = unsafe { device.raw.create_image_view(&view_info, None) }
-            .context("vkCreateImageView")?;
+        let view = unsafe { device.raw.create_image_view(&view_info, None) }.context("vkCreateImageView")?;
         device.set_name(raw, name);
         device.set_name(view, &format!("{name} view"));
         device.count_created(ObjectKind::Image);
-        Ok(Self {
-            raw,
-            view,
-            allocation: Some(allocation),
-            desc,
-            device: device.clone(),
-        })
+        Ok(Self { raw, view, allocation: Some(allocation), desc, device: device.clone() })
     }
 
     pub fn raw(&self) -> vk::Image {
@@ -128,20 +115,15 @@ impl Image {
 }
 
 pub fn full_range(aspect: vk::ImageAspectFlags, mip_levels: u32) -> vk::ImageSubresourceRange {
-    vk::ImageSubresourceRange::default()
-        .aspect_mask(aspect)
-        .level_count(mip_levels)
-        .layer_count(1)
+    vk::ImageSubresourceRange::default().aspect_mask(aspect).level_count(mip_levels).layer_count(1)
 }
 
 impl Drop for Image {
     fn drop(&mut self) {
         if let Some(allocation) = self.allocation.take() {
             // The view goes first in the queue so it is destroyed before its image.
-            self.device
-                .defer_destroy_uncounted(Garbage::ImageView(self.view));
-            self.device
-                .defer_destroy(ObjectKind::Image, Garbage::Image(self.raw, allocation));
+            self.device.defer_destroy_uncounted(Garbage::ImageView(self.view));
+            self.device.defer_destroy(ObjectKind::Image, Garbage::Image(self.raw, allocation));
         }
     }
 }

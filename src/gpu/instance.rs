@@ -55,8 +55,8 @@ impl Instance {
         let entry = unsafe { ash::Entry::load() }.map_err(|e| Error::Loader(e.to_string()))?;
 
         // SAFETY: plain enumeration calls on a valid entry.
-        let layers = unsafe { entry.enumerate_instance_layer_properties() }
-            .context("vkEnumerateInstanceLayerProperties")?;
+        let layers =
+            unsafe { entry.enumerate_instance_layer_properties() }.context("vkEnumerateInstanceLayerProperties")?;
         let has_layer = |name: &CStr| layers.iter().any(|l| l.layer_name_as_c_str() == Ok(name));
         if validation && !has_layer(VALIDATION_LAYER) {
             return Err(Error::ValidationLayerMissing);
@@ -64,31 +64,21 @@ impl Instance {
         // SAFETY: as above.
         let extensions = unsafe { entry.enumerate_instance_extension_properties(None) }
             .context("vkEnumerateInstanceExtensionProperties")?;
-        let debug_utils_enabled = validation
-            || extensions
-                .iter()
-                .any(|e| e.extension_name_as_c_str() == Ok(ext::debug_utils::NAME));
+        let debug_utils_enabled =
+            validation || extensions.iter().any(|e| e.extension_name_as_c_str() == Ok(ext::debug_utils::NAME));
 
         let app_info = vk::ApplicationInfo::default()
             .application_name(c"glint")
             .engine_name(c"glint")
             .api_version(vk::API_VERSION_1_3);
-        let layer_names: Vec<*const i8> = if validation {
-            vec![VALIDATION_LAYER.as_ptr()]
-        } else {
-            vec![]
-        };
-        let extension_names: Vec<*const i8> = if debug_utils_enabled {
-            vec![ext::debug_utils::NAME.as_ptr()]
-        } else {
-            vec![]
-        };
+        let layer_names: Vec<*const i8> = if validation { vec![VALIDATION_LAYER.as_ptr()] } else { vec![] };
+        let extension_names: Vec<*const i8> =
+            if debug_utils_enabled { vec![ext::debug_utils::NAME.as_ptr()] } else { vec![] };
 
         let counters = Arc::new(ValidationCounters::default());
         let mut messenger_info = vk::DebugUtilsMessengerCreateInfoEXT::default()
             .message_severity(
-                vk::DebugUtilsMessageSeverityFlagsEXT::WARNING
-                    | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR,
+                vk::DebugUtilsMessageSeverityFlagsEXT::WARNING | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR,
             )
             .message_type(
                 vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
@@ -111,12 +101,7 @@ impl Instance {
             Ok(raw) => raw,
             // The loader's answer when no driver (ICD) is installed at all.
             Err(vk::Result::ERROR_INCOMPATIBLE_DRIVER) => return Err(Error::NoSuitableDevice),
-            Err(result) => {
-                return Err(Error::Vulkan {
-                    context: "vkCreateInstance",
-                    result,
-                })
-            }
+            Err(result) => return Err(Error::Vulkan { context: "vkCreateInstance", result }),
         };
 
         let debug = if validation {
@@ -129,14 +114,7 @@ impl Instance {
         } else {
             None
         };
-        Ok(Self {
-            _entry: entry,
-            raw,
-            debug,
-            debug_utils_enabled,
-            validation_enabled: validation,
-            counters,
-        })
+        Ok(Self { _entry: entry, raw, debug, debug_utils_enabled, validation_enabled: validation, counters })
     }
 
     pub fn validation_counters(&self) -> &Arc<ValidationCounters> {
@@ -173,10 +151,8 @@ unsafe extern "system" fn debug_callback(
         };
         (message, &*(user_data as *const ValidationCounters))
     };
-    let counted = kind.intersects(
-        vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
-            | vk::DebugUtilsMessageTypeFlagsEXT::PERFORMANCE,
-    );
+    let counted =
+        kind.intersects(vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION | vk::DebugUtilsMessageTypeFlagsEXT::PERFORMANCE);
     if counted {
         MESSAGES_REPORTED.fetch_add(1, Ordering::Relaxed);
     }

@@ -26,23 +26,13 @@ impl PipelineLayout {
         let ranges = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
             .size(push_constant_bytes)];
-        let ranges: &[vk::PushConstantRange] = if push_constant_bytes > 0 {
-            &ranges
-        } else {
-            &[]
-        };
-        let info = vk::PipelineLayoutCreateInfo::default()
-            .set_layouts(&sets)
-            .push_constant_ranges(ranges);
+        let ranges: &[vk::PushConstantRange] = if push_constant_bytes > 0 { &ranges } else { &[] };
+        let info = vk::PipelineLayoutCreateInfo::default().set_layouts(&sets).push_constant_ranges(ranges);
         // SAFETY: valid device; the set layouts are alive.
-        let raw = unsafe { device.raw.create_pipeline_layout(&info, None) }
-            .context("vkCreatePipelineLayout")?;
+        let raw = unsafe { device.raw.create_pipeline_layout(&info, None) }.context("vkCreatePipelineLayout")?;
         device.set_name(raw, name);
         device.count_created(ObjectKind::PipelineLayout);
-        Ok(Self {
-            raw,
-            device: device.clone(),
-        })
+        Ok(Self { raw, device: device.clone() })
     }
 
     pub fn raw(&self) -> vk::PipelineLayout {
@@ -52,10 +42,7 @@ impl PipelineLayout {
 
 impl Drop for PipelineLayout {
     fn drop(&mut self) {
-        self.device.defer_destroy(
-            ObjectKind::PipelineLayout,
-            Garbage::PipelineLayout(self.raw),
-        );
+        self.device.defer_destroy(ObjectKind::PipelineLayout, Garbage::PipelineLayout(self.raw));
     }
 }
 
@@ -76,6 +63,11 @@ pub struct GraphicsPipelineDesc {
     pub depth_format: Option<vk::Format>,
     pub samples: vk::SampleCountFlags,
     pub cull_mode: vk::CullModeFlags,
+    /// Cull mode and front face are set per draw (Vulkan 1.3 dynamic state); `cull_mode` is then
+    /// only the initial value.
+    pub dynamic_cull: bool,
+    /// Premultiplied-alpha "over" blending (ONE, ONE_MINUS_SRC_ALPHA) without depth writes.
+    pub blend: bool,
     /// (constant_id, value) for the fragment stage.
     pub fragment_specialization: Vec<(u32, u32)>,
 }
@@ -99,20 +91,11 @@ impl Pipeline {
             .fragment_specialization
             .iter()
             .enumerate()
-            .map(|(i, &(id, _))| vk::SpecializationMapEntry {
-                constant_id: id,
-                offset: 4 * i as u32,
-                size: 4,
-            })
+            .map(|(i, &(id, _))| vk::SpecializationMapEntry { constant_id: id, offset: 4 * i as u32, size: 4 })
             .collect();
-        let spec_data: Vec<u8> = desc
-            .fragment_specialization
-            .iter()
-            .flat_map(|&(_, value)| value.to_ne_bytes())
-            .collect();
-        let specialization = vk::SpecializationInfo::default()
-            .map_entries(&spec_entries)
-            .data(&spec_data);
+        let spec_data: Vec<u8> =
+            desc.fragment_specialization.iter().flat_map(|&(_, value)| value.to_ne_bytes()).collect();
+        let specialization = vk::SpecializationInfo::default().map_entries(&spec_entries).data(&spec_data);
         let stages = [
             vk::PipelineShaderStageCreateInfo::default()
                 .stage(vk::ShaderStageFlags::VERTEX)
@@ -135,14 +118,12 @@ impl Pipeline {
                 layout
                     .attributes
                     .iter()
-                    .map(
-                        |&(location, format, offset)| vk::VertexInputAttributeDescription {
-                            location,
-                            binding: 0,
-                            format,
-                            offset,
-                        },
-                    )
+                    .map(|&(location, format, offset)| vk::VertexInputAttributeDescription {
+                        location,
+                        binding: 0,
+                        format,
+                        offset,
+                    })
                     .collect(),
             ),
             None => (vec![], vec![]),
@@ -150,11 +131,9 @@ impl Pipeline {
         let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
             .vertex_binding_descriptions(&bindings)
             .vertex_attribute_descriptions(&attributes);
-        let input_assembly = vk::PipelineInputAssemblyStateCreateInfo::default()
-            .topology(vk::PrimitiveTopology::TRIANGLE_LIST);
-        let viewport = vk::PipelineViewportStateCreateInfo::default()
-            .viewport_count(1)
-            .scissor_count(1);
+        let input_assembly =
+            vk::PipelineInputAssemblyStateCreateInfo::default().topology(vk::PrimitiveTopology::TRIANGLE_LIST);
+        let viewport = vk::PipelineViewportStateCreateInfo::default().viewport_count(1).scissor_count(1);
         // Counter-clockwise front faces as in glTF; the viewport is flipped (negative height)
         // so that clip-space +Y is up, which keeps CCW meaning the same as in OpenGL.
         let rasterization = vk::PipelineRasterizationStateCreateInfo::default()
@@ -162,18 +141,30 @@ impl Pipeline {
             .cull_mode(desc.cull_mode)
             .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
             .line_width(1.0);
-        let multisample =
-            vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
+        let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
         // Reverse-Z: depth cleared to 0, nearer fragments have larger depth.
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth_format.is_some())
-            .depth_write_enable(desc.depth_format.is_some())
+            .depth_write_enable(desc.depth_format.is_some() && !desc.blend)
             .depth_compare_op(vk::CompareOp::GREATER);
-        let blend_attachments = [vk::PipelineColorBlendAttachmentState::default()
-            .color_write_mask(vk::ColorComponentFlags::RGBA)];
-        let blend =
-            vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
-        let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        let blend_attachments = [if desc.blend {
+            vk::PipelineColorBlendAttachmentState::default()
+                .blend_enable(true)
+                .src_color_blend_factor(vk::BlendFactor::ONE)
+                .dst_color_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+                .color_blend_op(vk::BlendOp::ADD)
+                .src_alpha_blend_factor(vk::BlendFactor::ONE)
+                .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+                .alpha_blend_op(vk::BlendOp::ADD)
+                .color_write_mask(vk::ColorComponentFlags::RGBA)
+        } else {
+            vk::PipelineColorBlendAttachmentState::default().color_write_mask(vk::ColorComponentFlags::RGBA)
+        }];
+        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
+        let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        if desc.dynamic_cull {
+            dynamic_states.extend([vk::DynamicState::CULL_MODE, vk::DynamicState::FRONT_FACE]);
+        }
         let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
         let color_formats = [desc.color_format];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
@@ -194,19 +185,12 @@ impl Pipeline {
             .push_next(&mut rendering);
         // SAFETY: every pointer in `info` refers to locals alive across the call; the shader
         // modules outlive pipeline creation.
-        let raw = unsafe {
-            device
-                .raw
-                .create_graphics_pipelines(vk::PipelineCache::null(), &[info], None)
-        }
-        .map_err(|(_, result)| result)
-        .context("vkCreateGraphicsPipelines")?[0];
+        let raw = unsafe { device.raw.create_graphics_pipelines(vk::PipelineCache::null(), &[info], None) }
+            .map_err(|(_, result)| result)
+            .context("vkCreateGraphicsPipelines")?[0];
         device.set_name(raw, name);
         device.count_created(ObjectKind::Pipeline);
-        Ok(Self {
-            raw,
-            device: device.clone(),
-        })
+        Ok(Self { raw, device: device.clone() })
     }
 
     pub fn raw(&self) -> vk::Pipeline {
@@ -216,7 +200,6 @@ impl Pipeline {
 
 impl Drop for Pipeline {
     fn drop(&mut self) {
-        self.device
-            .defer_destroy(ObjectKind::Pipeline, Garbage::Pipeline(self.raw));
+        self.device.defer_destroy(ObjectKind::Pipeline, Garbage::Pipeline(self.raw));
     }
 }

@@ -10,15 +10,25 @@ use super::error::{Result, VkContext};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct SamplerDesc {
-    pub filter: vk::Filter,
-    pub address_mode: vk::SamplerAddressMode,
+    pub mag_filter: vk::Filter,
+    pub min_filter: vk::Filter,
+    /// `None`: sample only the base level.
+    pub mipmap_mode: Option<vk::SamplerMipmapMode>,
+    pub address_u: vk::SamplerAddressMode,
+    pub address_v: vk::SamplerAddressMode,
+    /// Maximum anisotropy (whole samples); 0 or 1 disables anisotropic filtering.
+    pub max_anisotropy: u32,
 }
 
 impl SamplerDesc {
     pub fn nearest_clamp() -> Self {
         Self {
-            filter: vk::Filter::NEAREST,
-            address_mode: vk::SamplerAddressMode::CLAMP_TO_EDGE,
+            mag_filter: vk::Filter::NEAREST,
+            min_filter: vk::Filter::NEAREST,
+            mipmap_mode: None,
+            address_u: vk::SamplerAddressMode::CLAMP_TO_EDGE,
+            address_v: vk::SamplerAddressMode::CLAMP_TO_EDGE,
+            max_anisotropy: 0,
         }
     }
 }
@@ -30,22 +40,23 @@ pub struct Sampler {
 
 impl Sampler {
     pub fn new(device: &Arc<Device>, desc: SamplerDesc, name: &str) -> Result<Self> {
+        let anisotropy = desc.max_anisotropy > 1 && desc.mipmap_mode.is_some();
         let info = vk::SamplerCreateInfo::default()
-            .mag_filter(desc.filter)
-            .min_filter(desc.filter)
-            .mipmap_mode(vk::SamplerMipmapMode::NEAREST)
-            .address_mode_u(desc.address_mode)
-            .address_mode_v(desc.address_mode)
-            .address_mode_w(desc.address_mode)
-            .max_lod(vk::LOD_CLAMP_NONE);
+            .mag_filter(desc.mag_filter)
+            .min_filter(desc.min_filter)
+            .mipmap_mode(desc.mipmap_mode.unwrap_or(vk::SamplerMipmapMode::NEAREST))
+            .address_mode_u(desc.address_u)
+            .address_mode_v(desc.address_v)
+            .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .anisotropy_enable(anisotropy)
+            .max_anisotropy(if anisotropy { desc.max_anisotropy as f32 } else { 1.0 })
+            // Without mipmapping the sampler stays on level 0 (glTF NEAREST / LINEAR min filters).
+            .max_lod(if desc.mipmap_mode.is_some() { vk::LOD_CLAMP_NONE } else { 0.0 });
         // SAFETY: valid device and create info.
         let raw = unsafe { device.raw.create_sampler(&info, None) }.context("vkCreateSampler")?;
         device.set_name(raw, name);
         device.count_created(ObjectKind::Sampler);
-        Ok(Self {
-            raw,
-            device: device.clone(),
-        })
+        Ok(Self { raw, device: device.clone() })
     }
 
     pub fn raw(&self) -> vk::Sampler {
@@ -55,7 +66,6 @@ impl Sampler {
 
 impl Drop for Sampler {
     fn drop(&mut self) {
-        self.device
-            .defer_destroy(ObjectKind::Sampler, Garbage::Sampler(self.raw));
+        self.device.defer_destroy(ObjectKind::Sampler, Garbage::Sampler(self.raw));
     }
 }

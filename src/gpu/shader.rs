@@ -23,8 +23,7 @@ impl<'a> ShaderModule<'a> {
             .map_err(|_| Error::InvalidShader(source.name))?;
         let info = vk::ShaderModuleCreateInfo::default().code(&words);
         // SAFETY: valid device; `words` is SPIR-V produced by build.rs.
-        let raw = unsafe { device.raw.create_shader_module(&info, None) }
-            .context("vkCreateShaderModule")?;
+        let raw = unsafe { device.raw.create_shader_module(&info, None) }.context("vkCreateShaderModule")?;
         device.set_name(raw, source.name);
         Ok(Self { raw, device })
     }

@@ -14,17 +14,8 @@ use super::format::bytes_per_texel;
 use super::image::Image;
 
 enum Copy {
-    Buffer {
-        staging: usize,
-        dst: vk::Buffer,
-        size: u64,
-    },
-    Image {
-        staging: usize,
-        dst: vk::Image,
-        extent: vk::Extent2D,
-        final_access: Access,
-    },
+    Buffer { staging: usize, dst: vk::Buffer, size: u64 },
+    Image { staging: usize, dst: vk::Image, extent: vk::Extent2D, mips: u32, final_access: Access },
 }
 
 /// Collects uploads and submits them as one batch.
@@ -36,11 +27,7 @@ pub struct Uploader {
 
 impl Uploader {
     pub fn new(device: &Arc<Device>) -> Self {
-        Self {
-            device: device.clone(),
-            staging: Vec::new(),
-            copies: Vec::new(),
-        }
+        Self { device: device.clone(), staging: Vec::new(), copies: Vec::new() }
     }
 
     fn stage(&mut self, bytes: &[u8], name: &str) -> Result<usize> {
@@ -55,40 +42,23 @@ impl Uploader {
     }
 
     /// A device-local buffer holding `bytes`, valid once `finish` returns.
-    pub fn buffer(
-        &mut self,
-        usage: vk::BufferUsageFlags,
-        bytes: &[u8],
-        name: &str,
-    ) -> Result<Buffer> {
-        let dst = Buffer::new(
-            &self.device,
-            BufferDesc::gpu_only(bytes.len() as u64, usage),
-            name,
-        )?;
+    pub fn buffer(&mut self, usage: vk::BufferUsageFlags, bytes: &[u8], name: &str) -> Result<Buffer> {
+        let dst = Buffer::new(&self.device, BufferDesc::gpu_only(bytes.len() as u64, usage), name)?;
         let staging = self.stage(bytes, name)?;
-        self.copies.push(Copy::Buffer {
-            staging,
-            dst: dst.raw,
-            size: bytes.len() as u64,
-        });
+        self.copies.push(Copy::Buffer { staging, dst: dst.raw, size: bytes.len() as u64 });
         Ok(dst)
     }
 
-    /// Fills mip 0 of a (TRANSFER_DST-capable) image with tightly packed texels and leaves it
-    /// in `final_access`.
-    pub fn image(
-        &mut self,
-        image: &Image,
-        bytes: &[u8],
-        final_access: Access,
-        name: &str,
-    ) -> Result<()> {
+    /// Fills mip 0 of a (TRANSFER_DST-capable) image with tightly packed texels, generates the
+    /// rest of its mip chain on the GPU with linear blits (an image with mips needs TRANSFER_SRC
+    /// usage and a format with linear-blit support), and leaves every level in `final_access`.
+    pub fn image(&mut self, image: &Image, bytes: &[u8], final_access: Access, name: &str) -> Result<()> {
         let staging = self.stage(bytes, name)?;
         self.copies.push(Copy::Image {
             staging,
             dst: image.raw,
             extent: image.extent(),
+            mips: image.desc.mip_levels,
             final_access,
         });
         Ok(())
@@ -103,53 +73,12 @@ impl Uploader {
             for copy in &self.copies {
                 match *copy {
                     Copy::Buffer { staging, dst, size } => {
-                        let region = vk::BufferCopy {
-                            src_offset: 0,
-                            dst_offset: 0,
-                            size,
-                        };
+                        let region = vk::BufferCopy { src_offset: 0, dst_offset: 0, size };
                         // SAFETY: both buffers are alive and large enough; cmd is recording.
-                        unsafe {
-                            device.raw.cmd_copy_buffer(
-                                cmd,
-                                self.staging[staging].raw,
-                                dst,
-                                &[region],
-                            )
-                        };
+                        unsafe { device.raw.cmd_copy_buffer(cmd, self.staging[staging].raw, dst, &[region]) };
                     }
-                    Copy::Image {
-                        staging,
-                        dst,
-                        extent,
-                        final_access,
-                    } => {
-                        let color = vk::ImageAspectFlags::COLOR;
-                        let to_dst = ImageBarrier {
-                            image: dst,
-                            aspect: color,
-                            from: Access::UNDEFINED,
-                            to: Access::TRANSFER_DST,
-                        };
-                        image_barriers(device, cmd, &[to_dst]);
-                        let region = image_region(extent);
-                        // SAFETY: the image is in TRANSFER_DST_OPTIMAL; staging holds the texels.
-                        unsafe {
-                            device.raw.cmd_copy_buffer_to_image(
-                                cmd,
-                                self.staging[staging].raw,
-                                dst,
-                                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                                &[region],
-                            )
-                        };
-                        let to_final = ImageBarrier {
-                            image: dst,
-                            aspect: color,
-                            from: Access::TRANSFER_DST,
-                            to: final_access,
-                        };
-                        image_barriers(device, cmd, &[to_final]);
+                    Copy::Image { staging, dst, extent, mips, final_access } => {
+                        record_image_upload(device, cmd, self.staging[staging].raw, dst, extent, mips, final_access);
                     }
                 }
             }
@@ -158,35 +87,111 @@ impl Uploader {
     }
 }
 
+fn level_barrier(image: vk::Image, level: u32, from: Access, to: Access) -> vk::ImageMemoryBarrier2<'static> {
+    vk::ImageMemoryBarrier2::default()
+        .src_stage_mask(from.stage)
+        .src_access_mask(from.access)
+        .old_layout(from.layout)
+        .dst_stage_mask(to.stage)
+        .dst_access_mask(to.access)
+        .new_layout(to.layout)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(image)
+        .subresource_range(
+            vk::ImageSubresourceRange::default()
+                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .base_mip_level(level)
+                .level_count(1)
+                .layer_count(1),
+        )
+}
+
+fn barriers(device: &Device, cmd: vk::CommandBuffer, barriers: &[vk::ImageMemoryBarrier2<'_>]) {
+    let info = vk::DependencyInfo::default().image_memory_barriers(barriers);
+    // SAFETY: cmd is recording; the image is alive for the upload.
+    unsafe { device.raw.cmd_pipeline_barrier2(cmd, &info) };
+}
+
+/// Copy to level 0, then blit level i−1 → i (each level moves TRANSFER_DST → TRANSFER_SRC once
+/// written and read), then every level to `final_access`.
+fn record_image_upload(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    staging: vk::Buffer,
+    image: vk::Image,
+    extent: vk::Extent2D,
+    mips: u32,
+    final_access: Access,
+) {
+    let all: Vec<_> = (0..mips).map(|l| level_barrier(image, l, Access::UNDEFINED, Access::TRANSFER_DST)).collect();
+    barriers(device, cmd, &all);
+    // SAFETY: level 0 is in TRANSFER_DST_OPTIMAL; staging holds its texels.
+    unsafe {
+        device.raw.cmd_copy_buffer_to_image(
+            cmd,
+            staging,
+            image,
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+            &[image_region(extent)],
+        )
+    };
+    let size = |level: u32| vk::Offset3D {
+        x: (extent.width >> level).max(1) as i32,
+        y: (extent.height >> level).max(1) as i32,
+        z: 1,
+    };
+    let layers = |level: u32| {
+        vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).mip_level(level).layer_count(1)
+    };
+    for level in 1..mips {
+        barriers(device, cmd, &[level_barrier(image, level - 1, Access::TRANSFER_DST, Access::TRANSFER_SRC)]);
+        let blit = vk::ImageBlit::default()
+            .src_subresource(layers(level - 1))
+            .src_offsets([vk::Offset3D::default(), size(level - 1)])
+            .dst_subresource(layers(level))
+            .dst_offsets([vk::Offset3D::default(), size(level)]);
+        // SAFETY: level−1 is TRANSFER_SRC, level is TRANSFER_DST; the caller only asks for mips
+        // on formats with linear-blit support.
+        unsafe {
+            device.raw.cmd_blit_image(
+                cmd,
+                image,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                image,
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &[blit],
+                vk::Filter::LINEAR,
+            )
+        };
+    }
+    let finals: Vec<_> = (0..mips)
+        .map(|l| {
+            let from = if l + 1 == mips { Access::TRANSFER_DST } else { Access::TRANSFER_SRC };
+            level_barrier(image, l, from, final_access)
+        })
+        .collect();
+    barriers(device, cmd, &finals);
+}
+
 fn image_region(extent: vk::Extent2D) -> vk::BufferImageCopy {
     vk::BufferImageCopy::default()
         .image_subresource(
-            vk::ImageSubresourceLayers::default()
-                .aspect_mask(vk::ImageAspectFlags::COLOR)
-                .layer_count(1),
+            vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).layer_count(1),
         )
-        .image_extent(vk::Extent3D {
-            width: extent.width,
-            height: extent.height,
-            depth: 1,
-        })
+        .image_extent(vk::Extent3D { width: extent.width, height: extent.height, depth: 1 })
 }
 
 /// Copies mip 0 of a colour image into host memory (tightly packed rows). The image is in
 /// `current` before and after.
 pub fn read_back_image(device: &Arc<Device>, image: &Image, current: Access) -> Result<Vec<u8>> {
-    let texel = bytes_per_texel(image.desc.format).ok_or_else(|| {
-        Error::Unsupported(format!("reading back {:?} images", image.desc.format))
-    })?;
+    let texel = bytes_per_texel(image.desc.format)
+        .ok_or_else(|| Error::Unsupported(format!("reading back {:?} images", image.desc.format)))?;
     let extent = image.extent();
     let size = extent.width as u64 * extent.height as u64 * texel as u64;
     let buffer = Buffer::new(device, BufferDesc::readback(size), "read-back")?;
     submit_and_wait(device, "read-back", |cmd| {
-        image_barriers(
-            device,
-            cmd,
-            &[ImageBarrier::new(image, current, Access::TRANSFER_SRC)],
-        );
+        image_barriers(device, cmd, &[ImageBarrier::new(image, current, Access::TRANSFER_SRC)]);
         // SAFETY: the image is in TRANSFER_SRC_OPTIMAL and the buffer holds `size` bytes.
         unsafe {
             device.raw.cmd_copy_image_to_buffer(
@@ -198,11 +203,7 @@ pub fn read_back_image(device: &Arc<Device>, image: &Image, current: Access) -> 
             )
         };
         transfer_to_host_barrier(device, cmd);
-        image_barriers(
-            device,
-            cmd,
-            &[ImageBarrier::new(image, Access::TRANSFER_SRC, current)],
-        );
+        image_barriers(device, cmd, &[ImageBarrier::new(image, Access::TRANSFER_SRC, current)]);
         Ok(())
     })?;
     Ok(buffer.mapped().expect("read-back buffers are host visible")[..size as usize].to_vec())

@@ -71,6 +71,8 @@ pub struct Surface {
     pub metallic: f64,
     /// Perceptual roughness, already passed through `clamp_roughness` by callers that shade.
     pub roughness: f64,
+    /// Dielectric F0 (0.04 at IOR 1.5; KHR_materials_ior changes it).
+    pub f0: f64,
 }
 
 /// glTF 2.0 Appendix B (DESIGN.md): (1−m)·[(1−F_d)·c/π + F_d·D·V] + m·F_m·D·V.
@@ -82,7 +84,7 @@ pub fn brdf_khronos(s: &Surface, v: DVec3, l: DVec3) -> DVec3 {
     let VoH = v.dot(h).clamp(0.0, 1.0);
     let alpha = s.roughness * s.roughness;
     let specular = D_GGX(NoH, alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha);
-    let f_d = F_Schlick_scalar(0.04, VoH);
+    let f_d = F_Schlick_scalar(s.f0, VoH);
     let f_m = F_Schlick(s.base_color, VoH);
     let dielectric = (1.0 - f_d) * s.base_color * Fd_Lambert() + DVec3::splat(f_d * specular);
     let metal = f_m * specular;
@@ -97,7 +99,7 @@ pub fn brdf_seed(s: &Surface, v: DVec3, l: DVec3) -> DVec3 {
     let NoH = s.normal.dot(h).max(0.0);
     let VoH = v.dot(h).max(0.0);
     let alpha = s.roughness * s.roughness;
-    let f0 = DVec3::splat(0.04).lerp(s.base_color, s.metallic);
+    let f0 = DVec3::splat(s.f0).lerp(s.base_color, s.metallic);
     let f = F_Schlick(f0, VoH);
     let g = G_Smith(NoV, NoL, k_punctual(s.roughness));
     let specular = D_GGX(NoH, alpha) * g * f / (4.0 * NoV * NoL + 0.001);

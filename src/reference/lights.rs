@@ -11,9 +11,7 @@ use crate::settings::BrdfVariant;
 pub fn range_attenuation(range: Option<f64>, distance: f64) -> f64 {
     let inv_square = 1.0 / (distance * distance);
     match range {
-        Some(range) if range > 0.0 => {
-            (1.0 - (distance / range).powi(4)).clamp(0.0, 1.0) * inv_square
-        }
+        Some(range) if range > 0.0 => (1.0 - (distance / range).powi(4)).clamp(0.0, 1.0) * inv_square,
         _ => inv_square,
     }
 }
@@ -37,13 +35,8 @@ pub fn incident(light: &Light, position: DVec3) -> (DVec3, DVec3) {
             let distance = to_light.length();
             let l = to_light / distance;
             let mut attenuation = range_attenuation(light.range.map(f64::from), distance);
-            if let LightKind::Spot {
-                inner_cone,
-                outer_cone,
-            } = light.kind
-            {
-                attenuation *=
-                    spot_attenuation(direction.dot(-l), inner_cone as f64, outer_cone as f64);
+            if let LightKind::Spot { inner_cone, outer_cone } = light.kind {
+                attenuation *= spot_attenuation(direction.dot(-l), inner_cone as f64, outer_cone as f64);
             }
             (color * attenuation, l)
         }
@@ -51,13 +44,7 @@ pub fn incident(light: &Light, position: DVec3) -> (DVec3, DVec3) {
 }
 
 /// Outgoing radiance Σ f(l, v)·E·(n·l) over the lights at a surface point.
-pub fn shade(
-    variant: BrdfVariant,
-    surface: &Surface,
-    position: DVec3,
-    v: DVec3,
-    lights: &[Light],
-) -> DVec3 {
+pub fn shade(variant: BrdfVariant, surface: &Surface, position: DVec3, v: DVec3, lights: &[Light]) -> DVec3 {
     lights
         .iter()
         .map(|light| {

@@ -46,10 +46,7 @@ pub fn ndf_projected_area(alpha: f64) -> f64 {
 /// they fold backward-grazing light directions onto h ≈ n, next to the peak.)
 pub fn directional_albedo(variant: BrdfVariant, surface: &Surface, n_dot_v: f64) -> DVec3 {
     let n = DVec3::Z;
-    let s = Surface {
-        normal: n,
-        ..*surface
-    };
+    let s = Surface { normal: n, ..*surface };
     let v = DVec3::new((1.0 - n_dot_v * n_dot_v).max(0.0).sqrt(), 0.0, n_dot_v);
     let r = DVec3::new(-v.x, -v.y, v.z);
     let t1 = r.cross(DVec3::Y).normalize();
@@ -57,10 +54,7 @@ pub fn directional_albedo(variant: BrdfVariant, surface: &Surface, n_dot_v: f64)
     let alpha = s.roughness * s.roughness;
     let azimuths = 256;
     let mut sum = DVec3::ZERO;
-    for (theta, w_theta) in polar_nodes(alpha, 96)
-        .into_iter()
-        .chain(polar_nodes_far(128))
-    {
+    for (theta, w_theta) in polar_nodes(alpha, 96).into_iter().chain(polar_nodes_far(128)) {
         let (sin_t, cos_t) = theta.sin_cos();
         for j in 0..azimuths {
             let phi = (j as f64 + 0.5) * TAU / azimuths as f64;

@@ -44,10 +44,7 @@ impl RadianceImage {
 pub fn pixel_ray(camera: &Camera, width: u32, height: u32, x: u32, y: u32) -> DVec3 {
     let eye = camera.eye.as_dvec3();
     let forward = (camera.target.as_dvec3() - eye).normalize();
-    assert!(
-        forward.dot(DVec3::Y).abs() < 0.9999,
-        "the oracle supports non-vertical views only"
-    );
+    assert!(forward.dot(DVec3::Y).abs() < 0.9999, "the oracle supports non-vertical views only");
     let right = forward.cross(DVec3::Y).normalize();
     let up = right.cross(forward);
     let tan_half = (camera.fov_y as f64 * 0.5).tan();
@@ -87,6 +84,7 @@ pub fn render_sphere(
         base_color: material.base_color.truncate().as_dvec3(),
         metallic: (material.metallic as f64).clamp(0.0, 1.0),
         roughness: clamp_roughness(material.roughness as f64),
+        f0: material.dielectric_f0() as f64,
     };
     let mut pixels = Vec::with_capacity((width * height) as usize);
     for y in 0..height {
@@ -95,15 +93,11 @@ pub fn render_sphere(
             pixels.push(intersect(eye, direction, sphere).map(|t| {
                 let position = eye + direction * t;
                 let normal = (position - sphere.center).normalize();
-                let radiance = shade(variant, &surface(normal), position, -direction, lights)
-                    + material.emissive.as_dvec3();
+                let radiance =
+                    shade(variant, &surface(normal), position, -direction, lights) + material.emissive.as_dvec3();
                 radiance * exposure
             }));
         }
     }
-    RadianceImage {
-        width,
-        height,
-        pixels,
-    }
+    RadianceImage { width, height, pixels }
 }

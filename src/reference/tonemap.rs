@@ -7,17 +7,15 @@ use crate::settings::Tonemap;
 
 /// Stephen Hill's ACES fit (BakingLab ACES.hlsl), with three.js's 1/0.6 exposure scale.
 pub fn aces(color: DVec3) -> DVec3 {
-    let input = DMat3::from_cols_array(&[
-        0.59719, 0.35458, 0.04823, 0.07600, 0.90834, 0.01566, 0.02840, 0.13383, 0.83777,
-    ])
-    .transpose();
+    let input =
+        DMat3::from_cols_array(&[0.59719, 0.35458, 0.04823, 0.07600, 0.90834, 0.01566, 0.02840, 0.13383, 0.83777])
+            .transpose();
     let output = DMat3::from_cols_array(&[
         1.60475, -0.53108, -0.07367, -0.10208, 1.10813, -0.00605, -0.00327, -0.07276, 1.07602,
     ])
     .transpose();
     let v = input * (color / 0.6);
-    let rrt_odt =
-        |x: f64| (x * (x + 0.0245786) - 0.000090537) / (x * (0.983729 * x + 0.4329510) + 0.238081);
+    let rrt_odt = |x: f64| (x * (x + 0.0245786) - 0.000090537) / (x * (0.983729 * x + 0.4329510) + 0.238081);
     (output * DVec3::new(rrt_odt(v.x), rrt_odt(v.y), rrt_odt(v.z))).clamp(DVec3::ZERO, DVec3::ONE)
 }
 
@@ -36,9 +34,7 @@ pub fn neutral(color: DVec3) -> DVec3 {
     let new_peak = 1.0 - d * d / (peak + d - START_COMPRESSION);
     let color = color * (new_peak / peak);
     let g = 1.0 - 1.0 / (DESATURATION * (peak - new_peak) + 1.0);
-    color
-        .lerp(DVec3::splat(new_peak), g)
-        .clamp(DVec3::ZERO, DVec3::ONE)
+    color.lerp(DVec3::splat(new_peak), g).clamp(DVec3::ZERO, DVec3::ONE)
 }
 
 /// Rows of the AgX inset matrix (three.js / Filament), applied to linear Rec.2020.
@@ -66,9 +62,7 @@ const AGX_OUTSET_INV_ROWS: [f64; 9] = [
     0.801379391839686,
 ];
 /// ITU-R BT.2407 linear Rec.2020 → linear Rec.709, row-major.
-const REC2020_TO_REC709_ROWS: [f64; 9] = [
-    1.6605, -0.5876, -0.0728, -0.1246, 1.1329, -0.0083, -0.0182, -0.1006, 1.1187,
-];
+const REC2020_TO_REC709_ROWS: [f64; 9] = [1.6605, -0.5876, -0.0728, -0.1246, 1.1329, -0.0083, -0.0182, -0.1006, 1.1187];
 
 fn rows(r: &[f64; 9]) -> DMat3 {
     DMat3::from_cols_array(r).transpose()
@@ -84,22 +78,12 @@ pub fn agx(color: DVec3) -> DVec3 {
     let v = rows(&AGX_INSET_ROWS) * v;
     let encode = |x: f64| ((x.max(1e-10).log2() - MIN_EV) / (MAX_EV - MIN_EV)).clamp(0.0, 1.0);
     let sigmoid = |x: f64| {
-        15.5 * x.powi(6) - 40.14 * x.powi(5) + 31.96 * x.powi(4) - 6.868 * x.powi(3)
-            + 0.4298 * x.powi(2)
-            + 0.1191 * x
+        15.5 * x.powi(6) - 40.14 * x.powi(5) + 31.96 * x.powi(4) - 6.868 * x.powi(3) + 0.4298 * x.powi(2) + 0.1191 * x
             - 0.00232
     };
-    let v = DVec3::new(
-        sigmoid(encode(v.x)),
-        sigmoid(encode(v.y)),
-        sigmoid(encode(v.z)),
-    );
+    let v = DVec3::new(sigmoid(encode(v.x)), sigmoid(encode(v.y)), sigmoid(encode(v.z)));
     let v = rows(&AGX_OUTSET_INV_ROWS).inverse() * v;
-    let v = DVec3::new(
-        v.x.max(0.0).powf(2.2),
-        v.y.max(0.0).powf(2.2),
-        v.z.max(0.0).powf(2.2),
-    );
+    let v = DVec3::new(v.x.max(0.0).powf(2.2), v.y.max(0.0).powf(2.2), v.z.max(0.0).powf(2.2));
     (to_709 * v).clamp(DVec3::ZERO, DVec3::ONE)
 }
 
@@ -136,11 +120,7 @@ mod tests {
     fn matrices_preserve_white() {
         // Transcription check: the AgX inset/outset and colour-space matrices map white to
         // white (each row sums to 1), which catches a transposed table.
-        for m in [
-            &AGX_INSET_ROWS,
-            &AGX_OUTSET_INV_ROWS,
-            &REC2020_TO_REC709_ROWS,
-        ] {
+        for m in [&AGX_INSET_ROWS, &AGX_OUTSET_INV_ROWS, &REC2020_TO_REC709_ROWS] {
             let white = rows(m) * DVec3::ONE;
             assert!((white - DVec3::ONE).abs().max_element() < 2e-4, "{white:?}");
         }

@@ -19,25 +19,19 @@ pub struct FrameTargets {
 }
 
 impl FrameTargets {
-    pub fn new(
-        device: &Arc<Device>,
-        extent: vk::Extent2D,
-        samples: vk::SampleCountFlags,
-    ) -> Result<Self> {
+    pub fn new(device: &Arc<Device>, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> Result<Self> {
         let (w, h) = (extent.width, extent.height);
         let msaa_color = if samples == vk::SampleCountFlags::TYPE_1 {
             None
         } else {
-            let desc = ImageDesc::d2(w, h, HDR_FORMAT).samples(samples).usage(
-                vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT,
-            );
+            let desc = ImageDesc::d2(w, h, HDR_FORMAT)
+                .samples(samples)
+                .usage(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT);
             Some(Image::new(device, desc, "msaa colour")?)
         };
         let depth = Image::new(
             device,
-            ImageDesc::d2(w, h, DEPTH_FORMAT)
-                .samples(samples)
-                .usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT),
+            ImageDesc::d2(w, h, DEPTH_FORMAT).samples(samples).usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT),
             "depth",
         )?;
         let hdr = Image::new(
@@ -49,12 +43,7 @@ impl FrameTargets {
             ),
             "hdr resolve",
         )?;
-        Ok(Self {
-            msaa_color,
-            depth,
-            hdr,
-            samples,
-        })
+        Ok(Self { msaa_color, depth, hdr, samples })
     }
 
     pub fn matches(&self, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> bool {

@@ -1,16 +1,17 @@
-//! `GpuScene`: a `scene::Scene` uploaded into vertex/index buffers and a material table.
+//! `GpuScene`: a `scene::Scene` uploaded into vertex/index buffers, textures, a material table
+//! and one descriptor set per material.
 
 use std::sync::Arc;
 
 use ash::vk;
+use glam::Vec3;
 
 use super::gpu_types::{DrawConstants, GpuMaterial, Vertex};
-use crate::gpu::descriptors::{
-    write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite,
-};
+use super::textures::{Fallback, GpuTextures};
+use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Buffer, Device, Result};
-use crate::scene::{Aabb, Light, Material, Mesh, Scene};
+use crate::scene::{Aabb, AlphaMode, Camera, Light, Material, Mesh, Scene};
 use crate::shader_interface as si;
 
 pub(crate) struct GpuMesh {
@@ -21,87 +22,115 @@ pub(crate) struct GpuMesh {
 
 pub(crate) struct Draw {
     pub mesh: usize,
+    pub material: usize,
     pub constants: DrawConstants,
+    pub double_sided: bool,
+    /// A mirroring transform (negative determinant) reverses the winding.
+    pub mirrored: bool,
+    pub blend: bool,
+    /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
+    pub center: Vec3,
 }
 
 pub struct GpuScene {
     pub(crate) meshes: Vec<GpuMesh>,
     pub(crate) draws: Vec<Draw>,
-    pub(crate) material_set: vk::DescriptorSet,
+    pub(crate) material_sets: Vec<vk::DescriptorSet>,
     /// The scene's own lights (the caller decides whether to use them).
     pub lights: Vec<Light>,
+    pub cameras: Vec<Camera>,
     pub bounds: Aabb,
-    pub background: Option<glam::Vec3>,
+    pub background: Option<Vec3>,
     pub triangle_count: usize,
+    /// Problems found while uploading (downscaled textures, skipped instances).
+    pub warnings: Vec<String>,
+    _textures: GpuTextures,
     _materials: Buffer,
     _pool: DescriptorPool,
 }
 
 impl GpuScene {
-    pub(crate) fn upload(
-        device: &Arc<Device>,
-        scene: &Scene,
-        material_layout: &DescriptorSetLayout,
-    ) -> Result<Self> {
+    pub(crate) fn upload(device: &Arc<Device>, scene: &Scene, material_layout: &DescriptorSetLayout) -> Result<Self> {
         let mut uploader = Uploader::new(device);
         let mut meshes = Vec::with_capacity(scene.meshes.len());
         for (i, mesh) in scene.meshes.iter().enumerate() {
             meshes.push(upload_mesh(&mut uploader, mesh, i)?);
         }
-        let mut materials: Vec<GpuMaterial> =
-            scene.materials.iter().map(GpuMaterial::from).collect();
+        let mut materials: Vec<Material> = scene.materials.clone();
         if materials.is_empty() {
-            materials.push(GpuMaterial::from(&Material::default()));
+            materials.push(Material::default());
         }
+        let gpu_materials: Vec<GpuMaterial> = materials.iter().map(GpuMaterial::from).collect();
         let material_buffer = uploader.buffer(
             vk::BufferUsageFlags::STORAGE_BUFFER,
-            bytemuck::cast_slice(&materials),
+            bytemuck::cast_slice(&gpu_materials),
             "material table",
         )?;
+        let textures = GpuTextures::upload(device, scene, &mut uploader)?;
         uploader.finish()?;
+        let mut warnings = textures.warnings.clone();
 
         let mut draws = Vec::with_capacity(scene.instances.len());
         for instance in &scene.instances {
             let in_range = instance.mesh < meshes.len() && instance.material < materials.len();
             if !in_range || meshes[instance.mesh].index_count == 0 {
-                log::warn!(
-                    "skipping an instance with mesh {} / material {}",
-                    instance.mesh,
-                    instance.material
-                );
+                warnings
+                    .push(format!("skipped an instance of mesh {} / material {}", instance.mesh, instance.material));
                 continue;
             }
+            let material = &materials[instance.material];
             draws.push(Draw {
                 mesh: instance.mesh,
+                material: instance.material,
                 constants: DrawConstants::new(instance.transform, instance.material as u32),
+                double_sided: material.double_sided,
+                mirrored: instance.transform.determinant() < 0.0,
+                blend: material.alpha_mode == AlphaMode::Blend,
+                center: scene.meshes[instance.mesh].bounds().transformed(&instance.transform).center(),
             });
         }
 
+        let count = materials.len() as u32;
         let pool = DescriptorPool::new(
             device,
-            1,
-            &[(vk::DescriptorType::STORAGE_BUFFER, 1)],
-            "scene descriptors",
+            count,
+            &[(vk::DescriptorType::STORAGE_BUFFER, count), (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 5 * count)],
+            "material descriptors",
         )?;
-        let material_set = pool.allocate(material_layout, "scene material set")?;
-        write_descriptors(
-            device,
-            material_set,
-            &[DescriptorWrite::StorageBuffer {
+        let mut material_sets = Vec::with_capacity(materials.len());
+        for (i, m) in materials.iter().enumerate() {
+            let set = pool.allocate(material_layout, &format!("material set {i} '{}'", m.name))?;
+            let slots = [
+                (si::BINDING_BASE_COLOR_TEXTURE, m.base_color_texture, true, Fallback::White),
+                (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, m.metallic_roughness_texture, false, Fallback::White),
+                (si::BINDING_NORMAL_TEXTURE, m.normal_texture, false, Fallback::FlatNormal),
+                (si::BINDING_OCCLUSION_TEXTURE, m.occlusion_texture, false, Fallback::White),
+                (si::BINDING_EMISSIVE_TEXTURE, m.emissive_texture, true, Fallback::White),
+            ];
+            let mut writes = vec![DescriptorWrite::StorageBuffer {
                 binding: si::BINDING_MATERIALS,
                 buffer: &material_buffer,
                 offset: 0,
                 range: vk::WHOLE_SIZE,
-            }],
-        );
+            }];
+            for (binding, slot, srgb, fallback) in slots {
+                let (image, sampler) = textures.resolve(scene, slot, srgb, fallback);
+                writes.push(DescriptorWrite::SampledImage { binding, image, sampler });
+            }
+            write_descriptors(device, set, &writes);
+            material_sets.push(set);
+        }
         Ok(Self {
             meshes,
             draws,
-            material_set,
+            material_sets,
             lights: scene.lights.clone(),
+            cameras: scene.cameras.clone(),
             bounds: scene.bounds(),
             background: scene.background,
             triangle_count: scene.triangle_count(),
+            warnings,
+            _textures: textures,
             _materials: material_buffer,
             _pool: pool,
         })
@@ -112,13 +141,11 @@ fn upload_mesh(uploader: &mut Uploader, mesh: &Mesh, index: usize) -> Result<Gpu
     let vertices: Vec<Vertex> = (0..mesh.positions.len())
         .map(|i| Vertex {
             position: mesh.positions[i].to_array(),
-            normal: mesh
-                .normals
-                .get(i)
-                .copied()
-                .unwrap_or(glam::Vec3::Z)
-                .to_array(),
+            normal: mesh.normals.get(i).copied().unwrap_or(Vec3::Z).to_array(),
+            tangent: mesh.tangents.get(i).copied().unwrap_or(glam::Vec4::ZERO).to_array(),
             uv0: mesh.uv0.get(i).copied().unwrap_or_default().to_array(),
+            uv1: mesh.uv1.get(i).copied().unwrap_or_default().to_array(),
+            color: mesh.colors.get(i).copied().unwrap_or(glam::Vec4::ONE).to_array(),
         })
         .collect();
     let vertex_buffer = uploader.buffer(
@@ -131,9 +158,5 @@ fn upload_mesh(uploader: &mut Uploader, mesh: &Mesh, index: usize) -> Result<Gpu
         bytemuck::cast_slice(&mesh.indices),
         &format!("mesh {index} indices"),
     )?;
-    Ok(GpuMesh {
-        vertices: vertex_buffer,
-        indices: index_buffer,
-        index_count: mesh.indices.len() as u32,
-    })
+    Ok(GpuMesh { vertices: vertex_buffer, indices: index_buffer, index_count: mesh.indices.len() as u32 })
 }

@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4};
 
-use crate::scene::{Light, LightKind, Material};
+use crate::scene::{AlphaMode, Light, LightKind, Material};
 use crate::shader_interface as si;
 
 /// std140 `FrameUniforms`.
@@ -43,10 +43,7 @@ impl From<&Light> for GpuLight {
         let (kind, spot_scale, spot_offset) = match light.kind {
             LightKind::Directional => (si::LIGHT_DIRECTIONAL, 0.0, 0.0),
             LightKind::Point => (si::LIGHT_POINT, 0.0, 0.0),
-            LightKind::Spot {
-                inner_cone,
-                outer_cone,
-            } => {
+            LightKind::Spot { inner_cone, outer_cone } => {
                 // KHR_lights_punctual: scale = 1 / max(0.001, cos inner − cos outer),
                 // offset = −cos outer · scale, so that t = cos θ · scale + offset.
                 let (cos_inner, cos_outer) = (inner_cone.cos() as f64, outer_cone.cos() as f64);
@@ -77,22 +74,67 @@ pub struct GpuMaterial {
     pub emissive: [f32; 3],
     pub metallic: f32,
     pub roughness: f32,
-    pub _pad0: f32,
-    pub _pad1: f32,
-    pub _pad2: f32,
+    pub normal_scale: f32,
+    pub occlusion_strength: f32,
+    pub alpha_cutoff: f32,
+    pub flags: u32,
+    pub dielectric_f0: f32,
+    pub _pad0: u32,
+    pub _pad1: u32,
+    pub tex_coords: [u32; 4],
+    pub tex_coords_emissive: [u32; 4],
+    pub uv_transforms: [[f32; 4]; 10],
 }
-const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 48);
+const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 256);
 
 impl From<&Material> for GpuMaterial {
     fn from(m: &Material) -> Self {
+        let slots = [
+            m.base_color_texture,
+            m.metallic_roughness_texture,
+            m.normal_texture,
+            m.occlusion_texture,
+            m.emissive_texture,
+        ];
+        let mut uv_transforms = [[0.0; 4]; 10];
+        let mut tex_coords = [0u32; 5];
+        for (i, slot) in slots.iter().enumerate() {
+            let matrix = slot.map(|t| t.transform.matrix()).unwrap_or(glam::Mat3::IDENTITY);
+            // Rows of the 3×2 affine UV transform (the matrix is column-major).
+            uv_transforms[2 * i] = [matrix.x_axis.x, matrix.y_axis.x, matrix.z_axis.x, 0.0];
+            uv_transforms[2 * i + 1] = [matrix.x_axis.y, matrix.y_axis.y, matrix.z_axis.y, 0.0];
+            tex_coords[i] = slot.map_or(0, |t| t.tex_coord.min(1));
+        }
+        let mut flags = 0;
+        if m.unlit {
+            flags |= si::MATERIAL_UNLIT;
+        }
+        let alpha_cutoff = match m.alpha_mode {
+            AlphaMode::Mask(cutoff) => {
+                flags |= si::MATERIAL_ALPHA_MASK;
+                cutoff
+            }
+            AlphaMode::Blend => {
+                flags |= si::MATERIAL_ALPHA_BLEND;
+                0.0
+            }
+            AlphaMode::Opaque => 0.0,
+        };
         Self {
             base_color: m.base_color.to_array(),
             emissive: m.emissive.to_array(),
             metallic: m.metallic,
             roughness: m.roughness,
-            _pad0: 0.0,
-            _pad1: 0.0,
-            _pad2: 0.0,
+            normal_scale: m.normal_scale,
+            occlusion_strength: m.occlusion_strength,
+            alpha_cutoff,
+            flags,
+            dielectric_f0: m.dielectric_f0(),
+            _pad0: 0,
+            _pad1: 0,
+            tex_coords: [tex_coords[0], tex_coords[1], tex_coords[2], tex_coords[3]],
+            tex_coords_emissive: [tex_coords[4], 0, 0, 0],
+            uv_transforms,
         }
     }
 }
@@ -113,24 +155,23 @@ impl DrawConstants {
         let normal = Mat3::from_mat4(model).inverse().transpose();
         Self {
             model: model.to_cols_array_2d(),
-            normal_matrix: [
-                normal.x_axis.extend(0.0),
-                normal.y_axis.extend(0.0),
-                normal.z_axis.extend(0.0),
-            ]
-            .map(|c| c.to_array()),
+            normal_matrix: [normal.x_axis.extend(0.0), normal.y_axis.extend(0.0), normal.z_axis.extend(0.0)]
+                .map(|c| c.to_array()),
             material_index,
             _pad: [0; 3],
         }
     }
 }
 
-/// Interleaved vertex (locations LOCATION_POSITION, LOCATION_NORMAL, LOCATION_UV0).
+/// Interleaved vertex (locations LOCATION_POSITION … LOCATION_COLOR).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct Vertex {
     pub position: [f32; 3],
     pub normal: [f32; 3],
+    pub tangent: [f32; 4],
     pub uv0: [f32; 2],
+    pub uv1: [f32; 2],
+    pub color: [f32; 4],
 }
-const _: () = assert!(std::mem::size_of::<Vertex>() == 32);
+const _: () = assert!(std::mem::size_of::<Vertex>() == 72);

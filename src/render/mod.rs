@@ -7,6 +7,7 @@ pub mod gpu_types;
 pub mod passes;
 pub mod shaders;
 pub mod target;
+pub mod textures;
 
 use std::sync::Arc;
 
@@ -43,13 +44,7 @@ pub struct FrameSettings {
 
 impl Default for FrameSettings {
     fn default() -> Self {
-        Self {
-            brdf: BrdfVariant::Khronos,
-            tonemap: Tonemap::Neutral,
-            exposure: 1.0,
-            background: None,
-            msaa: 4,
-        }
+        Self { brdf: BrdfVariant::Khronos, tonemap: Tonemap::Neutral, exposure: 1.0, background: None, msaa: 4 }
     }
 }
 
@@ -75,28 +70,27 @@ impl Renderer {
                     vk::DescriptorType::UNIFORM_BUFFER,
                     vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
                 ),
-                (
-                    si::BINDING_LIGHTS,
-                    vk::DescriptorType::STORAGE_BUFFER,
-                    vk::ShaderStageFlags::FRAGMENT,
-                ),
+                (si::BINDING_LIGHTS, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::FRAGMENT),
             ],
             "frame set layout",
         )?;
+        let fragment = vk::ShaderStageFlags::FRAGMENT;
+        let sampled = vk::DescriptorType::COMBINED_IMAGE_SAMPLER;
         let scene_layout = DescriptorSetLayout::new(
             device,
-            &[(
-                si::BINDING_MATERIALS,
-                vk::DescriptorType::STORAGE_BUFFER,
-                vk::ShaderStageFlags::FRAGMENT,
-            )],
-            "scene set layout",
+            &[
+                (si::BINDING_MATERIALS, vk::DescriptorType::STORAGE_BUFFER, fragment),
+                (si::BINDING_BASE_COLOR_TEXTURE, sampled, fragment),
+                (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, sampled, fragment),
+                (si::BINDING_NORMAL_TEXTURE, sampled, fragment),
+                (si::BINDING_OCCLUSION_TEXTURE, sampled, fragment),
+                (si::BINDING_EMISSIVE_TEXTURE, sampled, fragment),
+            ],
+            "material set layout",
         )?;
         let forward = PbrForwardPass::new(device, &frame_layout, &scene_layout)?;
         let tonemap = TonemapPass::new(device)?;
-        let slots = (0..FRAMES_IN_FLIGHT)
-            .map(|i| FrameSlot::new(device, i))
-            .collect::<Result<Vec<_>>>()?;
+        let slots = (0..FRAMES_IN_FLIGHT).map(|i| FrameSlot::new(device, i)).collect::<Result<Vec<_>>>()?;
         Ok(Self {
             forward,
             tonemap,
@@ -119,11 +113,8 @@ impl Renderer {
         let supported = self.device.info.color_sample_counts;
         let mut best: u32 = 1;
         for candidate in [1u32, 2, 4, 8, 16, 32, 64] {
-            let flags =
-                sample_count_flags(candidate).expect("powers of two up to 64 are sample counts");
-            if supported.contains(flags)
-                && candidate.abs_diff(requested) <= best.abs_diff(requested)
-            {
+            let flags = sample_count_flags(candidate).expect("powers of two up to 64 are sample counts");
+            if supported.contains(flags) && candidate.abs_diff(requested) <= best.abs_diff(requested) {
                 best = candidate;
             }
         }
@@ -148,11 +139,8 @@ impl Renderer {
         let samples = sample_count_flags(settings.msaa)
             .filter(|s| self.device.info.color_sample_counts.contains(*s))
             .ok_or_else(|| {
-                Error::Unsupported(format!(
-                    "{}x MSAA is not supported by this device",
-                    settings.msaa
-                ))
-            })?;
+            Error::Unsupported(format!("{}x MSAA is not supported by this device", settings.msaa))
+        })?;
         if lights.len() > si::MAX_LIGHTS as usize {
             return Err(Error::Unsupported(format!(
                 "{} lights exceed the limit of {} per frame",
@@ -160,11 +148,7 @@ impl Renderer {
                 si::MAX_LIGHTS
             )));
         }
-        if !self
-            .targets
-            .as_ref()
-            .is_some_and(|t| t.matches(target.extent, samples))
-        {
+        if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples)) {
             // Old targets are dropped into the deletion queue, never waited on here.
             self.targets = Some(FrameTargets::new(&self.device, target.extent, samples)?);
         }
@@ -190,11 +174,7 @@ impl Renderer {
         };
         let gpu_lights: Vec<GpuLight> = lights.iter().map(GpuLight::from).collect();
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
-        let light_bytes: &[u8] = if gpu_lights.is_empty() {
-            &[0u8; 64]
-        } else {
-            bytemuck::cast_slice(&gpu_lights)
-        };
+        let light_bytes: &[u8] = if gpu_lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(&gpu_lights) };
         let (light_offset, light_size) = slot.ring.push(light_bytes)?;
         let frame_set = slot.descriptors.allocate(&self.frame_layout, "frame set")?;
         write_descriptors(
@@ -216,21 +196,12 @@ impl Renderer {
             ],
         );
 
-        let targets = self
-            .targets
-            .as_ref()
-            .expect("frame targets were created above");
-        let ctx = FrameCtx {
-            cmd,
-            descriptors: &slot.descriptors,
-            extent: target.extent,
-        };
+        let targets = self.targets.as_ref().expect("frame targets were created above");
+        let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         slot.time_begin(cmd);
         let clear = clear_value(settings.background, settings.exposure);
-        self.forward
-            .record(&ctx, targets, scene, frame_set, settings.brdf, clear)?;
-        self.tonemap
-            .record(&ctx, &targets.hdr, target, settings.tonemap)?;
+        self.forward.record(&ctx, targets, scene, frame_set, camera.view(), settings.brdf, clear)?;
+        self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
         slot.time_end(cmd);
         slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], &[], &[])?;
@@ -253,33 +224,18 @@ impl Renderer {
     /// RGBA f32, rows top to bottom.
     pub fn read_back_hdr(&mut self) -> Result<Vec<[f32; 4]>> {
         self.finish()?;
-        let targets = self
-            .targets
-            .as_ref()
-            .ok_or_else(|| Error::Unsupported("no frame was rendered yet".into()))?;
+        let targets = self.targets.as_ref().ok_or_else(|| Error::Unsupported("no frame was rendered yet".into()))?;
         let bytes = read_back_image(&self.device, &targets.hdr, Access::FRAGMENT_SAMPLED)?;
         Ok(bytes
             .chunks_exact(8)
-            .map(|t| {
-                std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32())
-            })
+            .map(|t| std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32()))
             .collect())
     }
 
     /// Runs only the tone-map pass over caller-supplied linear RGBA pixels (premultiplied
     /// alpha, rows top to bottom), returning RGBA8. For tests and tools.
-    pub fn tonemap_pixels(
-        &mut self,
-        pixels: &[[f32; 4]],
-        width: u32,
-        height: u32,
-        op: Tonemap,
-    ) -> Result<Vec<u8>> {
-        assert_eq!(
-            pixels.len(),
-            (width * height) as usize,
-            "tonemap_pixels: pixel count matches size"
-        );
+    pub fn tonemap_pixels(&mut self, pixels: &[[f32; 4]], width: u32, height: u32, op: Tonemap) -> Result<Vec<u8>> {
+        assert_eq!(pixels.len(), (width * height) as usize, "tonemap_pixels: pixel count matches size");
         let source = Image::new(
             &self.device,
             ImageDesc::d2(width, height, vk::Format::R32G32B32A32_SFLOAT)
@@ -287,12 +243,7 @@ impl Renderer {
             "tonemap test source",
         )?;
         let mut uploader = Uploader::new(&self.device);
-        uploader.image(
-            &source,
-            bytemuck::cast_slice(pixels),
-            Access::FRAGMENT_SAMPLED,
-            "tonemap test source",
-        )?;
+        uploader.image(&source, bytemuck::cast_slice(pixels), Access::FRAGMENT_SAMPLED, "tonemap test source")?;
         uploader.finish()?;
         let output = OffscreenTarget::new(&self.device, width, height)?;
 
@@ -301,11 +252,7 @@ impl Renderer {
         let slot = &mut self.slots[slot_index];
         let cmd = slot.begin(&self.device)?;
         self.gpu_times_ms.extend(slot.last_gpu_ms.take());
-        let ctx = FrameCtx {
-            cmd,
-            descriptors: &slot.descriptors,
-            extent: output.image.extent(),
-        };
+        let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: output.image.extent() };
         self.tonemap.record(&ctx, &source, &output.target(), op)?;
         slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], &[], &[])?;

@@ -6,27 +6,10 @@ mod spirv {
     include!(concat!(env!("OUT_DIR"), "/shaders.rs"));
 }
 
-pub const PBR_FORWARD_VERT: ShaderSource = ShaderSource {
-    name: "pbr_forward.vert",
-    spirv: spirv::PBR_FORWARD_VERT,
-};
-pub const PBR_FORWARD_FRAG: ShaderSource = ShaderSource {
-    name: "pbr_forward.frag",
-    spirv: spirv::PBR_FORWARD_FRAG,
-};
-pub const FULLSCREEN_VERT: ShaderSource = ShaderSource {
-    name: "fullscreen.vert",
-    spirv: spirv::FULLSCREEN_VERT,
-};
-pub const TONEMAP_FRAG: ShaderSource = ShaderSource {
-    name: "tonemap.frag",
-    spirv: spirv::TONEMAP_FRAG,
-};
+pub const PBR_FORWARD_VERT: ShaderSource = ShaderSource { name: "pbr_forward.vert", spirv: spirv::PBR_FORWARD_VERT };
+pub const PBR_FORWARD_FRAG: ShaderSource = ShaderSource { name: "pbr_forward.frag", spirv: spirv::PBR_FORWARD_FRAG };
+pub const FULLSCREEN_VERT: ShaderSource = ShaderSource { name: "fullscreen.vert", spirv: spirv::FULLSCREEN_VERT };
+pub const TONEMAP_FRAG: ShaderSource = ShaderSource { name: "tonemap.frag", spirv: spirv::TONEMAP_FRAG };
 
 /// Every embedded shader, for tests that reflect over them.
-pub const ALL: &[ShaderSource] = &[
-    PBR_FORWARD_VERT,
-    PBR_FORWARD_FRAG,
-    FULLSCREEN_VERT,
-    TONEMAP_FRAG,
-];
+pub const ALL: &[ShaderSource] = &[PBR_FORWARD_VERT, PBR_FORWARD_FRAG, FULLSCREEN_VERT, TONEMAP_FRAG];

@@ -30,9 +30,7 @@ impl OffscreenTarget {
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self> {
         let desc = ImageDesc::d2(width, height, Self::FORMAT)
             .usage(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC);
-        Ok(Self {
-            image: Image::new(device, desc, "offscreen target")?,
-        })
+        Ok(Self { image: Image::new(device, desc, "offscreen target")? })
     }
 
     pub fn target(&self) -> RenderTarget {

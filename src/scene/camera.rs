@@ -32,28 +32,12 @@ impl Camera {
     /// eye = target + radius·(sin φ sin θ, cos φ, sin φ cos θ).
     pub fn orbit(target: Vec3, theta_deg: f32, phi_deg: f32, radius: f32, fov_y: f32) -> Self {
         let eye = target + radius * orbit_direction(theta_deg, phi_deg);
-        Self {
-            eye,
-            target,
-            up: Vec3::Y,
-            fov_y,
-            near: (radius * 1e-3).max(1e-4),
-            far: None,
-            orthographic: None,
-        }
+        Self { eye, target, up: Vec3::Y, fov_y, near: (radius * 1e-3).max(1e-4), far: None, orthographic: None }
     }
 
     pub fn look_at(eye: Vec3, target: Vec3, fov_y: f32) -> Self {
         let distance = eye.distance(target);
-        Self {
-            eye,
-            target,
-            up: Vec3::Y,
-            fov_y,
-            near: (distance * 1e-3).max(1e-4),
-            far: None,
-            orthographic: None,
-        }
+        Self { eye, target, up: Vec3::Y, fov_y, near: (distance * 1e-3).max(1e-4), far: None, orthographic: None }
     }
 
     /// The camera on the orbit ray (θ, φ) around the box centre at the smallest distance at which
@@ -69,27 +53,13 @@ impl Camera {
         let mut distance: f32 = 0.0;
         for i in 0..8 {
             let corner = Vec3::new(
-                if i & 1 == 0 {
-                    bounds.min.x
-                } else {
-                    bounds.max.x
-                },
-                if i & 2 == 0 {
-                    bounds.min.y
-                } else {
-                    bounds.max.y
-                },
-                if i & 4 == 0 {
-                    bounds.min.z
-                } else {
-                    bounds.max.z
-                },
+                if i & 1 == 0 { bounds.min.x } else { bounds.max.x },
+                if i & 2 == 0 { bounds.min.y } else { bounds.max.y },
+                if i & 4 == 0 { bounds.min.z } else { bounds.max.z },
             );
             // In view space the camera sits at +1 along its own z; shift so the centre is at 0.
             let p = view.transform_point3(corner) + Vec3::Z;
-            distance = distance
-                .max(p.z + p.x.abs() / tan_x)
-                .max(p.z + p.y.abs() / tan_y);
+            distance = distance.max(p.z + p.x.abs() / tan_x).max(p.z + p.y.abs() / tan_y);
         }
         let radius = if distance > 0.0 { distance } else { 1.0 };
         Self::orbit(center, theta_deg, phi_deg, radius, fov_y)
@@ -97,11 +67,7 @@ impl Camera {
 
     pub fn view(&self) -> Mat4 {
         let forward = (self.target - self.eye).normalize_or(Vec3::NEG_Z);
-        let up = if forward.cross(self.up).length_squared() > 1e-8 {
-            self.up
-        } else {
-            up_for(-forward)
-        };
+        let up = if forward.cross(self.up).length_squared() > 1e-8 { self.up } else { up_for(-forward) };
         look_at_rh(self.eye, self.target, up)
     }
 
@@ -184,39 +150,21 @@ mod tests {
 
     #[test]
     fn framing_keeps_every_corner_on_screen() {
-        let bounds = Aabb {
-            min: Vec3::new(-3.0, -1.0, -0.5),
-            max: Vec3::new(3.0, 2.0, 0.5),
-        };
+        let bounds = Aabb { min: Vec3::new(-3.0, -1.0, -0.5), max: Vec3::new(3.0, 2.0, 0.5) };
         for (theta, phi) in [(0.0, 90.0), (30.0, 60.0), (200.0, 120.0)] {
             let cam = Camera::framing(&bounds, theta, phi, 45f32.to_radians(), 16.0 / 9.0);
             let clip = cam.projection(16.0 / 9.0) * cam.view();
             let mut max_ndc: f32 = 0.0;
             for i in 0..8 {
                 let c = Vec3::new(
-                    if i & 1 == 0 {
-                        bounds.min.x
-                    } else {
-                        bounds.max.x
-                    },
-                    if i & 2 == 0 {
-                        bounds.min.y
-                    } else {
-                        bounds.max.y
-                    },
-                    if i & 4 == 0 {
-                        bounds.min.z
-                    } else {
-                        bounds.max.z
-                    },
+                    if i & 1 == 0 { bounds.min.x } else { bounds.max.x },
+                    if i & 2 == 0 { bounds.min.y } else { bounds.max.y },
+                    if i & 4 == 0 { bounds.min.z } else { bounds.max.z },
                 );
                 let p = clip.project_point3(c);
                 max_ndc = max_ndc.max(p.x.abs()).max(p.y.abs());
             }
-            assert!(
-                max_ndc <= 1.0 / 1.05 + 1e-4,
-                "corner outside frame: {max_ndc}"
-            );
+            assert!(max_ndc <= 1.0 / 1.05 + 1e-4, "corner outside frame: {max_ndc}");
             assert!(max_ndc > 0.9 / 1.05, "framing too loose: {max_ndc}");
         }
     }

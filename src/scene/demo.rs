@@ -20,10 +20,7 @@ const SPACING: f32 = 1.0;
 /// 0 → 1 across the columns, base colour from a warm dielectric to gold along metalness; lit
 /// by one directional, one point and one spot light.
 pub fn demo_scene() -> Scene {
-    let mut scene = Scene {
-        background: Some(BACKGROUND),
-        ..Default::default()
-    };
+    let mut scene = Scene { background: Some(BACKGROUND), ..Default::default() };
     // Each sphere is ~85 px across at 1280×720; with 64 segments a silhouette chord deviates
     // r·(1 − cos(π/64)) ≈ 0.05 px from the true circle (see Mesh::uv_sphere), so 64×32 is
     // visually exact and a quarter of the triangles of 128×64.
@@ -41,28 +38,15 @@ pub fn demo_scene() -> Scene {
                 metallic,
                 roughness,
             ));
-            let position = Vec3::new(
-                (column as f32 - half) * SPACING,
-                (half - row as f32) * SPACING,
-                0.0,
-            );
-            scene.instances.push(Instance {
-                mesh: 0,
-                material,
-                transform: Mat4::from_translation(position),
-            });
+            let position = Vec3::new((column as f32 - half) * SPACING, (half - row as f32) * SPACING, 0.0);
+            scene.instances.push(Instance { mesh: 0, material, transform: Mat4::from_translation(position) });
         }
     }
     scene.lights = vec![
         // Key: a warm-white sun from the upper left, in front of the grid.
         Light::directional(Vec3::new(0.5, -0.6, -0.62), Vec3::new(1.0, 0.96, 0.9), 2.2),
         // Fill: a cool point light to the lower right.
-        Light::point(
-            Vec3::new(4.0, -2.5, 4.0),
-            Vec3::new(0.75, 0.85, 1.0),
-            25.0,
-            None,
-        ),
+        Light::point(Vec3::new(4.0, -2.5, 4.0), Vec3::new(0.75, 0.85, 1.0), 25.0, None),
         // Rim/top: a spot light from above aimed at the grid's centre.
         Light::spot(
             Vec3::new(-1.0, 6.0, 3.0),
@@ -83,11 +67,7 @@ pub fn single_sphere(material: Material, lights: Vec<Light>, segments: u32) -> S
     Scene {
         meshes: vec![Mesh::uv_sphere(1.0, segments, segments / 2)],
         materials: vec![material],
-        instances: vec![Instance {
-            mesh: 0,
-            material: 0,
-            transform: Mat4::IDENTITY,
-        }],
+        instances: vec![Instance { mesh: 0, material: 0, transform: Mat4::IDENTITY }],
         lights,
         ..Default::default()
     }

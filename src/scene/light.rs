@@ -39,14 +39,7 @@ impl Light {
     }
 
     pub fn point(position: Vec3, color: Vec3, candela: f32, range: Option<f32>) -> Self {
-        Self {
-            kind: LightKind::Point,
-            color,
-            intensity: candela,
-            range,
-            position,
-            direction: Vec3::NEG_Z,
-        }
+        Self { kind: LightKind::Point, color, intensity: candela, range, position, direction: Vec3::NEG_Z }
     }
 
     pub fn spot(
@@ -59,10 +52,7 @@ impl Light {
         outer_cone: f32,
     ) -> Self {
         Self {
-            kind: LightKind::Spot {
-                inner_cone,
-                outer_cone,
-            },
+            kind: LightKind::Spot { inner_cone, outer_cone },
             color,
             intensity: candela,
             range,

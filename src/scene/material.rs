@@ -12,11 +12,7 @@ pub struct UvTransform {
 
 impl Default for UvTransform {
     fn default() -> Self {
-        Self {
-            offset: Vec2::ZERO,
-            rotation: 0.0,
-            scale: Vec2::ONE,
-        }
+        Self { offset: Vec2::ZERO, rotation: 0.0, scale: Vec2::ONE }
     }
 }
 
@@ -105,13 +101,7 @@ impl Default for Material {
 
 impl Material {
     pub fn new(name: impl Into<String>, base_color: Vec3, metallic: f32, roughness: f32) -> Self {
-        Self {
-            name: name.into(),
-            base_color: base_color.extend(1.0),
-            metallic,
-            roughness,
-            ..Default::default()
-        }
+        Self { name: name.into(), base_color: base_color.extend(1.0), metallic, roughness, ..Default::default() }
     }
 
     /// Dielectric reflectance at normal incidence from the index of refraction.
@@ -148,20 +138,14 @@ mod tests {
         };
         let uv = t.matrix() * Vec3::new(1.0, 0.0, 1.0);
         // scale → (2, 0); rotate → (2cos, -2sin) = (0, -2); translate → (0.5, -1.75)
-        assert!(
-            (uv.truncate() - Vec2::new(0.5, -1.75)).length() < 1e-5,
-            "{uv:?}"
-        );
+        assert!((uv.truncate() - Vec2::new(0.5, -1.75)).length() < 1e-5, "{uv:?}");
         assert_eq!(UvTransform::default().matrix(), Mat3::IDENTITY);
     }
 
     #[test]
     fn ior_gives_f0() {
         assert!((Material::default().dielectric_f0() - 0.04).abs() < 1e-6);
-        let water = Material {
-            ior: 1.33,
-            ..Default::default()
-        };
+        let water = Material { ior: 1.33, ..Default::default() };
         assert!((water.dielectric_f0() - 0.02006).abs() < 1e-4);
     }
 }

@@ -27,10 +27,7 @@ impl Mesh {
     /// deviates from the silhouette by r(1 − cos(π/segments)); 128 segments keep that under
     /// 0.1 px for spheres up to 300 px in radius, so faceting is invisible at 1280×720.
     pub fn uv_sphere(radius: f32, segments: u32, rings: u32) -> Self {
-        assert!(
-            segments >= 3 && rings >= 2,
-            "a sphere needs at least 3 segments and 2 rings"
-        );
+        assert!(segments >= 3 && rings >= 2, "a sphere needs at least 3 segments and 2 rings");
         let mut mesh = Mesh::default();
         for ring in 0..=rings {
             let v = ring as f32 / rings as f32;
@@ -114,15 +111,9 @@ mod tests {
             let [a, b, c] = [0, 1, 2].map(|i| mesh.positions[tri[i] as usize]);
             let face_normal = (b - a).cross(c - a);
             assert!(face_normal.length() > 0.0, "no degenerate triangles");
-            assert!(
-                face_normal.dot(a + b + c) > 0.0,
-                "triangle {tri:?} faces inwards"
-            );
+            assert!(face_normal.dot(a + b + c) > 0.0, "triangle {tri:?} faces inwards");
         }
-        assert!(mesh
-            .positions
-            .iter()
-            .all(|p| (p.length() - 2.0).abs() < 1e-5));
+        assert!(mesh.positions.iter().all(|p| (p.length() - 2.0).abs() < 1e-5));
         assert_eq!(mesh.triangle_count(), 16 * (8 - 1) * 2);
     }
 }

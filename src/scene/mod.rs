@@ -49,18 +49,11 @@ impl Scene {
     /// World-space bounds of every instance.
     pub fn bounds(&self) -> Aabb {
         self.instances.iter().fold(Aabb::EMPTY, |b, instance| {
-            b.union(
-                &self.meshes[instance.mesh]
-                    .bounds()
-                    .transformed(&instance.transform),
-            )
+            b.union(&self.meshes[instance.mesh].bounds().transformed(&instance.transform))
         })
     }
 
     pub fn triangle_count(&self) -> usize {
-        self.instances
-            .iter()
-            .map(|i| self.meshes[i.mesh].triangle_count())
-            .sum()
+        self.instances.iter().map(|i| self.meshes[i.mesh].triangle_count()).sum()
     }
 }

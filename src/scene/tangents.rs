@@ -38,16 +38,9 @@ impl mikktspace::Geometry for Geometry<'_> {
 /// Fills `mesh.tangents` from UV set `uv_set`. The mesh should be unindexed so every face
 /// corner can take its own tangent. Degenerate results fall back to an axis orthogonal to N.
 pub fn generate_tangents(mut mesh: Mesh, uv_set: u32) -> Mesh {
-    let uvs = if uv_set == 0 {
-        mesh.uv0.clone()
-    } else {
-        mesh.uv1.clone()
-    };
-    let mut geometry = Geometry {
-        mesh: &mesh,
-        uvs: &uvs,
-        tangents: vec![Vec4::new(1.0, 0.0, 0.0, 1.0); mesh.positions.len()],
-    };
+    let uvs = if uv_set == 0 { mesh.uv0.clone() } else { mesh.uv1.clone() };
+    let mut geometry =
+        Geometry { mesh: &mesh, uvs: &uvs, tangents: vec![Vec4::new(1.0, 0.0, 0.0, 1.0); mesh.positions.len()] };
     let ok = mikktspace::generate_tangents(&mut geometry);
     let mut tangents = geometry.tangents;
     for (t, n) in tangents.iter_mut().zip(&mesh.normals) {
@@ -77,12 +70,7 @@ mod tests {
                 Vec3::new(0.0, 1.0, 0.0),
             ],
             normals: vec![Vec3::Z; 4],
-            uv0: vec![
-                Vec2::new(0.0, 1.0),
-                Vec2::new(1.0, 1.0),
-                Vec2::new(1.0, 0.0),
-                Vec2::new(0.0, 0.0),
-            ],
+            uv0: vec![Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0), Vec2::new(1.0, 0.0), Vec2::new(0.0, 0.0)],
             indices: vec![0, 1, 2, 0, 2, 3],
             ..Default::default()
         }

@@ -18,12 +18,7 @@ pub struct Image {
 impl Image {
     /// A 1×1 image, used as the neutral fallback for missing or broken textures.
     pub fn solid(name: &str, rgba: [u8; 4]) -> Self {
-        Self {
-            name: name.into(),
-            width: 1,
-            height: 1,
-            data: ImageData::Rgba8(rgba.to_vec()),
-        }
+        Self { name: name.into(), width: 1, height: 1, data: ImageData::Rgba8(rgba.to_vec()) }
     }
 }
 

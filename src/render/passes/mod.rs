@@ -26,8 +26,5 @@ pub fn flipped_viewport(extent: vk::Extent2D) -> vk::Viewport {
 }
 
 pub fn full_scissor(extent: vk::Extent2D) -> vk::Rect2D {
-    vk::Rect2D {
-        offset: vk::Offset2D::default(),
-        extent,
-    }
+    vk::Rect2D { offset: vk::Offset2D::default(), extent }
 }

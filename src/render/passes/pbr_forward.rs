@@ -1,11 +1,12 @@
 //! The forward PBR pass: every draw of the scene shaded by punctual lights into the HDR
-//! target, multisampled and resolved.
+//! target, multisampled and resolved. Opaque and masked draws go first in scene order, then
+//! blended draws sorted back to front by the view depth of their bounds' centres.
 
 use std::collections::HashMap;
 use std::sync::Arc;
 
 use ash::vk;
-use glam::Vec3;
+use glam::{Mat4, Vec3};
 
 use super::{flipped_viewport, full_scissor, FrameCtx};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
@@ -19,73 +20,71 @@ use crate::render::shaders;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
 
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct PipelineKey {
+    samples: vk::SampleCountFlags,
+    brdf: BrdfVariant,
+    blend: bool,
+}
+
 pub struct PbrForwardPass {
     layout: PipelineLayout,
-    pipelines: HashMap<(vk::SampleCountFlags, BrdfVariant), Pipeline>,
+    pipelines: HashMap<PipelineKey, Pipeline>,
     device: Arc<Device>,
+}
+
+fn vertex_layout() -> VertexLayout {
+    use std::mem::offset_of;
+    let f = vk::Format::R32G32B32_SFLOAT;
+    VertexLayout {
+        stride: std::mem::size_of::<Vertex>() as u32,
+        attributes: vec![
+            (si::LOCATION_POSITION, f, offset_of!(Vertex, position) as u32),
+            (si::LOCATION_NORMAL, f, offset_of!(Vertex, normal) as u32),
+            (si::LOCATION_TANGENT, vk::Format::R32G32B32A32_SFLOAT, offset_of!(Vertex, tangent) as u32),
+            (si::LOCATION_UV0, vk::Format::R32G32_SFLOAT, offset_of!(Vertex, uv0) as u32),
+            (si::LOCATION_UV1, vk::Format::R32G32_SFLOAT, offset_of!(Vertex, uv1) as u32),
+            (si::LOCATION_COLOR, vk::Format::R32G32B32A32_SFLOAT, offset_of!(Vertex, color) as u32),
+        ],
+    }
 }
 
 impl PbrForwardPass {
     pub fn new(
         device: &Arc<Device>,
         frame_layout: &DescriptorSetLayout,
-        scene_layout: &DescriptorSetLayout,
+        material_layout: &DescriptorSetLayout,
     ) -> Result<Self> {
         let layout = PipelineLayout::new(
             device,
-            &[frame_layout, scene_layout],
+            &[frame_layout, material_layout],
             std::mem::size_of::<DrawConstants>() as u32,
             "pbr_forward layout",
         )?;
-        Ok(Self {
-            layout,
-            pipelines: HashMap::new(),
-            device: device.clone(),
-        })
+        Ok(Self { layout, pipelines: HashMap::new(), device: device.clone() })
     }
 
-    fn pipeline(
-        &mut self,
-        samples: vk::SampleCountFlags,
-        brdf: BrdfVariant,
-    ) -> Result<vk::Pipeline> {
-        if let Some(p) = self.pipelines.get(&(samples, brdf)) {
+    fn pipeline(&mut self, key: PipelineKey) -> Result<vk::Pipeline> {
+        if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.raw());
         }
-        let vertex_layout = VertexLayout {
-            stride: std::mem::size_of::<Vertex>() as u32,
-            attributes: vec![
-                (
-                    si::LOCATION_POSITION,
-                    vk::Format::R32G32B32_SFLOAT,
-                    std::mem::offset_of!(Vertex, position) as u32,
-                ),
-                (
-                    si::LOCATION_NORMAL,
-                    vk::Format::R32G32B32_SFLOAT,
-                    std::mem::offset_of!(Vertex, normal) as u32,
-                ),
-                (
-                    si::LOCATION_UV0,
-                    vk::Format::R32G32_SFLOAT,
-                    std::mem::offset_of!(Vertex, uv0) as u32,
-                ),
-            ],
-        };
         let desc = GraphicsPipelineDesc {
             vertex: shaders::PBR_FORWARD_VERT,
             fragment: shaders::PBR_FORWARD_FRAG,
-            vertex_layout: Some(vertex_layout),
+            vertex_layout: Some(vertex_layout()),
             color_format: HDR_FORMAT,
             depth_format: Some(DEPTH_FORMAT),
-            samples,
+            samples: key.samples,
             cull_mode: vk::CullModeFlags::BACK,
-            fragment_specialization: vec![(si::SPEC_BRDF_VARIANT, brdf.shader_id())],
+            dynamic_cull: true,
+            blend: key.blend,
+            fragment_specialization: vec![(si::SPEC_BRDF_VARIANT, key.brdf.shader_id())],
         };
-        let name = format!("pbr_forward {brdf:?} x{}", samples.as_raw());
+        let name =
+            format!("pbr_forward {:?} x{}{}", key.brdf, key.samples.as_raw(), if key.blend { " blend" } else { "" });
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
         let raw = pipeline.raw();
-        self.pipelines.insert((samples, brdf), pipeline);
+        self.pipelines.insert(key, pipeline);
         Ok(raw)
     }
 
@@ -97,10 +96,12 @@ impl PbrForwardPass {
         targets: &FrameTargets,
         scene: &GpuScene,
         frame_set: vk::DescriptorSet,
+        view: Mat4,
         brdf: BrdfVariant,
         clear: [f32; 4],
     ) -> Result<()> {
-        let pipeline = self.pipeline(targets.samples, brdf)?;
+        let opaque = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: false })?;
+        let blended = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: true })?;
         let device = &self.device;
         let cmd = ctx.cmd;
 
@@ -109,17 +110,11 @@ impl PbrForwardPass {
             ImageBarrier::new(&targets.depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT),
         ];
         if let Some(msaa) = &targets.msaa_color {
-            barriers.push(ImageBarrier::new(
-                msaa,
-                Access::UNDEFINED,
-                Access::COLOR_ATTACHMENT,
-            ));
+            barriers.push(ImageBarrier::new(msaa, Access::UNDEFINED, Access::COLOR_ATTACHMENT));
         }
         image_barriers(device, cmd, &barriers);
 
-        let clear_color = vk::ClearValue {
-            color: vk::ClearColorValue { float32: clear },
-        };
+        let clear_color = vk::ClearValue { color: vk::ClearColorValue { float32: clear } };
         let color_attachment = match &targets.msaa_color {
             Some(msaa) => vk::RenderingAttachmentInfo::default()
                 .image_view(msaa.view())
@@ -143,12 +138,7 @@ impl PbrForwardPass {
             .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
             .load_op(vk::AttachmentLoadOp::CLEAR)
             .store_op(vk::AttachmentStoreOp::DONT_CARE)
-            .clear_value(vk::ClearValue {
-                depth_stencil: vk::ClearDepthStencilValue {
-                    depth: 0.0,
-                    stencil: 0,
-                },
-            });
+            .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 0.0, stencil: 0 } });
         let color_attachments = [color_attachment];
         let rendering = vk::RenderingInfo::default()
             .render_area(full_scissor(ctx.extent))
@@ -156,42 +146,54 @@ impl PbrForwardPass {
             .color_attachments(&color_attachments)
             .depth_attachment(&depth_attachment);
 
+        let order = draw_order(scene, view);
         // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
         // frame's submission completes (owners defer destruction past it).
         unsafe {
             device.raw.cmd_begin_rendering(cmd, &rendering);
-            device
-                .raw
-                .cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
-            device
-                .raw
-                .cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
-            device
-                .raw
-                .cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
-            device.raw.cmd_bind_descriptor_sets(
-                cmd,
-                vk::PipelineBindPoint::GRAPHICS,
-                self.layout.raw(),
-                0,
-                &[frame_set, scene.material_set],
-                &[],
-            );
+            device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
+            device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
+            let mut bound_pipeline = vk::Pipeline::null();
             let mut bound_mesh = usize::MAX;
-            for draw in &scene.draws {
+            let mut bound_material = usize::MAX;
+            for &i in &order {
+                let draw = &scene.draws[i];
+                let pipeline = if draw.blend { blended } else { opaque };
+                if pipeline != bound_pipeline {
+                    device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
+                    device.raw.cmd_bind_descriptor_sets(
+                        cmd,
+                        vk::PipelineBindPoint::GRAPHICS,
+                        self.layout.raw(),
+                        si::SET_FRAME,
+                        &[frame_set],
+                        &[],
+                    );
+                    bound_pipeline = pipeline;
+                    bound_material = usize::MAX;
+                }
+                if draw.material != bound_material {
+                    device.raw.cmd_bind_descriptor_sets(
+                        cmd,
+                        vk::PipelineBindPoint::GRAPHICS,
+                        self.layout.raw(),
+                        si::SET_MATERIAL,
+                        &[scene.material_sets[draw.material]],
+                        &[],
+                    );
+                    bound_material = draw.material;
+                }
                 let mesh = &scene.meshes[draw.mesh];
                 if draw.mesh != bound_mesh {
-                    device
-                        .raw
-                        .cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw()], &[0]);
-                    device.raw.cmd_bind_index_buffer(
-                        cmd,
-                        mesh.indices.raw(),
-                        0,
-                        vk::IndexType::UINT32,
-                    );
+                    device.raw.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw()], &[0]);
+                    device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
                     bound_mesh = draw.mesh;
                 }
+                let cull = if draw.double_sided { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK };
+                device.raw.cmd_set_cull_mode(cmd, cull);
+                // glTF 2.0 §3.7.4: a negative-determinant transform reverses the winding.
+                let front = if draw.mirrored { vk::FrontFace::CLOCKWISE } else { vk::FrontFace::COUNTER_CLOCKWISE };
+                device.raw.cmd_set_front_face(cmd, front);
                 device.raw.cmd_push_constants(
                     cmd,
                     self.layout.raw(),
@@ -199,23 +201,30 @@ impl PbrForwardPass {
                     0,
                     bytemuck::bytes_of(&draw.constants),
                 );
-                device
-                    .raw
-                    .cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, 0);
+                device.raw.cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, 0);
             }
             device.raw.cmd_end_rendering(cmd);
         }
         image_barriers(
             device,
             cmd,
-            &[ImageBarrier::new(
-                &targets.hdr,
-                Access::COLOR_ATTACHMENT,
-                Access::FRAGMENT_SAMPLED,
-            )],
+            &[ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
         );
         Ok(())
     }
+}
+
+/// Opaque and masked draws in scene order, then blended draws farthest first.
+fn draw_order(scene: &GpuScene, view: Mat4) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..scene.draws.len()).filter(|&i| !scene.draws[i].blend).collect();
+    let mut blended: Vec<(f32, usize)> = (0..scene.draws.len())
+        .filter(|&i| scene.draws[i].blend)
+        .map(|i| (view.transform_point3(scene.draws[i].center).z, i))
+        .collect();
+    // View space looks down −Z: the most negative z is the farthest.
+    blended.sort_by(|a, b| a.0.total_cmp(&b.0));
+    order.extend(blended.into_iter().map(|(_, i)| i));
+    order
 }
 
 /// The clear value of the HDR target: background radiance × exposure, opaque; or transparent

@@ -27,26 +27,12 @@ impl TonemapPass {
     pub fn new(device: &Arc<Device>) -> Result<Self> {
         let set_layout = DescriptorSetLayout::new(
             device,
-            &[(
-                si::BINDING_TONEMAP_SOURCE,
-                vk::DescriptorType::COMBINED_IMAGE_SAMPLER,
-                vk::ShaderStageFlags::FRAGMENT,
-            )],
+            &[(si::BINDING_TONEMAP_SOURCE, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT)],
             "tonemap set layout",
         )?;
         let layout = PipelineLayout::new(device, &[&set_layout], 0, "tonemap layout")?;
-        let sampler = Sampler::new(
-            device,
-            SamplerDesc::nearest_clamp(),
-            "tonemap source sampler",
-        )?;
-        Ok(Self {
-            set_layout,
-            layout,
-            sampler,
-            pipelines: HashMap::new(),
-            device: device.clone(),
-        })
+        let sampler = Sampler::new(device, SamplerDesc::nearest_clamp(), "tonemap source sampler")?;
+        Ok(Self { set_layout, layout, sampler, pipelines: HashMap::new(), device: device.clone() })
     }
 
     fn pipeline(&mut self, op: Tonemap, format: vk::Format) -> Result<vk::Pipeline> {
@@ -61,14 +47,11 @@ impl TonemapPass {
             depth_format: None,
             samples: vk::SampleCountFlags::TYPE_1,
             cull_mode: vk::CullModeFlags::NONE,
+            dynamic_cull: false,
+            blend: false,
             fragment_specialization: vec![(si::SPEC_TONEMAP_OPERATOR, op.shader_id())],
         };
-        let pipeline = Pipeline::graphics(
-            &self.device,
-            &desc,
-            &self.layout,
-            &format!("tonemap {op:?}"),
-        )?;
+        let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &format!("tonemap {op:?}"))?;
         let raw = pipeline.raw();
         self.pipelines.insert((op, format), pipeline);
         Ok(raw)
@@ -76,18 +59,10 @@ impl TonemapPass {
 
     /// Records the pass. `source` must be in FRAGMENT_SAMPLED; the target ends in its
     /// `final_access`.
-    pub fn record(
-        &mut self,
-        ctx: &FrameCtx<'_>,
-        source: &Image,
-        target: &RenderTarget,
-        op: Tonemap,
-    ) -> Result<()> {
+    pub fn record(&mut self, ctx: &FrameCtx<'_>, source: &Image, target: &RenderTarget, op: Tonemap) -> Result<()> {
         let pipeline = self.pipeline(op, target.format)?;
         let device = &self.device;
-        let set = ctx
-            .descriptors
-            .allocate(&self.set_layout, "tonemap source set")?;
+        let set = ctx.descriptors.allocate(&self.set_layout, "tonemap source set")?;
         write_descriptors(
             device,
             set,
@@ -124,13 +99,9 @@ impl TonemapPass {
         // SAFETY: cmd is recording; the set, source and target outlive the submission.
         unsafe {
             device.raw.cmd_begin_rendering(ctx.cmd, &rendering);
-            device
-                .raw
-                .cmd_bind_pipeline(ctx.cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
+            device.raw.cmd_bind_pipeline(ctx.cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
             device.raw.cmd_set_viewport(ctx.cmd, 0, &[viewport]);
-            device
-                .raw
-                .cmd_set_scissor(ctx.cmd, 0, &[full_scissor(target.extent)]);
+            device.raw.cmd_set_scissor(ctx.cmd, 0, &[full_scissor(target.extent)]);
             device.raw.cmd_bind_descriptor_sets(
                 ctx.cmd,
                 vk::PipelineBindPoint::GRAPHICS,
@@ -142,11 +113,7 @@ impl TonemapPass {
             device.raw.cmd_draw(ctx.cmd, 3, 1, 0, 0);
             device.raw.cmd_end_rendering(ctx.cmd);
         }
-        let to_final = ImageBarrier {
-            to: target.final_access,
-            from: Access::COLOR_ATTACHMENT,
-            ..to_attachment
-        };
+        let to_final = ImageBarrier { to: target.final_access, from: Access::COLOR_ATTACHMENT, ..to_attachment };
         image_barriers(device, ctx.cmd, &[to_final]);
         Ok(())
     }

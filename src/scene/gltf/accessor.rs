@@ -62,30 +62,16 @@ fn integer(bytes: &[u8], t: DataType) -> Result<u32, String> {
         DataType::U8 => bytes[0] as u32,
         DataType::U16 => u16::from_le_bytes([bytes[0], bytes[1]]) as u32,
         DataType::U32 => u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]),
-        other => {
-            return Err(format!(
-                "index component type {other:?} is not an unsigned integer"
-            ))
-        }
+        other => return Err(format!("index component type {other:?} is not an unsigned integer")),
     })
 }
 
 /// The bytes of a buffer view range, checked against the buffer's real length.
-fn view_bytes<'b>(
-    view: &gltf::buffer::View<'_>,
-    buffers: &'b [Vec<u8>],
-) -> Result<&'b [u8], String> {
-    let buffer = buffers.get(view.buffer().index()).ok_or_else(|| {
-        format!(
-            "buffer view {} refers to missing buffer {}",
-            view.index(),
-            view.buffer().index()
-        )
-    })?;
-    let end = view
-        .offset()
-        .checked_add(view.length())
-        .ok_or("buffer view range overflows")?;
+fn view_bytes<'b>(view: &gltf::buffer::View<'_>, buffers: &'b [Vec<u8>]) -> Result<&'b [u8], String> {
+    let buffer = buffers
+        .get(view.buffer().index())
+        .ok_or_else(|| format!("buffer view {} refers to missing buffer {}", view.index(), view.buffer().index()))?;
+    let end = view.offset().checked_add(view.length()).ok_or("buffer view range overflows")?;
     buffer.get(view.offset()..end).ok_or_else(|| {
         format!(
             "buffer view {} (bytes {}..{end}) lies outside buffer {} ({} bytes)",
@@ -98,18 +84,8 @@ fn view_bytes<'b>(
 }
 
 /// Element `i` of a strided array inside `bytes`, `size` bytes long.
-fn element(
-    bytes: &[u8],
-    offset: usize,
-    stride: usize,
-    i: usize,
-    size: usize,
-    what: &str,
-) -> Result<usize, String> {
-    let start = i
-        .checked_mul(stride)
-        .and_then(|o| o.checked_add(offset))
-        .ok_or("accessor offset overflows")?;
+fn element(bytes: &[u8], offset: usize, stride: usize, i: usize, size: usize, what: &str) -> Result<usize, String> {
+    let start = i.checked_mul(stride).and_then(|o| o.checked_add(offset)).ok_or("accessor offset overflows")?;
     if start.checked_add(size).is_none_or(|end| end > bytes.len()) {
         return Err(format!("{what} element {i} lies outside its buffer view"));
     }
@@ -117,18 +93,12 @@ fn element(
 }
 
 /// Reads an accessor as `count × components` f32 values (row-major, element after element).
-pub fn read_f32(
-    accessor: &gltf::Accessor<'_>,
-    buffers: &[Vec<u8>],
-) -> Result<(Vec<f32>, usize), String> {
+pub fn read_f32(accessor: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Result<(Vec<f32>, usize), String> {
     let what = format!("accessor {}", accessor.index());
     let n = components(accessor.dimensions());
-    if matches!(accessor.dimensions(), Dimensions::Mat2 | Dimensions::Mat3)
-        && component_size(accessor.data_type()) < 4
+    if matches!(accessor.dimensions(), Dimensions::Mat2 | Dimensions::Mat3) && component_size(accessor.data_type()) < 4
     {
-        return Err(format!(
-            "{what}: padded small-component matrices are not supported"
-        ));
+        return Err(format!("{what}: padded small-component matrices are not supported"));
     }
     let size = component_size(accessor.data_type());
     let count = accessor.count();
@@ -142,11 +112,7 @@ pub fn read_f32(
         for i in 0..count {
             let start = element(bytes, accessor.offset(), stride, i, n * size, &what)?;
             for c in 0..n {
-                out[i * n + c] = component(
-                    &bytes[start + c * size..],
-                    accessor.data_type(),
-                    accessor.normalized(),
-                );
+                out[i * n + c] = component(&bytes[start + c * size..], accessor.data_type(), accessor.normalized());
             }
         }
     }
@@ -160,34 +126,15 @@ pub fn read_f32(
         };
         let index_size = component_size(index_type);
         for k in 0..sparse.count() {
-            let at = element(
-                indices_bytes,
-                sparse.indices().offset(),
-                index_size,
-                k,
-                index_size,
-                "sparse index",
-            )?;
+            let at = element(indices_bytes, sparse.indices().offset(), index_size, k, index_size, "sparse index")?;
             let target = integer(&indices_bytes[at..], index_type)? as usize;
             if target >= count {
-                return Err(format!(
-                    "{what}: sparse index {target} is out of range (count {count})"
-                ));
+                return Err(format!("{what}: sparse index {target} is out of range (count {count})"));
             }
-            let at = element(
-                values_bytes,
-                sparse.values().offset(),
-                n * size,
-                k,
-                n * size,
-                "sparse value",
-            )?;
+            let at = element(values_bytes, sparse.values().offset(), n * size, k, n * size, "sparse value")?;
             for c in 0..n {
-                out[target * n + c] = component(
-                    &values_bytes[at + c * size..],
-                    accessor.data_type(),
-                    accessor.normalized(),
-                );
+                out[target * n + c] =
+                    component(&values_bytes[at + c * size..], accessor.data_type(), accessor.normalized());
             }
         }
     }
@@ -195,10 +142,7 @@ pub fn read_f32(
 }
 
 /// Reads an index accessor (u8/u16/u32, SCALAR).
-pub fn read_indices(
-    accessor: &gltf::Accessor<'_>,
-    buffers: &[Vec<u8>],
-) -> Result<Vec<u32>, String> {
+pub fn read_indices(accessor: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Result<Vec<u32>, String> {
     if accessor.dimensions() != Dimensions::Scalar {
         return Err(format!("index accessor {} is not SCALAR", accessor.index()));
     }

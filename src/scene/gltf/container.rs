@@ -33,14 +33,9 @@ fn check_glb(bytes: &[u8]) -> Result<(), String> {
             bytes.len()
         ));
     }
-    let word = |at: usize| {
-        u32::from_le_bytes([bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]]) as usize
-    };
+    let word = |at: usize| u32::from_le_bytes([bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]]) as usize;
     if word(4) != 2 {
-        return Err(format!(
-            "GLB version {} is not supported (only glTF 2.0)",
-            word(4)
-        ));
+        return Err(format!("GLB version {} is not supported (only glTF 2.0)", word(4)));
     }
     let length = word(8);
     if length > bytes.len() {
@@ -50,9 +45,7 @@ fn check_glb(bytes: &[u8]) -> Result<(), String> {
         ));
     }
     if length < 20 {
-        return Err(format!(
-            "the GLB header declares an impossible length of {length} bytes"
-        ));
+        return Err(format!("the GLB header declares an impossible length of {length} bytes"));
     }
     let mut at = 12;
     let mut first = true;
@@ -61,9 +54,7 @@ fn check_glb(bytes: &[u8]) -> Result<(), String> {
         let chunk_type = word(at + 4);
         let end = at.checked_add(8).and_then(|s| s.checked_add(chunk_length));
         if end.is_none_or(|end| end > length) {
-            return Err(format!(
-                "a GLB chunk at byte {at} runs past the end of the file"
-            ));
+            return Err(format!("a GLB chunk at byte {at} runs past the end of the file"));
         }
         if first && chunk_type != 0x4E4F_534A {
             return Err("the first GLB chunk is not JSON".into());
@@ -89,47 +80,27 @@ pub fn parse(bytes: &[u8], base_dir: Option<&Path>) -> Result<Container, String>
     let mut json = gltf.document.into_json();
 
     let extensions_required = json.extensions_required.clone();
-    let unsupported: Vec<&String> = json
-        .extensions_required
-        .iter()
-        .filter(|e| !SUPPORTED_EXTENSIONS.contains(&e.as_str()))
-        .collect();
+    let unsupported: Vec<&String> =
+        json.extensions_required.iter().filter(|e| !SUPPORTED_EXTENSIONS.contains(&e.as_str())).collect();
     if !unsupported.is_empty() {
         let names: Vec<&str> = unsupported.iter().map(|s| s.as_str()).collect();
-        return Err(format!(
-            "it requires the unsupported extension(s) {}",
-            names.join(", ")
-        ));
+        return Err(format!("it requires the unsupported extension(s) {}", names.join(", ")));
     }
     // The gltf crate's validator does not know KHR_mesh_quantization; Glint reads quantized
     // accessors itself, so the extension is taken out before validation.
-    json.extensions_required
-        .retain(|e| e != "KHR_mesh_quantization");
+    json.extensions_required.retain(|e| e != "KHR_mesh_quantization");
     let document = super::guard::catch(|| gltf::Document::from_json(json))
         .map_err(|panic| format!("the glTF validator failed ({panic})"))?
         .map_err(describe_gltf_error)?;
     let buffers = load_buffers(&document, blob, base_dir)?;
-    Ok(Container {
-        document,
-        extensions_required,
-        buffers,
-        base_dir: base_dir.map(Path::to_path_buf),
-    })
+    Ok(Container { document, extensions_required, buffers, base_dir: base_dir.map(Path::to_path_buf) })
 }
 
 fn describe_gltf_error(e: gltf::Error) -> String {
     match e {
         gltf::Error::Validation(errors) => {
-            let first: Vec<String> = errors
-                .iter()
-                .take(3)
-                .map(|(path, err)| format!("{} {err}", path))
-                .collect();
-            let more = if errors.len() > 3 {
-                format!(" (and {} more)", errors.len() - 3)
-            } else {
-                String::new()
-            };
+            let first: Vec<String> = errors.iter().take(3).map(|(path, err)| format!("{} {err}", path)).collect();
+            let more = if errors.len() > 3 { format!(" (and {} more)", errors.len() - 3) } else { String::new() };
             format!("the glTF is invalid: {}{more}", first.join("; "))
         }
         gltf::Error::Deserialize(e) => format!("its JSON is invalid: {e}"),
@@ -160,13 +131,9 @@ pub fn read_uri(uri: &str, base_dir: Option<&Path>) -> Result<Vec<u8>, String> {
         return data;
     }
     if uri.contains("://") {
-        return Err(format!(
-            "'{uri}' is not a relative file path (no downloads)"
-        ));
+        return Err(format!("'{uri}' is not a relative file path (no downloads)"));
     }
-    let decoded = percent_encoding::percent_decode_str(uri)
-        .decode_utf8_lossy()
-        .into_owned();
+    let decoded = percent_encoding::percent_decode_str(uri).decode_utf8_lossy().into_owned();
     let path = match base_dir {
         Some(dir) => dir.join(&decoded),
         None => PathBuf::from(&decoded),
@@ -183,12 +150,9 @@ fn load_buffers(
     let mut buffers = Vec::new();
     for buffer in document.buffers() {
         let data = match buffer.source() {
-            gltf::buffer::Source::Bin => blob.take().ok_or_else(|| {
-                format!(
-                    "buffer {} refers to the GLB binary chunk, which is missing",
-                    buffer.index()
-                )
-            })?,
+            gltf::buffer::Source::Bin => blob
+                .take()
+                .ok_or_else(|| format!("buffer {} refers to the GLB binary chunk, which is missing", buffer.index()))?,
             gltf::buffer::Source::Uri(uri) => {
                 read_uri(uri, base_dir).map_err(|e| format!("buffer {}: {e}", buffer.index()))?
             }
@@ -211,14 +175,8 @@ pub fn image_bytes(image: &gltf::Image<'_>, container: &Container) -> Result<Vec
     match image.source() {
         gltf::image::Source::Uri { uri, .. } => read_uri(uri, container.base_dir.as_deref()),
         gltf::image::Source::View { view, .. } => {
-            let buffer = container
-                .buffers
-                .get(view.buffer().index())
-                .ok_or("its buffer is missing")?;
-            let end = view
-                .offset()
-                .checked_add(view.length())
-                .ok_or("its buffer view overflows")?;
+            let buffer = container.buffers.get(view.buffer().index()).ok_or("its buffer is missing")?;
+            let end = view.offset().checked_add(view.length()).ok_or("its buffer view overflows")?;
             buffer
                 .get(view.offset()..end)
                 .map(<[u8]>::to_vec)

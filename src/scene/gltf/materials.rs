@@ -30,13 +30,7 @@ pub fn sampler(s: &gltf::texture::Sampler<'_>) -> SamplerInfo {
         Some(MinFilter::LinearMipmapLinear) => (Filter::Linear, Some(Filter::Linear)),
         None => (default.min, default.mipmap),
     };
-    SamplerInfo {
-        mag,
-        min,
-        mipmap,
-        wrap_u: wrap(s.wrap_s()),
-        wrap_v: wrap(s.wrap_t()),
-    }
+    SamplerInfo { mag, min, mipmap, wrap_u: wrap(s.wrap_s()), wrap_v: wrap(s.wrap_t()) }
 }
 
 /// glTF textures whose image decoded; index i is `Some(scene texture index)`.
@@ -51,16 +45,10 @@ pub fn textures(
         .map(|t| {
             let image = t.source().index();
             if !image_ok.get(image).copied().unwrap_or(false) {
-                warnings.push(format!(
-                    "texture {} uses image {image}, which could not be loaded",
-                    t.index()
-                ));
+                warnings.push(format!("texture {} uses image {image}, which could not be loaded", t.index()));
                 return None;
             }
-            out.push(Texture {
-                image,
-                sampler: sampler(&t.sampler()),
-            });
+            out.push(Texture { image, sampler: sampler(&t.sampler()) });
             Some(out.len() - 1)
         })
         .collect()
@@ -75,30 +63,17 @@ fn texture_ref(
     let scene_texture = (*map.get(texture.index())?)?;
     let (transform, tex_coord) = match transform {
         Some(t) => (
-            UvTransform {
-                offset: Vec2::from(t.offset()),
-                rotation: t.rotation(),
-                scale: Vec2::from(t.scale()),
-            },
+            UvTransform { offset: Vec2::from(t.offset()), rotation: t.rotation(), scale: Vec2::from(t.scale()) },
             t.tex_coord().unwrap_or(tex_coord),
         ),
         None => (UvTransform::default(), tex_coord),
     };
-    Some(TextureRef {
-        texture: scene_texture,
-        tex_coord,
-        transform,
-    })
+    Some(TextureRef { texture: scene_texture, tex_coord, transform })
 }
 
 fn info_ref(info: Option<gltf::texture::Info<'_>>, map: &[Option<usize>]) -> Option<TextureRef> {
     let info = info?;
-    texture_ref(
-        info.texture(),
-        info.tex_coord(),
-        info.texture_transform(),
-        map,
-    )
+    texture_ref(info.texture(), info.tex_coord(), info.texture_transform(), map)
 }
 
 /// Perceived brightness used by the specular-glossiness conversion (KHR_materials_pbrSpecularGlossiness
@@ -113,24 +88,16 @@ fn solve_metallic(diffuse: f32, specular: f32, one_minus_specular_strength: f32)
         return 0.0;
     }
     let a = DIELECTRIC;
-    let b =
-        diffuse * one_minus_specular_strength / (1.0 - DIELECTRIC) + specular - 2.0 * DIELECTRIC;
+    let b = diffuse * one_minus_specular_strength / (1.0 - DIELECTRIC) + specular - 2.0 * DIELECTRIC;
     let c = DIELECTRIC - specular;
     let d = (b * b - 4.0 * a * c).max(0.0);
     ((-b + d.sqrt()) / (2.0 * a)).clamp(0.0, 1.0)
 }
 
-pub fn material(
-    m: &gltf::Material<'_>,
-    map: &[Option<usize>],
-    warnings: &mut Vec<String>,
-) -> Material {
+pub fn material(m: &gltf::Material<'_>, map: &[Option<usize>], warnings: &mut Vec<String>) -> Material {
     let pbr = m.pbr_metallic_roughness();
     let mut out = Material {
-        name: m.name().map_or_else(
-            || format!("material {}", m.index().unwrap_or(0)),
-            str::to_string,
-        ),
+        name: m.name().map_or_else(|| format!("material {}", m.index().unwrap_or(0)), str::to_string),
         base_color: Vec4::from(pbr.base_color_factor()),
         metallic: pbr.metallic_factor(),
         roughness: pbr.roughness_factor(),
@@ -160,17 +127,11 @@ pub fn material(
         let diffuse = Vec4::from(sg.diffuse_factor());
         let specular = Vec3::from(sg.specular_factor());
         let one_minus = 1.0 - specular.max_element();
-        let metallic = solve_metallic(
-            perceived_brightness(diffuse.truncate()),
-            perceived_brightness(specular),
-            one_minus,
-        );
-        let from_diffuse =
-            diffuse.truncate() * (one_minus / (1.0 - 0.04) / (1.0 - metallic).max(1e-4));
+        let metallic =
+            solve_metallic(perceived_brightness(diffuse.truncate()), perceived_brightness(specular), one_minus);
+        let from_diffuse = diffuse.truncate() * (one_minus / (1.0 - 0.04) / (1.0 - metallic).max(1e-4));
         let from_specular = (specular - Vec3::splat(0.04 * (1.0 - metallic))) / metallic.max(1e-4);
-        let base = from_diffuse
-            .lerp(from_specular, metallic * metallic)
-            .clamp(Vec3::ZERO, Vec3::ONE);
+        let base = from_diffuse.lerp(from_specular, metallic * metallic).clamp(Vec3::ZERO, Vec3::ONE);
         out.base_color = base.extend(diffuse.w);
         out.metallic = metallic;
         out.roughness = 1.0 - sg.glossiness_factor();

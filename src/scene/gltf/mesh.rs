@@ -60,11 +60,7 @@ fn triangle_list(mode: gltf::mesh::Mode, indices: Vec<u32>) -> Option<Vec<u32>> 
                 })
                 .collect(),
         ),
-        Mode::TriangleFan => Some(
-            (2..indices.len())
-                .flat_map(|i| [indices[0], indices[i - 1], indices[i]])
-                .collect(),
-        ),
+        Mode::TriangleFan => Some((2..indices.len()).flat_map(|i| [indices[0], indices[i - 1], indices[i]]).collect()),
         Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip => None,
     }
 }
@@ -83,12 +79,8 @@ pub fn primitive(
     };
     let vertex_count = position_accessor.count();
     let positions: Vec<[f32; 3]> =
-        attribute(primitive, gltf::Semantic::Positions, buffers, vertex_count)?
-            .expect("POSITION was found above");
-    if let Some(bad) = positions
-        .iter()
-        .position(|p| p.iter().any(|c| !c.is_finite()))
-    {
+        attribute(primitive, gltf::Semantic::Positions, buffers, vertex_count)?.expect("POSITION was found above");
+    if let Some(bad) = positions.iter().position(|p| p.iter().any(|c| !c.is_finite())) {
         return Err(format!("POSITION {bad} is not finite (NaN or infinity)"));
     }
     let indices = match primitive.indices() {
@@ -96,53 +88,26 @@ pub fn primitive(
         None => (0..vertex_count as u32).collect(),
     };
     if let Some(bad) = indices.iter().find(|&&i| i as usize >= vertex_count) {
-        return Err(format!(
-            "index {bad} is out of range for {vertex_count} vertices"
-        ));
+        return Err(format!("index {bad} is out of range for {vertex_count} vertices"));
     }
     let Some(indices) = triangle_list(primitive.mode(), indices) else {
-        warnings.push(format!(
-            "a {:?} primitive was skipped (only triangles are drawn)",
-            primitive.mode()
-        ));
+        warnings.push(format!("a {:?} primitive was skipped (only triangles are drawn)", primitive.mode()));
         return Ok(None);
     };
 
-    let mut mesh = Mesh {
-        positions: positions.into_iter().map(Vec3::from).collect(),
-        indices,
-        ..Default::default()
-    };
+    let mut mesh = Mesh { positions: positions.into_iter().map(Vec3::from).collect(), indices, ..Default::default() };
     let finite = |v: &[f32]| v.iter().all(|c| c.is_finite());
     if let Some(n) = attribute::<3>(primitive, gltf::Semantic::Normals, buffers, vertex_count)? {
-        mesh.normals = n
-            .iter()
-            .map(|c| {
-                if finite(c) {
-                    Vec3::from(*c).normalize_or(Vec3::Z)
-                } else {
-                    Vec3::Z
-                }
-            })
-            .collect();
+        mesh.normals =
+            n.iter().map(|c| if finite(c) { Vec3::from(*c).normalize_or(Vec3::Z) } else { Vec3::Z }).collect();
     }
     if let Some(t) = attribute::<4>(primitive, gltf::Semantic::Tangents, buffers, vertex_count)? {
         mesh.tangents = t.into_iter().map(Vec4::from).collect();
     }
-    if let Some(uv) = attribute::<2>(
-        primitive,
-        gltf::Semantic::TexCoords(0),
-        buffers,
-        vertex_count,
-    )? {
+    if let Some(uv) = attribute::<2>(primitive, gltf::Semantic::TexCoords(0), buffers, vertex_count)? {
         mesh.uv0 = uv.into_iter().map(Vec2::from).collect();
     }
-    if let Some(uv) = attribute::<2>(
-        primitive,
-        gltf::Semantic::TexCoords(1),
-        buffers,
-        vertex_count,
-    )? {
+    if let Some(uv) = attribute::<2>(primitive, gltf::Semantic::TexCoords(1), buffers, vertex_count)? {
         mesh.uv1 = uv.into_iter().map(Vec2::from).collect();
     }
     if let Some(c) = attribute::<4>(primitive, gltf::Semantic::Colors(0), buffers, vertex_count)? {
@@ -155,18 +120,11 @@ pub fn primitive(
     }
     if let Some(uv_set) = needs_tangents {
         if mesh.tangents.is_empty() {
-            let has_uv = if uv_set == 0 {
-                !mesh.uv0.is_empty()
-            } else {
-                !mesh.uv1.is_empty()
-            };
+            let has_uv = if uv_set == 0 { !mesh.uv0.is_empty() } else { !mesh.uv1.is_empty() };
             if has_uv {
                 mesh = generate_tangents(mesh.unindexed(), uv_set);
             } else {
-                warnings.push(
-                    "a normal-mapped primitive has no texture coordinates; normal map ignored"
-                        .into(),
-                );
+                warnings.push("a normal-mapped primitive has no texture coordinates; normal map ignored".into());
             }
         }
     }

@@ -51,24 +51,14 @@ pub struct Import {
 
 /// Imports a `.gltf` or `.glb` file; external files resolve relative to it.
 pub fn load(path: &Path) -> Result<Import, ImportError> {
-    let error = |message: String| ImportError {
-        path: path.to_path_buf(),
-        message,
-    };
+    let error = |message: String| ImportError { path: path.to_path_buf(), message };
     let bytes = std::fs::read(path).map_err(|e| error(format!("cannot read it: {e}")))?;
     load_slice(&bytes, path.parent(), path)
 }
 
 /// Imports from memory; `base_dir` resolves external URIs, `name` is used in errors.
-pub fn load_slice(
-    bytes: &[u8],
-    base_dir: Option<&Path>,
-    name: &Path,
-) -> Result<Import, ImportError> {
-    let error = |message: String| ImportError {
-        path: name.to_path_buf(),
-        message,
-    };
+pub fn load_slice(bytes: &[u8], base_dir: Option<&Path>, name: &Path) -> Result<Import, ImportError> {
+    let error = |message: String| ImportError { path: name.to_path_buf(), message };
     let container = container::parse(bytes, base_dir).map_err(error)?;
     build(&container).map_err(error)
 }
@@ -88,22 +78,16 @@ fn build(container: &container::Container) -> Result<Import, String> {
     let texture_map = materials::textures(document, &image_ok, &mut scene.textures, &mut warnings);
     let mut report = ImportReport::default();
     for image in decoded.into_iter() {
-        let image =
-            image.unwrap_or_else(|| super::texture::Image::solid("fallback", [255, 255, 255, 255]));
+        let image = image.unwrap_or_else(|| super::texture::Image::solid("fallback", [255, 255, 255, 255]));
         let format = match image.data {
             ImageData::Rgba8(_) => "RGBA8",
             ImageData::Rgba16(_) => "RGBA16",
         };
-        report
-            .images
-            .push((image.name.clone(), image.width, image.height, format));
+        report.images.push((image.name.clone(), image.width, image.height, format));
         scene.images.push(image);
     }
 
-    scene.materials = document
-        .materials()
-        .map(|m| materials::material(&m, &texture_map, &mut warnings))
-        .collect();
+    scene.materials = document.materials().map(|m| materials::material(&m, &texture_map, &mut warnings)).collect();
     let default_material = scene.materials.len();
     scene.materials.push(Material::default());
 
@@ -113,13 +97,10 @@ fn build(container: &container::Container) -> Result<Import, String> {
         for (p, primitive) in gltf_mesh.primitives().enumerate() {
             report.primitives += 1;
             let material = primitive.material().index().unwrap_or(default_material);
-            let normal_uv = scene.materials[material]
-                .normal_texture
-                .map(|t| t.tex_coord);
+            let normal_uv = scene.materials[material].normal_texture.map(|t| t.tex_coord);
             let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
             if let Some(mesh) =
-                mesh::primitive(&primitive, &container.buffers, normal_uv, &mut warnings)
-                    .map_err(context)?
+                mesh::primitive(&primitive, &container.buffers, normal_uv, &mut warnings).map_err(context)?
             {
                 scene.meshes.push(mesh);
                 primitives.push((scene.meshes.len() - 1, material));
@@ -128,9 +109,7 @@ fn build(container: &container::Container) -> Result<Import, String> {
         mesh_primitives.push(primitives);
     }
 
-    let gltf_scene = document
-        .default_scene()
-        .or_else(|| document.scenes().next());
+    let gltf_scene = document.default_scene().or_else(|| document.scenes().next());
     let mut cameras = Vec::new();
     if let Some(gltf_scene) = gltf_scene {
         let placed = nodes::place(&gltf_scene, &mesh_primitives, &mut warnings)?;
@@ -152,10 +131,7 @@ fn build(container: &container::Container) -> Result<Import, String> {
     report.lights = document.lights().map_or(0, |l| l.count());
     report.animations = document.animations().count();
     if report.animations > 0 {
-        warnings.push(format!(
-            "{} animation(s) are not played yet (issue #6)",
-            report.animations
-        ));
+        warnings.push(format!("{} animation(s) are not played yet (issue #6)", report.animations));
     }
     report.extensions_used = document.extensions_used().map(str::to_string).collect();
     report.extensions_required = container.extensions_required.clone();

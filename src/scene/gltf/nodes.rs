@@ -16,11 +16,7 @@ pub struct Placed {
 fn local_transform(node: &gltf::Node<'_>) -> Mat4 {
     match node.transform() {
         gltf::scene::Transform::Matrix { matrix } => Mat4::from_cols_array_2d(&matrix),
-        gltf::scene::Transform::Decomposed {
-            translation,
-            rotation,
-            scale,
-        } => Mat4::from_scale_rotation_translation(
+        gltf::scene::Transform::Decomposed { translation, rotation, scale } => Mat4::from_scale_rotation_translation(
             Vec3::from(scale),
             Quat::from_array(rotation).normalize(),
             Vec3::from(translation),
@@ -29,18 +25,9 @@ fn local_transform(node: &gltf::Node<'_>) -> Mat4 {
 }
 
 /// Walks the scene's node trees (parent × child, glTF 2.0 §3.5.3), depth-first.
-pub fn place(
-    scene: &gltf::Scene<'_>,
-    meshes: &MeshPrimitives,
-    warnings: &mut Vec<String>,
-) -> Result<Placed, String> {
-    let mut placed = Placed {
-        instances: Vec::new(),
-        cameras: Vec::new(),
-        lights: Vec::new(),
-    };
-    let mut stack: Vec<(gltf::Node<'_>, Mat4, usize)> =
-        scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
+pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Vec<String>) -> Result<Placed, String> {
+    let mut placed = Placed { instances: Vec::new(), cameras: Vec::new(), lights: Vec::new() };
+    let mut stack: Vec<(gltf::Node<'_>, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
     let mut visited = 0usize;
     while let Some((node, parent, depth)) = stack.pop() {
         visited += 1;
@@ -53,26 +40,18 @@ pub fn place(
         }
         if let Some(mesh) = node.mesh() {
             for &(mesh_index, material) in &meshes[mesh.index()] {
-                placed.instances.push(Instance {
-                    mesh: mesh_index,
-                    material,
-                    transform: world,
-                });
+                placed.instances.push(Instance { mesh: mesh_index, material, transform: world });
             }
         }
         if let Some(camera) = node.camera() {
-            placed
-                .cameras
-                .push((camera.index(), camera_from(&camera, world)));
+            placed.cameras.push((camera.index(), camera_from(&camera, world)));
         }
         if let Some(light) = node.light() {
             placed.lights.push(light_from(&light, world));
         }
         if node.skin().is_some() {
-            warnings.push(format!(
-                "node {}: skinning is not supported yet (issue #6); drawn in bind pose",
-                node.index()
-            ));
+            warnings
+                .push(format!("node {}: skinning is not supported yet (issue #6); drawn in bind pose", node.index()));
         }
         for child in node.children() {
             stack.push((child, world, depth + 1));
@@ -83,9 +62,7 @@ pub fn place(
 
 fn camera_from(camera: &gltf::Camera<'_>, world: Mat4) -> Camera {
     let eye = world.transform_point3(Vec3::ZERO);
-    let forward = world
-        .transform_vector3(Vec3::NEG_Z)
-        .normalize_or(Vec3::NEG_Z);
+    let forward = world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Z);
     let up = world.transform_vector3(Vec3::Y).normalize_or(Vec3::Y);
     match camera.projection() {
         gltf::camera::Projection::Perspective(p) => Camera {
@@ -104,10 +81,7 @@ fn camera_from(camera: &gltf::Camera<'_>, world: Mat4) -> Camera {
             fov_y: 0.8,
             near: o.znear(),
             far: Some(o.zfar()),
-            orthographic: Some(glam::Vec2::new(
-                o.xmag().abs().max(1e-6),
-                o.ymag().abs().max(1e-6),
-            )),
+            orthographic: Some(glam::Vec2::new(o.xmag().abs().max(1e-6), o.ymag().abs().max(1e-6))),
         },
     }
 }
@@ -116,19 +90,13 @@ fn light_from(light: &gltf::khr_lights_punctual::Light<'_>, world: Mat4) -> Ligh
     use gltf::khr_lights_punctual::Kind;
     let position = world.transform_point3(Vec3::ZERO);
     // Lights point down their node's −Z.
-    let direction = world
-        .transform_vector3(Vec3::NEG_Z)
-        .normalize_or(Vec3::NEG_Z);
+    let direction = world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Z);
     let kind = match light.kind() {
         Kind::Directional => LightKind::Directional,
         Kind::Point => LightKind::Point,
-        Kind::Spot {
-            inner_cone_angle,
-            outer_cone_angle,
-        } => LightKind::Spot {
-            inner_cone: inner_cone_angle,
-            outer_cone: outer_cone_angle,
-        },
+        Kind::Spot { inner_cone_angle, outer_cone_angle } => {
+            LightKind::Spot { inner_cone: inner_cone_angle, outer_cone: outer_cone_angle }
+        }
     };
     Light {
         kind,

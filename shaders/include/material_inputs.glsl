@@ -1,0 +1,52 @@
+#ifndef MATERIAL_INPUTS_GLSL
+#define MATERIAL_INPUTS_GLSL
+
+// Material sampling: UV-set selection, KHR_texture_transform, factor × texture × vertex colour.
+//
+// Texture gradients are taken from the interpolated UV sets alone, once, at the top of main
+// (uniform control flow), and pushed through the transform's linear part; `textureGrad` then
+// samples. Implicit derivatives of a UV that depends on storage-buffer data go wrong on
+// lavapipe (Mesa 22.3) wherever a 2×2 quad straddles a triangle edge — helper invocations
+// there do not see the material data — which drew every triangle edge as a line of wrong-mip
+// texels. The explicit form is exact for the affine UV transform and driver-independent.
+
+#include "bindings.glsl"
+
+// Texture slots, in the order of GpuMaterial::uv_transforms.
+const uint TEX_BASE_COLOR = 0u;
+const uint TEX_METALLIC_ROUGHNESS = 1u;
+const uint TEX_NORMAL = 2u;
+const uint TEX_OCCLUSION = 3u;
+const uint TEX_EMISSIVE = 4u;
+
+// Both UV sets and their screen-space derivatives.
+struct UvFrame {
+    vec2 uv[2];
+    vec2 dx[2];
+    vec2 dy[2];
+};
+
+UvFrame uv_frame(vec2 uv0, vec2 uv1) {
+    UvFrame f;
+    f.uv[0] = uv0;
+    f.uv[1] = uv1;
+    f.dx[0] = dFdx(uv0);
+    f.dy[0] = dFdy(uv0);
+    f.dx[1] = dFdx(uv1);
+    f.dy[1] = dFdy(uv1);
+    return f;
+}
+
+// Samples texture slot `slot` through its UV set and 3×2 KHR_texture_transform (rows r0, r1).
+// sRGB textures use *_SRGB formats, so every sample is linear.
+vec4 sample_slot(sampler2D tex, GpuMaterial m, uint slot, UvFrame f) {
+    uint set = min(slot == TEX_EMISSIVE ? m.tex_coords_emissive.x : m.tex_coords[slot], 1u);
+    vec3 r0 = m.uv_transforms[2u * slot].xyz;
+    vec3 r1 = m.uv_transforms[2u * slot + 1u].xyz;
+    vec2 uv = vec2(dot(r0.xy, f.uv[set]) + r0.z, dot(r1.xy, f.uv[set]) + r1.z);
+    vec2 dx = vec2(dot(r0.xy, f.dx[set]), dot(r1.xy, f.dx[set]));
+    vec2 dy = vec2(dot(r0.xy, f.dy[set]), dot(r1.xy, f.dy[set]));
+    return textureGrad(tex, uv, dx, dy);
+}
+
+#endif

@@ -15,6 +15,9 @@ fn main() -> ExitCode {
         .format_target(false)
         .init();
     std::panic::set_hook(Box::new(|info| {
+        if glint::scene::gltf::guard::is_active() {
+            return; // a dependency panicked inside a guarded call; it becomes an error message
+        }
         let location = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
         let payload = info
             .payload()

@@ -161,13 +161,9 @@ impl GpuTextures {
         let anisotropy =
             if device.info.device_type == vk::PhysicalDeviceType::CPU { 0 } else { device.info.max_anisotropy };
         for texture in &scene.textures {
-            if !textures.samplers.contains_key(&texture.sampler) {
-                let sampler = Sampler::new(
-                    device,
-                    sampler_desc(&texture.sampler, anisotropy),
-                    &format!("{:?}", texture.sampler),
-                )?;
-                textures.samplers.insert(texture.sampler, sampler);
+            if let std::collections::hash_map::Entry::Vacant(slot) = textures.samplers.entry(texture.sampler) {
+                let desc = sampler_desc(&texture.sampler, anisotropy);
+                slot.insert(Sampler::new(device, desc, &format!("{:?}", texture.sampler))?);
             }
         }
         Ok(textures)

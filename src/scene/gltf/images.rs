@@ -37,7 +37,9 @@ pub fn decode_all(container: &Container, warnings: &mut Vec<String>) -> Vec<Opti
                         .iter()
                         .map(|image| {
                             let name = image.name().map_or_else(|| format!("image {}", image.index()), str::to_string);
-                            image_bytes(image, container).and_then(|bytes| decode(&bytes, &name))
+                            super::guard::catch(|| image_bytes(image, container))
+                                .unwrap_or_else(|panic| Err(format!("its source is invalid ({panic})")))
+                                .and_then(|bytes| decode(&bytes, &name))
                         })
                         .collect::<Vec<_>>()
                 })

@@ -1,0 +1,255 @@
+//! glTF import on the shared sample models and on mechanically broken copies of them:
+//! every model imports and renders with zero validation messages; a corpus of mutated files
+//! never panics or hangs; tiny hand-built files decode to known values.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use glam::Vec3;
+use glint::scene::gltf::{load, load_slice};
+use glint::{FrameSettings, OffscreenTarget, Renderer, Tonemap};
+
+/// `GLINT_ASSETS` (default `../shared/assets`); `None` (skip) when absent, except under CI.
+fn assets() -> Option<PathBuf> {
+    let dir = PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
+    if dir.join("models").is_dir() {
+        return Some(dir);
+    }
+    assert!(
+        std::env::var("CI").map_or(true, |v| v != "true"),
+        "CI=true but the shared assets are missing at {}",
+        dir.display()
+    );
+    eprintln!("SKIPPED: no shared assets at {} (set GLINT_ASSETS)", dir.display());
+    None
+}
+
+fn model_files(assets: &Path) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    let mut stack = vec![assets.join("models")];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if matches!(path.extension().and_then(|e| e.to_str()), Some("gltf" | "glb")) {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+#[test]
+fn every_sample_model_renders_validation_clean() {
+    let Some(assets) = assets() else { return };
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, 96, 96).expect("target");
+    let files = model_files(&assets);
+    assert!(files.len() >= 20, "expected the shared sample models, found {}", files.len());
+    for file in &files {
+        let import = load(file).unwrap_or_else(|e| panic!("{e}"));
+        let scene = &import.scene;
+        let gpu_scene = renderer.upload(scene).expect("upload");
+        let bounds = scene.bounds();
+        assert!(!bounds.is_empty(), "{}: empty bounds", file.display());
+        // Elevated three-quarter view: flat models (MorphPrimitivesTest's plane) are not edge-on.
+        let camera = glint::Camera::framing(&bounds, 30.0, 60.0, 45f32.to_radians(), 1.0);
+        let lights = [glint::Light::directional(Vec3::new(-0.3, -0.5, -1.0), Vec3::ONE, 3.0)];
+        let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+        renderer.render(&gpu_scene, &camera, &lights, &settings, &target.target()).expect("render");
+        let hdr = renderer.read_back_hdr().expect("read back");
+        let covered = hdr.iter().filter(|p| p[3] > 0.0).count();
+        assert!(covered > 96 * 96 / 50, "{}: the model covers only {covered} pixels", file.display());
+        assert!(hdr.iter().all(|p| p.iter().all(|c| c.is_finite())), "{}: non-finite radiance", file.display());
+        common::assert_validation_clean(&device);
+    }
+}
+
+/// Deterministic mutations: byte flips, truncations, and JSON edits (fields deleted/retyped).
+fn mutate(original: &[u8], i: usize, rng: &mut common::Rng) -> Vec<u8> {
+    let mut bytes = original.to_vec();
+    match i % 4 {
+        0 => {
+            for _ in 0..1 + i % 8 {
+                let at = (rng.next_f64() * bytes.len() as f64) as usize % bytes.len();
+                bytes[at] ^= 1 << (i % 8);
+            }
+        }
+        1 => bytes.truncate((rng.next_f64() * bytes.len() as f64) as usize),
+        _ => {
+            // JSON edits on the text part (the whole .gltf or a .glb's JSON chunk).
+            let text = String::from_utf8_lossy(&bytes).into_owned();
+            let keys = [
+                "\"bufferView\"",
+                "\"count\"",
+                "\"byteOffset\"",
+                "\"indices\"",
+                "\"POSITION\"",
+                "\"source\"",
+                "\"nodes\"",
+                "\"mesh\"",
+                "\"byteLength\"",
+                "\"componentType\"",
+            ];
+            let key = keys[(rng.next_f64() * keys.len() as f64) as usize % keys.len()];
+            if let Some(at) = text.find(key) {
+                let replacement = if i % 4 == 2 { "\"deleted_field\"" } else { key };
+                let mut edited = text.clone();
+                edited.replace_range(at..at + key.len(), replacement);
+                if i % 4 == 3 {
+                    // Retype the value after the key: a number becomes a string, a string a number.
+                    let after = at + key.len();
+                    if let Some(colon) = edited[after..].find(':') {
+                        let v = after + colon + 1;
+                        edited.insert_str(v, "\"x\",\"_\":");
+                    }
+                }
+                if bytes.starts_with(b"glTF") {
+                    // Keep binary files binary: only replace when the length is unchanged.
+                    if edited.len() == text.len() {
+                        bytes = edited.into_bytes();
+                    } else {
+                        bytes.truncate(bytes.len() / 2);
+                    }
+                } else {
+                    bytes = edited.into_bytes();
+                }
+            }
+        }
+    }
+    bytes
+}
+
+#[test]
+fn mutated_corpus_never_panics_or_hangs() {
+    let Some(assets) = assets() else { return };
+    let files: Vec<PathBuf> =
+        model_files(&assets).into_iter().filter(|f| std::fs::metadata(f).is_ok_and(|m| m.len() < 600_000)).collect();
+    assert!(!files.is_empty());
+    let mut rng = common::Rng::new(12345);
+    let (mut ok, mut errors, mut slowest) = (0, 0, Duration::ZERO);
+    let total = 1200;
+    for i in 0..total {
+        let file = &files[i % files.len()];
+        let original = std::fs::read(file).unwrap();
+        let bytes = mutate(&original, i, &mut rng);
+        let start = Instant::now();
+        let result = std::panic::catch_unwind(|| load_slice(&bytes, file.parent(), file));
+        let elapsed = start.elapsed();
+        slowest = slowest.max(elapsed);
+        match result {
+            Ok(Ok(_)) => ok += 1,
+            Ok(Err(e)) => {
+                let message = e.to_string();
+                assert!(message.contains(&*file.to_string_lossy()), "error does not name the file: {message}");
+                assert!(!message.contains('\n'), "multi-line error: {message}");
+                errors += 1;
+            }
+            Err(_) => panic!("mutation {i} of {} panicked", file.display()),
+        }
+        assert!(elapsed < Duration::from_secs(10), "mutation {i} of {} took {elapsed:?}", file.display());
+    }
+    println!("{total} mutated files: {ok} imported, {errors} rejected with an error, slowest {slowest:?}");
+    assert_eq!(ok + errors, total);
+    assert!(errors > total / 4, "the mutations should break many files ({errors} errors)");
+}
+
+/// A one-triangle glTF with a sparse POSITION accessor, u8 normalized texcoords and a node
+/// hierarchy with translation × rotation × scale, all in a data: URI.
+fn tiny_gltf() -> Vec<u8> {
+    use base64::Engine as _;
+    let mut bin = Vec::new();
+    for v in [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
+        for c in v {
+            bin.extend_from_slice(&c.to_le_bytes());
+        }
+    }
+    // texcoords: u8 normalized (KHR_mesh_quantization style), 3 × 2 bytes + 2 padding
+    bin.extend_from_slice(&[0, 0, 255, 0, 0, 255, 0, 0]);
+    // sparse: index 2 (u8) gets (0, 2, 0)
+    bin.extend_from_slice(&[2, 0, 0, 0]);
+    for c in [0.0f32, 2.0, 0.0] {
+        bin.extend_from_slice(&c.to_le_bytes());
+    }
+    let uri =
+        format!("data:application/octet-stream;base64,{}", base64::engine::general_purpose::STANDARD.encode(&bin));
+    format!(
+        r#"{{
+  "asset": {{"version": "2.0"}},
+  "extensionsUsed": ["KHR_mesh_quantization"],
+  "extensionsRequired": ["KHR_mesh_quantization"],
+  "buffers": [{{"byteLength": {len}, "uri": "{uri}"}}],
+  "bufferViews": [
+    {{"buffer": 0, "byteOffset": 0, "byteLength": 36}},
+    {{"buffer": 0, "byteOffset": 36, "byteLength": 8}},
+    {{"buffer": 0, "byteOffset": 44, "byteLength": 4}},
+    {{"buffer": 0, "byteOffset": 48, "byteLength": 12}}
+  ],
+  "accessors": [
+    {{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [1,1,0],
+      "sparse": {{"count": 1, "indices": {{"bufferView": 2, "componentType": 5121}}, "values": {{"bufferView": 3}}}}}},
+    {{"bufferView": 1, "componentType": 5121, "normalized": true, "count": 3, "type": "VEC2", "byteStride": 2}}
+  ],
+  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "TEXCOORD_0": 1}}}}]}}],
+  "nodes": [
+    {{"children": [1], "translation": [10, 0, 0]}},
+    {{"mesh": 0, "rotation": [0, 0, 0.7071068, 0.7071068], "scale": [2, 2, 2]}}
+  ],
+  "scenes": [{{"nodes": [0]}}],
+  "scene": 0
+}}"#,
+        len = bin.len()
+    )
+    .into_bytes()
+}
+
+#[test]
+fn tiny_file_decodes_sparse_quantized_and_composes_transforms() {
+    let import = load_slice(&tiny_gltf(), None, Path::new("tiny.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    let scene = &import.scene;
+    let mesh = &scene.meshes[0];
+    // Sparse substitution replaced vertex 2.
+    assert_eq!(mesh.positions[2], Vec3::new(0.0, 2.0, 0.0));
+    // u8 normalized: 255 → 1.0.
+    assert_eq!(mesh.uv0[1], glam::Vec2::new(1.0, 0.0));
+    // Missing normals → flat normals (+Z for this counter-clockwise triangle).
+    assert!(mesh.normals.iter().all(|n| (*n - Vec3::Z).length() < 1e-6));
+    // World = parent.translate(10,0,0) × child.(rotate 90° about Z · scale 2): vertex (1,0,0)
+    // → scale (2,0,0) → rotate (0,2,0) → translate (10,2,0).
+    let world = scene.instances[0].transform;
+    let p = world.transform_point3(mesh.positions[1]);
+    assert!((p - Vec3::new(10.0, 2.0, 0.0)).length() < 1e-5, "{p:?}");
+    assert_eq!(import.report.extensions_required, vec!["KHR_mesh_quantization".to_string()]);
+}
+
+#[test]
+fn unsupported_required_extension_is_named() {
+    let text = String::from_utf8(tiny_gltf()).unwrap().replace(
+        r#""extensionsRequired": ["KHR_mesh_quantization"]"#,
+        r#""extensionsRequired": ["KHR_draco_mesh_compression"]"#,
+    );
+    let err = load_slice(text.as_bytes(), None, Path::new("draco.gltf")).err().expect("must fail").to_string();
+    assert!(err.contains("KHR_draco_mesh_compression") && err.contains("draco.gltf"), "{err}");
+}
+
+#[test]
+fn lights_keep_khr_units() {
+    let text = String::from_utf8(tiny_gltf()).unwrap().replace(
+        r#""nodes": ["#,
+        r#""extensions": {"KHR_lights_punctual": {"lights": [{"type": "spot", "intensity": 42, "color": [1, 0.5, 0.25], "range": 7, "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.5}}]}},
+  "nodes": ["#,
+    )
+    .replace(r#"{"children": [1], "translation": [10, 0, 0]}"#, r#"{"children": [1], "translation": [10, 0, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}}"#);
+    let import = load_slice(text.as_bytes(), None, Path::new("light.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    let light = import.scene.lights[0];
+    assert_eq!(light.intensity, 42.0, "candela are kept as given");
+    assert_eq!(light.range, Some(7.0));
+    assert_eq!(light.position, Vec3::new(10.0, 0.0, 0.0));
+    assert!((light.direction - Vec3::NEG_Z).length() < 1e-6, "spots point down the node's −Z");
+    assert_eq!(light.kind, glint::scene::LightKind::Spot { inner_cone: 0.2, outer_cone: 0.5 });
+}

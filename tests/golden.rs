@@ -1,0 +1,143 @@
+//! Golden images: `glint render` of shared sample models at 256×256, compared with NVIDIA FLIP
+//! (mean error over the image, per-test threshold) against tests/goldens/. Every golden was
+//! checked by eye against the model's Khronos screenshot (its pass/fail markers read "pass")
+//! before it was committed. On failure, `-actual` and `-diff` PNGs go to target/golden/.
+//! A missing golden fails, unless GLINT_BLESS=1, which (re)writes the goldens.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const SIZE: u32 = 256;
+
+struct Case {
+    name: &'static str,
+    /// Relative to `$GLINT_ASSETS/models`.
+    file: &'static str,
+    /// Largest accepted mean FLIP error.
+    max_mean_flip: f32,
+}
+
+const CASES: &[Case] = &[
+    Case { name: "texture_settings", file: "TextureSettingsTest/glTF/TextureSettingsTest.gltf", max_mean_flip: 0.01 },
+    Case {
+        name: "texture_transform",
+        file: "TextureTransformTest/glTF/TextureTransformTest.gltf",
+        max_mean_flip: 0.01,
+    },
+    Case {
+        name: "texture_coordinate",
+        file: "TextureCoordinateTest/glTF/TextureCoordinateTest.gltf",
+        max_mean_flip: 0.01,
+    },
+    Case { name: "alpha_blend_mode", file: "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", max_mean_flip: 0.01 },
+    Case { name: "vertex_color", file: "VertexColorTest/glTF/VertexColorTest.gltf", max_mean_flip: 0.01 },
+    Case { name: "orientation", file: "OrientationTest/glTF/OrientationTest.gltf", max_mean_flip: 0.01 },
+    Case {
+        name: "normal_tangent_mirror",
+        file: "NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf",
+        max_mean_flip: 0.01,
+    },
+    Case { name: "multi_uv", file: "MultiUVTest/glTF/MultiUVTest.gltf", max_mean_flip: 0.01 },
+    Case { name: "box_textured_glb", file: "BoxTextured/glTF-Binary/BoxTextured.glb", max_mean_flip: 0.01 },
+    Case { name: "duck", file: "Duck/glTF/Duck.gltf", max_mean_flip: 0.01 },
+];
+
+fn assets() -> Option<PathBuf> {
+    let dir = PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
+    if dir.join("models").is_dir() {
+        return Some(dir);
+    }
+    assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but no shared assets at {}", dir.display());
+    eprintln!("SKIPPED: no shared assets at {}", dir.display());
+    None
+}
+
+fn render(model: &Path, out: &Path) {
+    let result = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .arg("render")
+        .arg(model)
+        .args(["-o", out.to_str().unwrap(), "--size", &format!("{SIZE}x{SIZE}"), "--background", "0.18,0.18,0.18"])
+        .env("GLINT_VALIDATION", "1")
+        .env("XDG_RUNTIME_DIR", common::runtime_dir())
+        .output()
+        .expect("run glint");
+    assert!(result.status.success(), "{}: {}", model.display(), String::from_utf8_lossy(&result.stderr));
+}
+
+fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
+    let image = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8();
+    (image.width(), image.height(), image.into_raw())
+}
+
+#[test]
+fn sample_models_match_goldens() {
+    let Some(assets) = assets() else { return };
+    if common::gpu().is_none() {
+        return;
+    }
+    let bless = std::env::var("GLINT_BLESS").as_deref() == Ok("1");
+    let goldens = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/goldens");
+    let out = common::artefact_dir("golden");
+    let mut failures = Vec::new();
+    for case in CASES {
+        let actual = out.join(format!("{}-actual.png", case.name));
+        render(&assets.join("models").join(case.file), &actual);
+        let golden = goldens.join(format!("{}.png", case.name));
+        if bless {
+            std::fs::copy(&actual, &golden).expect("write golden");
+            println!("{}: blessed {}", case.name, golden.display());
+            continue;
+        }
+        if !golden.exists() {
+            failures.push(format!("{}: no golden at {} (GLINT_BLESS=1 writes it)", case.name, golden.display()));
+            continue;
+        }
+        let (w, h, test) = rgb(&actual);
+        let (gw, gh, reference) = rgb(&golden);
+        assert_eq!((w, h), (gw, gh), "{}: size differs from the golden", case.name);
+        let error = nv_flip::flip(
+            nv_flip::FlipImageRgb8::with_data(gw, gh, &reference),
+            nv_flip::FlipImageRgb8::with_data(w, h, &test),
+            nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+        );
+        let mean = nv_flip::FlipPool::from_image(&error).mean();
+        println!("{}: mean FLIP {mean:.5} (limit {})", case.name, case.max_mean_flip);
+        if mean > case.max_mean_flip {
+            let diff = error.apply_color_lut(&nv_flip::magma_lut());
+            let diff_path = out.join(format!("{}-diff.png", case.name));
+            image::RgbImage::from_raw(w, h, diff.to_vec()).expect("diff image").save(&diff_path).expect("write diff");
+            failures.push(format!(
+                "{}: mean FLIP {mean:.4} > {} (see {})",
+                case.name,
+                case.max_mean_flip,
+                diff_path.display()
+            ));
+        } else {
+            let _ = std::fs::remove_file(&actual);
+        }
+    }
+    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
+}
+
+#[test]
+fn flip_detects_a_changed_image() {
+    // The metric itself: identical images score 0, a visibly altered one does not.
+    let (w, h) = (64, 64);
+    let a: Vec<u8> = (0..w * h * 3).map(|i| (i % 251) as u8).collect();
+    let mut b = a.clone();
+    for v in b.iter_mut().take((w * h * 3 / 4) as usize) {
+        *v = 255 - *v;
+    }
+    let score = |x: &[u8], y: &[u8]| {
+        let e = nv_flip::flip(
+            nv_flip::FlipImageRgb8::with_data(w, h, x),
+            nv_flip::FlipImageRgb8::with_data(w, h, y),
+            nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+        );
+        nv_flip::FlipPool::from_image(&e).mean()
+    };
+    assert_eq!(score(&a, &a), 0.0);
+    assert!(score(&a, &b) > 0.05, "{}", score(&a, &b));
+}

@@ -151,7 +151,12 @@ impl GpuTextures {
                 .full_mips();
             let name = format!("{} ({})", source.name, if srgb { "sRGB" } else { "linear" });
             let image = Image::new(device, desc, &name)?;
-            uploader.image(&image, &bytes, Access::FRAGMENT_SAMPLED, &name)?;
+            // One submission per image, so at most two images' staging memory is alive at a time
+            // instead of every texture's (DamagedHelmet peak RSS: 401 → 369 MiB).
+            let mut own = Uploader::new(device);
+            own.image(&image, &bytes, Access::FRAGMENT_SAMPLED, &name)?;
+            drop(bytes);
+            own.finish()?;
             textures.by_source.insert((image_index, srgb), textures.images.len());
             textures.images.push(image);
         }

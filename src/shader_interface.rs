@@ -47,6 +47,13 @@ pub const MATERIAL_ALPHA_BLEND: u32 = 4;
 /// The tone-map pass reads the resolved HDR image through set 0, binding 0.
 pub const BINDING_TONEMAP_SOURCE: u32 = 0;
 
+/// Mip generation (compute): the previous level, sampled, and the level written.
+pub const BINDING_MIP_SOURCE: u32 = 0;
+pub const BINDING_MIP_DESTINATION: u32 = 1;
+pub const SPEC_MIP_ENCODE_SRGB: u32 = 0;
+/// Workgroup edge of the 2D compute passes.
+pub const COMPUTE_TILE: u32 = 8;
+
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;
 pub const LOCATION_NORMAL: u32 = 1;
@@ -86,6 +93,10 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("MATERIAL_ALPHA_MASK", MATERIAL_ALPHA_MASK),
     ("MATERIAL_ALPHA_BLEND", MATERIAL_ALPHA_BLEND),
     ("BINDING_TONEMAP_SOURCE", BINDING_TONEMAP_SOURCE),
+    ("BINDING_MIP_SOURCE", BINDING_MIP_SOURCE),
+    ("BINDING_MIP_DESTINATION", BINDING_MIP_DESTINATION),
+    ("SPEC_MIP_ENCODE_SRGB", SPEC_MIP_ENCODE_SRGB),
+    ("COMPUTE_TILE", COMPUTE_TILE),
     ("LOCATION_POSITION", LOCATION_POSITION),
     ("LOCATION_NORMAL", LOCATION_NORMAL),
     ("LOCATION_TANGENT", LOCATION_TANGENT),

@@ -44,6 +44,18 @@ impl Access {
         access: vk::AccessFlags2::SHADER_SAMPLED_READ,
         layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
     };
+    /// Sampled by a compute shader.
+    pub const COMPUTE_SAMPLED: Self = Self {
+        stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
+        access: vk::AccessFlags2::SHADER_SAMPLED_READ,
+        layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+    };
+    /// Written as a storage image by a compute shader.
+    pub const COMPUTE_WRITE: Self = Self {
+        stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
+        access: vk::AccessFlags2::SHADER_STORAGE_WRITE,
+        layout: vk::ImageLayout::GENERAL,
+    };
     pub const TRANSFER_SRC: Self = Self {
         stage: vk::PipelineStageFlags2::COPY,
         access: vk::AccessFlags2::TRANSFER_READ,
@@ -63,11 +75,19 @@ pub struct ImageBarrier {
     pub aspect: vk::ImageAspectFlags,
     pub from: Access,
     pub to: Access,
+    /// First mip level and level count (all levels by default).
+    pub mips: (u32, u32),
 }
 
 impl ImageBarrier {
     pub fn new(image: &super::Image, from: Access, to: Access) -> Self {
-        Self { image: image.raw, aspect: image.desc.aspect(), from, to }
+        Self { image: image.raw, aspect: image.desc.aspect(), from, to, mips: (0, vk::REMAINING_MIP_LEVELS) }
+    }
+
+    /// Restricts the barrier to `count` levels from `base`.
+    pub fn mips(mut self, base: u32, count: u32) -> Self {
+        self.mips = (base, count);
+        self
     }
 }
 
@@ -85,7 +105,7 @@ pub fn image_barriers(device: &Device, cmd: vk::CommandBuffer, barriers: &[Image
                 .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
                 .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
                 .image(b.image)
-                .subresource_range(full_range(b.aspect, vk::REMAINING_MIP_LEVELS))
+                .subresource_range(full_range(b.aspect, b.mips.1).base_mip_level(b.mips.0))
         })
         .collect();
     let info = vk::DependencyInfo::default().image_memory_barriers(&raw);

@@ -8,7 +8,7 @@ use super::buffer::Buffer;
 use super::deletion::Garbage;
 use super::device::{Device, ObjectKind};
 use super::error::{Result, VkContext};
-use super::image::Image;
+use super::image::{Image, ImageView};
 use super::sampler::Sampler;
 
 pub struct DescriptorSetLayout {
@@ -103,6 +103,8 @@ pub enum DescriptorWrite<'a> {
     UniformBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },
     StorageBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },
     SampledImage { binding: u32, image: &'a Image, sampler: &'a Sampler },
+    SampledView { binding: u32, view: &'a ImageView, sampler: &'a Sampler },
+    StorageView { binding: u32, view: &'a ImageView },
 }
 
 pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[DescriptorWrite<'_>]) {
@@ -113,7 +115,7 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
             | DescriptorWrite::StorageBuffer { buffer, offset, range, .. } => {
                 vk::DescriptorBufferInfo { buffer: buffer.raw, offset: *offset, range: *range }
             }
-            DescriptorWrite::SampledImage { .. } => vk::DescriptorBufferInfo::default(),
+            _ => vk::DescriptorBufferInfo::default(),
         })
         .collect();
     let image_infos: Vec<_> = writes
@@ -124,6 +126,16 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
                 image_view: image.view,
                 image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
             },
+            DescriptorWrite::SampledView { view, sampler, .. } => vk::DescriptorImageInfo {
+                sampler: sampler.raw,
+                image_view: view.raw,
+                image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+            },
+            DescriptorWrite::StorageView { view, .. } => vk::DescriptorImageInfo {
+                sampler: vk::Sampler::null(),
+                image_view: view.raw,
+                image_layout: vk::ImageLayout::GENERAL,
+            },
             _ => vk::DescriptorImageInfo::default(),
         })
         .collect();
@@ -132,19 +144,20 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
         .enumerate()
         .map(|(i, w)| {
             let base = vk::WriteDescriptorSet::default().dst_set(set);
+            let (binding, ty) = match w {
+                DescriptorWrite::UniformBuffer { binding, .. } => (*binding, vk::DescriptorType::UNIFORM_BUFFER),
+                DescriptorWrite::StorageBuffer { binding, .. } => (*binding, vk::DescriptorType::STORAGE_BUFFER),
+                DescriptorWrite::SampledImage { binding, .. } | DescriptorWrite::SampledView { binding, .. } => {
+                    (*binding, vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+                }
+                DescriptorWrite::StorageView { binding, .. } => (*binding, vk::DescriptorType::STORAGE_IMAGE),
+            };
+            let base = base.dst_binding(binding).descriptor_type(ty);
             match w {
-                DescriptorWrite::UniformBuffer { binding, .. } => base
-                    .dst_binding(*binding)
-                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
-                    .buffer_info(std::slice::from_ref(&buffer_infos[i])),
-                DescriptorWrite::StorageBuffer { binding, .. } => base
-                    .dst_binding(*binding)
-                    .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
-                    .buffer_info(std::slice::from_ref(&buffer_infos[i])),
-                DescriptorWrite::SampledImage { binding, .. } => base
-                    .dst_binding(*binding)
-                    .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
-                    .image_info(std::slice::from_ref(&image_infos[i])),
+                DescriptorWrite::UniformBuffer { .. } | DescriptorWrite::StorageBuffer { .. } => {
+                    base.buffer_info(std::slice::from_ref(&buffer_infos[i]))
+                }
+                _ => base.image_info(std::slice::from_ref(&image_infos[i])),
             }
         })
         .collect();

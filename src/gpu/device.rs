@@ -52,6 +52,7 @@ pub struct DeviceInfo {
 pub(crate) enum ObjectKind {
     Buffer,
     Image,
+    ImageView,
     Sampler,
     Pipeline,
     PipelineLayout,
@@ -60,7 +61,7 @@ pub(crate) enum ObjectKind {
     CommandPool,
     QueryPool,
 }
-const OBJECT_KINDS: usize = 9;
+const OBJECT_KINDS: usize = 10;
 
 pub struct Device {
     pub(crate) raw: ash::Device,

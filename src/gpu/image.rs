@@ -18,6 +18,9 @@ pub struct ImageDesc {
     pub usage: vk::ImageUsageFlags,
     pub samples: vk::SampleCountFlags,
     pub mip_levels: u32,
+    /// Also viewable as a storage image in the format's UNORM twin (MUTABLE_FORMAT |
+    /// EXTENDED_USAGE), so an sRGB image can be written by compute shaders.
+    pub mutable_format: bool,
 }
 
 impl ImageDesc {
@@ -28,7 +31,12 @@ impl ImageDesc {
             usage: vk::ImageUsageFlags::empty(),
             samples: vk::SampleCountFlags::TYPE_1,
             mip_levels: 1,
+            mutable_format: false,
         }
+    }
+    pub fn mutable_format(mut self) -> Self {
+        self.mutable_format = true;
+        self
     }
     pub fn usage(mut self, usage: vk::ImageUsageFlags) -> Self {
         self.usage = usage;
@@ -58,7 +66,13 @@ pub struct Image {
 
 impl Image {
     pub fn new(device: &Arc<Device>, desc: ImageDesc, name: &str) -> Result<Self> {
+        let flags = if desc.mutable_format {
+            vk::ImageCreateFlags::MUTABLE_FORMAT | vk::ImageCreateFlags::EXTENDED_USAGE
+        } else {
+            vk::ImageCreateFlags::empty()
+        };
         let info = vk::ImageCreateInfo::default()
+            .flags(flags)
             .image_type(vk::ImageType::TYPE_2D)
             .format(desc.format)
             .extent(vk::Extent3D { width: desc.extent.width, height: desc.extent.height, depth: 1 })
@@ -90,11 +104,17 @@ impl Image {
         // SAFETY: the allocation satisfies the queried requirements.
         unsafe { device.raw.bind_image_memory(raw, allocation.memory(), allocation.offset()) }
             .context("vkBindImageMemory")?;
-        let view_info = vk::ImageViewCreateInfo::default()
+        // A mutable-format image may carry STORAGE usage its own format lacks (sRGB); its default
+        // view is for sampling only.
+        let mut view_usage = vk::ImageViewUsageCreateInfo::default().usage(desc.usage & !vk::ImageUsageFlags::STORAGE);
+        let mut view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
             .view_type(vk::ImageViewType::TYPE_2D)
             .format(desc.format)
             .subresource_range(full_range(desc.aspect(), desc.mip_levels));
+        if desc.mutable_format {
+            view_info = view_info.push_next(&mut view_usage);
+        }
         // SAFETY: raw is bound to memory; the view covers its subresources.
         let view = unsafe { device.raw.create_image_view(&view_info, None) }.context("vkCreateImageView")?;
         device.set_name(raw, name);
@@ -125,5 +145,45 @@ impl Drop for Image {
             self.device.defer_destroy_uncounted(Garbage::ImageView(self.view));
             self.device.defer_destroy(ObjectKind::Image, Garbage::Image(self.raw, allocation));
         }
+    }
+}
+
+/// A view of some mip levels of an `Image`, possibly in another (compatible) format.
+pub struct ImageView {
+    pub(crate) raw: vk::ImageView,
+    device: Arc<Device>,
+}
+
+impl ImageView {
+    pub fn new(
+        device: &Arc<Device>,
+        image: &Image,
+        format: vk::Format,
+        (base_mip, mip_count): (u32, u32),
+        usage: vk::ImageUsageFlags,
+        name: &str,
+    ) -> Result<Self> {
+        let mut view_usage = vk::ImageViewUsageCreateInfo::default().usage(usage);
+        let info = vk::ImageViewCreateInfo::default()
+            .image(image.raw)
+            .view_type(vk::ImageViewType::TYPE_2D)
+            .format(format)
+            .subresource_range(full_range(image.desc.aspect(), mip_count).base_mip_level(base_mip))
+            .push_next(&mut view_usage);
+        // SAFETY: the image is alive and bound; the range lies within its levels.
+        let raw = unsafe { device.raw.create_image_view(&info, None) }.context("vkCreateImageView")?;
+        device.set_name(raw, name);
+        device.count_created(ObjectKind::ImageView);
+        Ok(Self { raw, device: device.clone() })
+    }
+
+    pub fn raw(&self) -> vk::ImageView {
+        self.raw
+    }
+}
+
+impl Drop for ImageView {
+    fn drop(&mut self) {
+        self.device.defer_destroy(ObjectKind::ImageView, Garbage::ImageView(self.raw));
     }
 }

@@ -20,12 +20,11 @@ impl PipelineLayout {
         device: &Arc<Device>,
         set_layouts: &[&DescriptorSetLayout],
         push_constant_bytes: u32,
+        push_constant_stages: vk::ShaderStageFlags,
         name: &str,
     ) -> Result<Self> {
         let sets: Vec<_> = set_layouts.iter().map(|l| l.raw).collect();
-        let ranges = [vk::PushConstantRange::default()
-            .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
-            .size(push_constant_bytes)];
+        let ranges = [vk::PushConstantRange::default().stage_flags(push_constant_stages).size(push_constant_bytes)];
         let ranges: &[vk::PushConstantRange] = if push_constant_bytes > 0 { &ranges } else { &[] };
         let info = vk::PipelineLayoutCreateInfo::default().set_layouts(&sets).push_constant_ranges(ranges);
         // SAFETY: valid device; the set layouts are alive.
@@ -195,6 +194,39 @@ impl Pipeline {
 
     pub fn raw(&self) -> vk::Pipeline {
         self.raw
+    }
+}
+
+impl Pipeline {
+    /// A compute pipeline; `specialization`: (constant_id, value) pairs.
+    pub fn compute(
+        device: &Arc<Device>,
+        shader: ShaderSource,
+        specialization: &[(u32, u32)],
+        layout: &PipelineLayout,
+        name: &str,
+    ) -> Result<Self> {
+        let module = ShaderModule::new(device, shader)?;
+        let entries: Vec<_> = specialization
+            .iter()
+            .enumerate()
+            .map(|(i, &(id, _))| vk::SpecializationMapEntry { constant_id: id, offset: 4 * i as u32, size: 4 })
+            .collect();
+        let data: Vec<u8> = specialization.iter().flat_map(|&(_, v)| v.to_ne_bytes()).collect();
+        let spec = vk::SpecializationInfo::default().map_entries(&entries).data(&data);
+        let stage = vk::PipelineShaderStageCreateInfo::default()
+            .stage(vk::ShaderStageFlags::COMPUTE)
+            .module(module.raw)
+            .name(c"main")
+            .specialization_info(&spec);
+        let info = vk::ComputePipelineCreateInfo::default().stage(stage).layout(layout.raw);
+        // SAFETY: `info` points at locals alive across the call; the module outlives creation.
+        let raw = unsafe { device.raw.create_compute_pipelines(vk::PipelineCache::null(), &[info], None) }
+            .map_err(|(_, result)| result)
+            .context("vkCreateComputePipelines")?[0];
+        device.set_name(raw, name);
+        device.count_created(ObjectKind::Pipeline);
+        Ok(Self { raw, device: device.clone() })
     }
 }
 

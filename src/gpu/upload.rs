@@ -64,6 +64,20 @@ impl Uploader {
         Ok(())
     }
 
+    /// Fills only mip 0 and leaves it in `level0_access`; other levels stay undefined (for a
+    /// caller that generates them, e.g. with a compute pass).
+    pub fn image_base_level(&mut self, image: &Image, bytes: &[u8], level0_access: Access, name: &str) -> Result<()> {
+        let staging = self.stage(bytes, name)?;
+        self.copies.push(Copy::Image {
+            staging,
+            dst: image.raw,
+            extent: image.extent(),
+            mips: 1,
+            final_access: level0_access,
+        });
+        Ok(())
+    }
+
     pub fn finish(self) -> Result<()> {
         if self.copies.is_empty() {
             return Ok(());

@@ -7,6 +7,7 @@ use ash::vk;
 use glam::Vec3;
 
 use super::gpu_types::{DrawConstants, GpuMaterial, Vertex};
+use super::mipmaps::MipGenerator;
 use super::textures::{Fallback, GpuTextures};
 use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::upload::Uploader;
@@ -50,7 +51,12 @@ pub struct GpuScene {
 }
 
 impl GpuScene {
-    pub(crate) fn upload(device: &Arc<Device>, scene: &Scene, material_layout: &DescriptorSetLayout) -> Result<Self> {
+    pub(crate) fn upload(
+        device: &Arc<Device>,
+        scene: &Scene,
+        material_layout: &DescriptorSetLayout,
+        mipgen: &dyn Fn() -> Result<Arc<MipGenerator>>,
+    ) -> Result<Self> {
         let mut uploader = Uploader::new(device);
         let mut meshes = Vec::with_capacity(scene.meshes.len());
         for (i, mesh) in scene.meshes.iter().enumerate() {
@@ -66,7 +72,7 @@ impl GpuScene {
             bytemuck::cast_slice(&gpu_materials),
             "material table",
         )?;
-        let textures = GpuTextures::upload(device, scene, &mut uploader)?;
+        let textures = GpuTextures::upload(device, scene, &mut uploader, mipgen)?;
         uploader.finish()?;
         let mut warnings = textures.warnings.clone();
 

@@ -4,6 +4,7 @@
 pub mod frame_targets;
 pub mod gpu_scene;
 pub mod gpu_types;
+pub mod mipmaps;
 pub mod passes;
 pub mod shaders;
 pub mod target;
@@ -55,6 +56,8 @@ pub struct Renderer {
     slots: Vec<FrameSlot>,
     frame_index: usize,
     gpu_times_ms: Vec<f64>,
+    /// Built on the first upload that has textures.
+    mipgen: std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>,
     frame_layout: DescriptorSetLayout,
     scene_layout: DescriptorSetLayout,
     device: Arc<Device>,
@@ -98,6 +101,7 @@ impl Renderer {
             slots,
             frame_index: 0,
             gpu_times_ms: Vec::new(),
+            mipgen: std::sync::Mutex::new(None),
             frame_layout,
             scene_layout,
             device: device.clone(),
@@ -123,7 +127,14 @@ impl Renderer {
 
     /// Uploads a scene (vertex/index buffers and the material table); waits for the upload.
     pub fn upload(&self, scene: &Scene) -> Result<GpuScene> {
-        GpuScene::upload(&self.device, scene, &self.scene_layout)
+        let mipgen = || -> Result<Arc<mipmaps::MipGenerator>> {
+            let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
+            if slot.is_none() {
+                *slot = Some(Arc::new(mipmaps::MipGenerator::new(&self.device)?));
+            }
+            Ok(slot.clone().expect("set above"))
+        };
+        GpuScene::upload(&self.device, scene, &self.scene_layout, &mipgen)
     }
 
     /// Records and submits one frame into `target`. Returns once submitted; the slot's previous

@@ -11,5 +11,8 @@ pub const PBR_FORWARD_FRAG: ShaderSource = ShaderSource { name: "pbr_forward.fra
 pub const FULLSCREEN_VERT: ShaderSource = ShaderSource { name: "fullscreen.vert", spirv: spirv::FULLSCREEN_VERT };
 pub const TONEMAP_FRAG: ShaderSource = ShaderSource { name: "tonemap.frag", spirv: spirv::TONEMAP_FRAG };
 
+pub const MIPGEN_RGBA8_COMP: ShaderSource = ShaderSource { name: "mipgen_rgba8.comp", spirv: spirv::MIPGEN_RGBA8_COMP };
+
 /// Every embedded shader, for tests that reflect over them.
-pub const ALL: &[ShaderSource] = &[PBR_FORWARD_VERT, PBR_FORWARD_FRAG, FULLSCREEN_VERT, TONEMAP_FRAG];
+pub const ALL: &[ShaderSource] =
+    &[PBR_FORWARD_VERT, PBR_FORWARD_FRAG, FULLSCREEN_VERT, TONEMAP_FRAG, MIPGEN_RGBA8_COMP];

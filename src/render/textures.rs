@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
+use super::mipmaps::MipGenerator;
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Access, Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::scene::texture::{Filter, ImageData, SamplerInfo, Wrap};
@@ -96,7 +97,12 @@ fn fit(image: &SceneImage, max: u32) -> Option<SceneImage> {
 
 impl GpuTextures {
     /// Uploads every (image, colour space) the scene's materials use.
-    pub fn upload(device: &Arc<Device>, scene: &Scene, uploader: &mut Uploader) -> Result<Self> {
+    pub fn upload(
+        device: &Arc<Device>,
+        scene: &Scene,
+        uploader: &mut Uploader,
+        mipgen: &dyn Fn() -> Result<Arc<MipGenerator>>,
+    ) -> Result<Self> {
         let solid = |rgba: [u8; 4], name: &str, uploader: &mut Uploader| -> Result<Image> {
             let desc = ImageDesc::d2(1, 1, vk::Format::R8G8B8A8_UNORM)
                 .usage(vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST);
@@ -142,21 +148,32 @@ impl GpuTextures {
             }
             let source = resized.as_ref().unwrap_or(source);
             let (format, bytes) = texels(source, srgb);
-            let desc = ImageDesc::d2(source.width, source.height, format)
+            let compute_mips = MipGenerator::supports(format);
+            let mut desc = ImageDesc::d2(source.width, source.height, format)
                 .usage(
                     vk::ImageUsageFlags::SAMPLED
                         | vk::ImageUsageFlags::TRANSFER_DST
-                        | vk::ImageUsageFlags::TRANSFER_SRC,
+                        | if compute_mips { vk::ImageUsageFlags::STORAGE } else { vk::ImageUsageFlags::TRANSFER_SRC },
                 )
                 .full_mips();
+            if compute_mips {
+                desc = desc.mutable_format();
+            }
             let name = format!("{} ({})", source.name, if srgb { "sRGB" } else { "linear" });
             let image = Image::new(device, desc, &name)?;
             // One submission per image, so at most two images' staging memory is alive at a time
             // instead of every texture's (DamagedHelmet peak RSS: 401 → 369 MiB).
             let mut own = Uploader::new(device);
-            own.image(&image, &bytes, Access::FRAGMENT_SAMPLED, &name)?;
-            drop(bytes);
-            own.finish()?;
+            if compute_mips {
+                own.image_base_level(&image, &bytes, Access::COMPUTE_SAMPLED, &name)?;
+                drop(bytes);
+                own.finish()?;
+                mipgen()?.generate(&image, Access::FRAGMENT_SAMPLED)?;
+            } else {
+                own.image(&image, &bytes, Access::FRAGMENT_SAMPLED, &name)?;
+                drop(bytes);
+                own.finish()?;
+            }
             textures.by_source.insert((image_index, srgb), textures.images.len());
             textures.images.push(image);
         }

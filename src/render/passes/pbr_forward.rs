@@ -59,6 +59,7 @@ impl PbrForwardPass {
             device,
             &[frame_layout, material_layout],
             std::mem::size_of::<DrawConstants>() as u32,
+            vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
             "pbr_forward layout",
         )?;
         Ok(Self { layout, pipelines: HashMap::new(), device: device.clone() })

@@ -30,7 +30,7 @@ impl TonemapPass {
             &[(si::BINDING_TONEMAP_SOURCE, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT)],
             "tonemap set layout",
         )?;
-        let layout = PipelineLayout::new(device, &[&set_layout], 0, "tonemap layout")?;
+        let layout = PipelineLayout::new(device, &[&set_layout], 0, vk::ShaderStageFlags::empty(), "tonemap layout")?;
         let sampler = Sampler::new(device, SamplerDesc::nearest_clamp(), "tonemap source sampler")?;
         Ok(Self { set_layout, layout, sampler, pipelines: HashMap::new(), device: device.clone() })
     }
@@ -77,6 +77,7 @@ impl TonemapPass {
             aspect: vk::ImageAspectFlags::COLOR,
             from: Access::UNDEFINED,
             to: Access::COLOR_ATTACHMENT,
+            mips: (0, 1),
         };
         image_barriers(device, ctx.cmd, &[to_attachment]);
         let attachments = [vk::RenderingAttachmentInfo::default()

@@ -33,28 +33,7 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
     let (scene, scene_name) = load_scene(scene_path)?;
     let load_ms = ms_since(load_start);
 
-    let device = Device::new(&DeviceDesc::from_env())?;
-    let renderer = Renderer::new(&device)?;
-    let upload_start = Instant::now();
-    let gpu_scene = renderer.upload(&scene)?;
-    let upload_ms = ms_since(upload_start);
-
-    let msaa = renderer.supported_sample_count(options.msaa);
-    if msaa != options.msaa {
-        log::warn!("--msaa {} is not supported by '{}'; using {msaa}", options.msaa, device.info.name);
-    }
-    let background = match options.background {
-        Some(Background::Transparent) => None,
-        Some(Background::Color(c)) => Some(c),
-        None => scene.background,
-    };
-    let settings = FrameSettings {
-        brdf: options.brdf.into(),
-        tonemap: options.tonemap.into(),
-        exposure: options.exposure,
-        background,
-        msaa,
-    };
+    // Everything that needs the CPU scene is decided before the upload consumes it.
     let camera = camera_for(&scene, options)?;
     let mut lights = if options.no_lights { Vec::new() } else { scene.lights.clone() };
     lights.extend(options.light.iter().copied());
@@ -62,6 +41,32 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         log::info!("the scene has no lights; adding the default key and fill lights");
         lights = default_lights(&camera);
     }
+    let background = match options.background {
+        Some(Background::Transparent) => None,
+        Some(Background::Color(c)) => Some(c),
+        None => scene.background,
+    };
+
+    let device = Device::new(&DeviceDesc::from_env())?;
+    let renderer = Renderer::new(&device)?;
+    let upload_start = Instant::now();
+    let gpu_scene = renderer.upload_consuming(scene)?;
+    let upload_ms = ms_since(upload_start);
+    for warning in &gpu_scene.warnings {
+        log::warn!("{scene_name}: {warning}");
+    }
+
+    let msaa = renderer.supported_sample_count(options.msaa);
+    if msaa != options.msaa {
+        log::warn!("--msaa {} is not supported by '{}'; using {msaa}", options.msaa, device.info.name);
+    }
+    let settings = FrameSettings {
+        brdf: options.brdf.into(),
+        tonemap: options.tonemap.into(),
+        exposure: options.exposure,
+        background,
+        msaa,
+    };
     Ok(Session {
         device,
         renderer,

@@ -8,7 +8,7 @@ use glam::Vec3;
 
 use super::gpu_types::{DrawConstants, GpuMaterial, Vertex};
 use super::mipmaps::MipGenerator;
-use super::textures::{Fallback, GpuTextures};
+use super::textures::{Fallback, GpuTextures, SceneImages};
 use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Buffer, Device, Result};
@@ -54,6 +54,7 @@ impl GpuScene {
     pub(crate) fn upload(
         device: &Arc<Device>,
         scene: &Scene,
+        mut images: SceneImages<'_>,
         material_layout: &DescriptorSetLayout,
         mipgen: &dyn Fn() -> Result<Arc<MipGenerator>>,
     ) -> Result<Self> {
@@ -72,7 +73,7 @@ impl GpuScene {
             bytemuck::cast_slice(&gpu_materials),
             "material table",
         )?;
-        let textures = GpuTextures::upload(device, scene, &mut uploader, mipgen)?;
+        let textures = GpuTextures::upload(device, scene, &mut images, &mut uploader, mipgen)?;
         uploader.finish()?;
         let mut warnings = textures.warnings.clone();
 

@@ -29,6 +29,7 @@ use passes::pbr_forward::{clear_value, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
 pub use target::{OffscreenTarget, RenderTarget};
+use textures::SceneImages;
 
 /// Per-frame choices that are not part of the scene.
 #[derive(Clone, Debug, PartialEq)]
@@ -125,8 +126,19 @@ impl Renderer {
         best
     }
 
-    /// Uploads a scene (vertex/index buffers and the material table); waits for the upload.
+    /// Uploads a scene (vertex/index buffers, textures, the material table); waits for it.
     pub fn upload(&self, scene: &Scene) -> Result<GpuScene> {
+        self.upload_with(scene, SceneImages::Borrowed(&scene.images))
+    }
+
+    /// Like `upload`, but consumes the scene so each decoded image is freed as soon as it is on
+    /// the GPU (lower peak memory for one-shot renders).
+    pub fn upload_consuming(&self, mut scene: Scene) -> Result<GpuScene> {
+        let mut images = std::mem::take(&mut scene.images);
+        self.upload_with(&scene, SceneImages::Consumed(&mut images))
+    }
+
+    fn upload_with(&self, scene: &Scene, images: SceneImages<'_>) -> Result<GpuScene> {
         let mipgen = || -> Result<Arc<mipmaps::MipGenerator>> {
             let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
             if slot.is_none() {
@@ -134,7 +146,7 @@ impl Renderer {
             }
             Ok(slot.clone().expect("set above"))
         };
-        GpuScene::upload(&self.device, scene, &self.scene_layout, &mipgen)
+        GpuScene::upload(&self.device, scene, images, &self.scene_layout, &mipgen)
     }
 
     /// Records and submits one frame into `target`. Returns once submitted; the slot's previous

@@ -253,3 +253,27 @@ fn lights_keep_khr_units() {
     assert!((light.direction - Vec3::NEG_Z).length() < 1e-6, "spots point down the node's −Z");
     assert_eq!(light.kind, glint::scene::LightKind::Spot { inner_cone: 0.2, outer_cone: 0.5 });
 }
+
+#[test]
+fn mirrored_node_stays_visible() {
+    // A single-sided triangle facing the camera, under a node with scale (−1, 1, 1): the
+    // negative determinant reverses the winding (glTF 2.0 §3.7.4), so it must still be drawn.
+    let Some(device) = common::gpu() else { return };
+    let text = String::from_utf8(tiny_gltf()).unwrap().replace(
+        r#"{"mesh": 0, "rotation": [0, 0, 0.7071068, 0.7071068], "scale": [2, 2, 2]}"#,
+        r#"{"mesh": 0, "scale": [-1, 1, 1]}"#,
+    );
+    let import = load_slice(text.as_bytes(), None, Path::new("mirrored.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    assert!(import.scene.instances[0].transform.determinant() < 0.0);
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, 64, 64).expect("target");
+    let gpu_scene = renderer.upload(&import.scene).expect("upload");
+    let bounds = import.scene.bounds();
+    let camera = glint::Camera::framing(&bounds, 0.0, 90.0, 45f32.to_radians(), 1.0);
+    let lights = [glint::Light::directional(Vec3::NEG_Z, Vec3::ONE, 3.0)];
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    renderer.render(&gpu_scene, &camera, &lights, &settings, &target.target()).expect("render");
+    let covered = renderer.read_back_hdr().expect("read back").iter().filter(|p| p[3] > 0.0).count();
+    assert!(covered > 200, "the mirrored triangle was culled ({covered} pixels)");
+    common::assert_validation_clean(&device);
+}

@@ -130,3 +130,21 @@ pub fn primitive(
     }
     Ok(Some(mesh))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gltf::mesh::Mode;
+
+    #[test]
+    fn strips_and_fans_become_counter_clockwise_lists() {
+        // Strip 0 1 2 3: triangles (0,1,2) and (2,1,3) — every second one reversed (glTF 2.0
+        // §3.7.2.1 / the OpenGL strip rule) so all keep the first triangle's winding.
+        assert_eq!(triangle_list(Mode::TriangleStrip, vec![0, 1, 2, 3]), Some(vec![0, 1, 2, 2, 1, 3]));
+        // Fan 0 1 2 3: (0,1,2), (0,2,3).
+        assert_eq!(triangle_list(Mode::TriangleFan, vec![0, 1, 2, 3]), Some(vec![0, 1, 2, 0, 2, 3]));
+        // A trailing partial triangle of a list is dropped; points and lines are not drawn.
+        assert_eq!(triangle_list(Mode::Triangles, vec![0, 1, 2, 3]), Some(vec![0, 1, 2]));
+        assert_eq!(triangle_list(Mode::Lines, vec![0, 1]), None);
+    }
+}

@@ -277,3 +277,54 @@ fn mirrored_node_stays_visible() {
     assert!(covered > 200, "the mirrored triangle was culled ({covered} pixels)");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn specular_glossiness_textures_convert_per_texel() {
+    use base64::Engine as _;
+    // 2×1 textures: texel 0 a dielectric (specular 0.04), texel 1 gold metal (black diffuse).
+    let png = |pixels: [[u8; 4]; 2]| {
+        let image = image::RgbaImage::from_raw(2, 1, pixels.concat()).unwrap();
+        let mut bytes = std::io::Cursor::new(Vec::new());
+        image.write_to(&mut bytes, image::ImageFormat::Png).unwrap();
+        format!("data:image/png;base64,{}", base64::engine::general_purpose::STANDARD.encode(bytes.into_inner()))
+    };
+    let srgb =
+        |c: f32| ((if c <= 0.0031308 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }) * 255.0).round() as u8;
+    let diffuse = png([[srgb(0.5), srgb(0.2), srgb(0.1), 255], [0, 0, 0, 255]]);
+    let spec_gloss = png([[srgb(0.04), srgb(0.04), srgb(0.04), 191], [srgb(1.0), srgb(0.71), srgb(0.29), 255]]);
+    let text = String::from_utf8(tiny_gltf())
+        .unwrap()
+        .replace(
+            r#""meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}}]}],"#,
+            &format!(
+                r#""meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "TEXCOORD_0": 1}}, "material": 0}}]}}],
+  "images": [{{"uri": "{diffuse}"}}, {{"uri": "{spec_gloss}"}}],
+  "textures": [{{"source": 0}}, {{"source": 1}}],
+  "materials": [{{"extensions": {{"KHR_materials_pbrSpecularGlossiness": {{
+      "diffuseTexture": {{"index": 0}}, "specularGlossinessTexture": {{"index": 1}} }}}}}}],"#
+            ),
+        )
+        .replace(
+            r#""extensionsUsed": ["KHR_mesh_quantization"]"#,
+            r#""extensionsUsed": ["KHR_mesh_quantization", "KHR_materials_pbrSpecularGlossiness"]"#,
+        );
+    let import = load_slice(text.as_bytes(), None, Path::new("specgloss.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    let scene = &import.scene;
+    let m = &scene.materials[0];
+    let texel = |slot: Option<glint::scene::TextureRef>, i: usize| {
+        let image = &scene.images[scene.textures[slot.expect("converted texture").texture].image];
+        match &image.data {
+            glint::scene::ImageData::Rgba8(d) => [d[4 * i], d[4 * i + 1], d[4 * i + 2], d[4 * i + 3]],
+            _ => panic!("8-bit"),
+        }
+    };
+    let (mr0, mr1) = (texel(m.metallic_roughness_texture, 0), texel(m.metallic_roughness_texture, 1));
+    assert_eq!(mr0[2], 0, "dielectric texel: metallic 0");
+    assert!(mr1[2] >= 250, "gold texel: metallic ≈ 1 ({})", mr1[2]);
+    // Roughness = 1 − glossiness: alpha 191/255 → 0.25.
+    assert!((mr0[1] as i32 - 64).abs() <= 1, "roughness {}", mr0[1]);
+    let (b0, b1) = (texel(m.base_color_texture, 0), texel(m.base_color_texture, 1));
+    assert!((b0[0] as i32 - srgb(0.5) as i32).abs() <= 2 && (b0[2] as i32 - srgb(0.1) as i32).abs() <= 2, "{b0:?}");
+    assert!((b1[0] as i32 - 255).abs() <= 3 && (b1[1] as i32 - srgb(0.71) as i32).abs() <= 6, "{b1:?}");
+    assert_eq!((m.metallic, m.roughness), (1.0, 1.0), "factors are folded into the textures");
+}

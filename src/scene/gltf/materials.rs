@@ -2,6 +2,7 @@
 
 use glam::{Vec2, Vec3, Vec4};
 
+use super::spec_gloss::SpecGloss;
 use crate::scene::material::{AlphaMode, Material, TextureRef, UvTransform};
 use crate::scene::texture::{Filter, SamplerInfo, Texture, Wrap};
 
@@ -76,25 +77,9 @@ fn info_ref(info: Option<gltf::texture::Info<'_>>, map: &[Option<usize>]) -> Opt
     texture_ref(info.texture(), info.tex_coord(), info.texture_transform(), map)
 }
 
-/// Perceived brightness used by the specular-glossiness conversion (KHR_materials_pbrSpecularGlossiness
-/// archive, "Converting to metallic-roughness").
-fn perceived_brightness(c: Vec3) -> f32 {
-    (0.299 * c.x * c.x + 0.587 * c.y * c.y + 0.114 * c.z * c.z).sqrt()
-}
-
-fn solve_metallic(diffuse: f32, specular: f32, one_minus_specular_strength: f32) -> f32 {
-    const DIELECTRIC: f32 = 0.04;
-    if specular < DIELECTRIC {
-        return 0.0;
-    }
-    let a = DIELECTRIC;
-    let b = diffuse * one_minus_specular_strength / (1.0 - DIELECTRIC) + specular - 2.0 * DIELECTRIC;
-    let c = DIELECTRIC - specular;
-    let d = (b * b - 4.0 * a * c).max(0.0);
-    ((-b + d.sqrt()) / (2.0 * a)).clamp(0.0, 1.0)
-}
-
-pub fn material(m: &gltf::Material<'_>, map: &[Option<usize>], warnings: &mut Vec<String>) -> Material {
+/// The material, and its KHR_materials_pbrSpecularGlossiness inputs when it has them (converted
+/// afterwards by `spec_gloss::apply`, which needs the decoded images).
+pub fn material(m: &gltf::Material<'_>, map: &[Option<usize>]) -> (Material, Option<SpecGloss>) {
     let pbr = m.pbr_metallic_roughness();
     let mut out = Material {
         name: m.name().map_or_else(|| format!("material {}", m.index().unwrap_or(0)), str::to_string),
@@ -123,26 +108,12 @@ pub fn material(m: &gltf::Material<'_>, map: &[Option<usize>], warnings: &mut Ve
         gltf::material::AlphaMode::Mask => AlphaMode::Mask(m.alpha_cutoff().unwrap_or(0.5)),
         gltf::material::AlphaMode::Blend => AlphaMode::Blend,
     };
-    if let Some(sg) = m.pbr_specular_glossiness() {
-        let diffuse = Vec4::from(sg.diffuse_factor());
-        let specular = Vec3::from(sg.specular_factor());
-        let one_minus = 1.0 - specular.max_element();
-        let metallic =
-            solve_metallic(perceived_brightness(diffuse.truncate()), perceived_brightness(specular), one_minus);
-        let from_diffuse = diffuse.truncate() * (one_minus / (1.0 - 0.04) / (1.0 - metallic).max(1e-4));
-        let from_specular = (specular - Vec3::splat(0.04 * (1.0 - metallic))) / metallic.max(1e-4);
-        let base = from_diffuse.lerp(from_specular, metallic * metallic).clamp(Vec3::ZERO, Vec3::ONE);
-        out.base_color = base.extend(diffuse.w);
-        out.metallic = metallic;
-        out.roughness = 1.0 - sg.glossiness_factor();
-        out.metallic_roughness_texture = None;
-        out.base_color_texture = info_ref(sg.diffuse_texture(), map);
-        if sg.specular_glossiness_texture().is_some() {
-            warnings.push(format!(
-                "material '{}': the specularGlossinessTexture of KHR_materials_pbrSpecularGlossiness is not converted; factors only",
-                out.name
-            ));
-        }
-    }
-    out
+    let spec_gloss = m.pbr_specular_glossiness().map(|sg| SpecGloss {
+        diffuse: Vec4::from(sg.diffuse_factor()),
+        specular: Vec3::from(sg.specular_factor()),
+        glossiness: sg.glossiness_factor(),
+        diffuse_texture: info_ref(sg.diffuse_texture(), map),
+        specular_glossiness_texture: info_ref(sg.specular_glossiness_texture(), map),
+    });
+    (out, spec_gloss)
 }

@@ -10,6 +10,7 @@ mod images;
 mod materials;
 mod mesh;
 mod nodes;
+pub mod spec_gloss;
 
 use std::path::{Path, PathBuf};
 
@@ -87,7 +88,13 @@ fn build(container: &container::Container) -> Result<Import, String> {
         scene.images.push(image);
     }
 
-    scene.materials = document.materials().map(|m| materials::material(&m, &texture_map, &mut warnings)).collect();
+    for gltf_material in document.materials() {
+        let (mut material, spec_gloss) = materials::material(&gltf_material, &texture_map);
+        if let Some(sg) = spec_gloss {
+            spec_gloss::apply(&mut material, &sg, &mut scene.textures, &mut scene.images, &mut warnings);
+        }
+        scene.materials.push(material);
+    }
     let default_material = scene.materials.len();
     scene.materials.push(Material::default());
 

@@ -218,3 +218,24 @@ fn no_vulkan_device_says_how_to_install_lavapipe() {
     assert!(lines[0].contains("mesa-vulkan-drivers"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn info_describes_a_model_and_rejects_bad_files() {
+    assert_one_sentence_error(&["info", "no-such-model.glb"], "no-such-model.glb");
+    let dir = common::artefact_dir("cli-info");
+    let broken = dir.join("broken.glb");
+    std::fs::write(&broken, b"glTF\x02\x00\x00\x00\x05\x00\x00\x00").unwrap();
+    assert_one_sentence_error(&["info", broken.to_str().unwrap()], "broken.glb");
+    let assets = std::path::PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
+    let model = assets.join("models/BoxTextured/glTF-Binary/BoxTextured.glb");
+    if !model.exists() {
+        assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but {} is missing", model.display());
+        return;
+    }
+    let out = glint(&["info", model.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for expected in ["triangles 12", "materials 1", "textures 1", "x256 RGBA8", "warnings 0"] {
+        assert!(text.contains(expected), "glint info lacks '{expected}':\n{text}");
+    }
+}

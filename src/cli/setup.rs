@@ -124,7 +124,11 @@ fn camera_for(scene: &Scene, options: &FrameOptions) -> Result<Camera> {
     } else if bounds.is_empty() {
         Camera::orbit(target, 0.0, 90.0, 3.0, fov)
     } else {
-        let mut camera = Camera::framing(&bounds, 0.0, 90.0, fov, aspect);
+        // Front view (θ = 0, φ = 90°), except for flat horizontal models, which it would see
+        // edge-on: those are framed from 45° above.
+        let size = bounds.size();
+        let phi = if size.y < 0.05 * size.x.max(size.z) { 45.0 } else { 90.0 };
+        let mut camera = Camera::framing(&bounds, 0.0, phi, fov, aspect);
         if options.target.is_some() {
             camera = Camera::look_at(camera.eye, target, fov);
         }

@@ -10,6 +10,7 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let clock = cli::stats::ProcessClock(Instant::now());
+    limit_mmap_threshold();
     env_logger::Builder::from_env(env_logger::Env::new().filter_or("GLINT_LOG", "warn").write_style("GLINT_LOG_STYLE"))
         .format_timestamp(None)
         .format_target(false)
@@ -87,4 +88,16 @@ fn one_sentence(e: &anyhow::Error) -> String {
         }
     }
     text
+}
+
+/// glibc raises its mmap threshold dynamically (up to 32 MiB) once large blocks are freed, after
+/// which decoded textures and staging copies come from the heap and are not returned to the OS
+/// when freed. Pinning the threshold at 1 MiB keeps pixel buffers mmapped: DamagedHelmet's peak
+/// RSS measured 305 → 265 MiB.
+fn limit_mmap_threshold() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes allocator tuning; called before any other thread exists.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+    }
 }

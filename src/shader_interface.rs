@@ -54,6 +54,12 @@ pub const SPEC_MIP_ENCODE_SRGB: u32 = 0;
 /// Workgroup edge of the 2D compute passes.
 pub const COMPUTE_TILE: u32 = 8;
 
+/// The split-sum BRDF LUT: N·V × roughness texels (R16G16_SFLOAT: A, B) and the GGX
+/// importance samples per texel.
+pub const BRDF_LUT_SIZE: u32 = 128;
+pub const BRDF_LUT_SAMPLES: u32 = 4096;
+pub const BINDING_LUT_OUTPUT: u32 = 0;
+
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;
 pub const LOCATION_NORMAL: u32 = 1;
@@ -97,6 +103,9 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_MIP_DESTINATION", BINDING_MIP_DESTINATION),
     ("SPEC_MIP_ENCODE_SRGB", SPEC_MIP_ENCODE_SRGB),
     ("COMPUTE_TILE", COMPUTE_TILE),
+    ("BRDF_LUT_SIZE", BRDF_LUT_SIZE),
+    ("BRDF_LUT_SAMPLES", BRDF_LUT_SAMPLES),
+    ("BINDING_LUT_OUTPUT", BINDING_LUT_OUTPUT),
     ("LOCATION_POSITION", LOCATION_POSITION),
     ("LOCATION_NORMAL", LOCATION_NORMAL),
     ("LOCATION_TANGENT", LOCATION_TANGENT),

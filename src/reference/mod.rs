@@ -3,6 +3,7 @@
 //! compare GPU output against it.
 
 pub mod brdf;
+pub mod dfg;
 pub mod lights;
 pub mod quadrature;
 pub mod raycast;

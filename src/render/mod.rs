@@ -4,6 +4,7 @@
 pub mod frame_targets;
 pub mod gpu_scene;
 pub mod gpu_types;
+pub mod ibl;
 pub mod mipmaps;
 pub mod passes;
 pub mod shaders;
@@ -179,11 +180,8 @@ impl Renderer {
         let slot_index = self.frame_index % FRAMES_IN_FLIGHT;
         self.frame_index += 1;
         let slot = &mut self.slots[slot_index];
-        let had_frame = slot.submitted != 0;
         let cmd = slot.begin(&self.device)?;
-        if had_frame {
-            self.gpu_times_ms.extend(slot.last_gpu_ms.take());
-        }
+        self.gpu_times_ms.extend(slot.last_gpu_ms.take());
 
         // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
@@ -281,15 +279,5 @@ impl Renderer {
         slot.submitted = self.device.submit(&[cmd], &[], &[])?;
         self.finish()?;
         output.read_back(&self.device)
-    }
-}
-
-impl Drop for Renderer {
-    fn drop(&mut self) {
-        // Not a wait-in-Drop: slots' resources are deferred like any other. This only makes
-        // sure timestamps of frames in flight are not read after their pools are queued.
-        for slot in &mut self.slots {
-            slot.submitted = 0;
-        }
     }
 }

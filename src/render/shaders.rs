@@ -13,6 +13,8 @@ pub const TONEMAP_FRAG: ShaderSource = ShaderSource { name: "tonemap.frag", spir
 
 pub const MIPGEN_RGBA8_COMP: ShaderSource = ShaderSource { name: "mipgen_rgba8.comp", spirv: spirv::MIPGEN_RGBA8_COMP };
 
+pub const BRDF_LUT_COMP: ShaderSource = ShaderSource { name: "ibl/brdf_lut.comp", spirv: spirv::IBL__BRDF_LUT_COMP };
+
 /// Every embedded shader, for tests that reflect over them.
 pub const ALL: &[ShaderSource] =
-    &[PBR_FORWARD_VERT, PBR_FORWARD_FRAG, FULLSCREEN_VERT, TONEMAP_FRAG, MIPGEN_RGBA8_COMP];
+    &[PBR_FORWARD_VERT, PBR_FORWARD_FRAG, FULLSCREEN_VERT, TONEMAP_FRAG, MIPGEN_RGBA8_COMP, BRDF_LUT_COMP];

@@ -1,0 +1,71 @@
+//! The split-sum BRDF LUT bake (`shaders/ibl/brdf_lut.comp`): R16G16_SFLOAT (A, B) over
+//! N·V × roughness texel centres, one LUT per BRDF variant, integrating that variant's own
+//! visibility term from brdf.glsl.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
+use crate::gpu::command::submit_and_wait;
+use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
+use crate::gpu::image::ImageView;
+use crate::gpu::pipeline::{Pipeline, PipelineLayout};
+use crate::gpu::upload::read_back_image;
+use crate::gpu::{Device, Image, ImageDesc, Result};
+use crate::render::shaders;
+use crate::settings::BrdfVariant;
+use crate::shader_interface as si;
+
+pub const FORMAT: vk::Format = vk::Format::R16G16_SFLOAT;
+
+/// Bakes the LUT for `variant`; the image ends in FRAGMENT_SAMPLED. Waits for the GPU.
+pub fn bake(device: &Arc<Device>, variant: BrdfVariant) -> Result<Image> {
+    let size = si::BRDF_LUT_SIZE;
+    let image = Image::new(
+        device,
+        ImageDesc::d2(size, size, FORMAT)
+            .usage(vk::ImageUsageFlags::STORAGE | vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_SRC),
+        &format!("BRDF LUT {variant:?}"),
+    )?;
+    let storage = ImageView::new(device, &image, FORMAT, (0, 1), vk::ImageUsageFlags::STORAGE, "BRDF LUT storage")?;
+    let compute = vk::ShaderStageFlags::COMPUTE;
+    let set_layout = DescriptorSetLayout::new(
+        device,
+        &[(si::BINDING_LUT_OUTPUT, vk::DescriptorType::STORAGE_IMAGE, compute)],
+        "BRDF LUT set layout",
+    )?;
+    let layout = PipelineLayout::new(device, &[&set_layout], 0, vk::ShaderStageFlags::empty(), "BRDF LUT layout")?;
+    let pipeline = Pipeline::compute(
+        device,
+        shaders::BRDF_LUT_COMP,
+        &[(si::SPEC_BRDF_VARIANT, variant.shader_id())],
+        &layout,
+        &format!("BRDF LUT {variant:?}"),
+    )?;
+    let pool = DescriptorPool::new(device, 1, &[(vk::DescriptorType::STORAGE_IMAGE, 1)], "BRDF LUT descriptors")?;
+    let set = pool.allocate(&set_layout, "BRDF LUT set")?;
+    write_descriptors(device, set, &[DescriptorWrite::StorageView { binding: si::BINDING_LUT_OUTPUT, view: &storage }]);
+    submit_and_wait(device, "BRDF LUT bake", |cmd| {
+        image_barriers(device, cmd, &[ImageBarrier::new(&image, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
+        // SAFETY: cmd is recording; pipeline, set and image outlive the waited-for submission.
+        unsafe {
+            device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::COMPUTE, pipeline.raw());
+            device.raw.cmd_bind_descriptor_sets(cmd, vk::PipelineBindPoint::COMPUTE, layout.raw(), 0, &[set], &[]);
+            let groups = size.div_ceil(si::COMPUTE_TILE);
+            device.raw.cmd_dispatch(cmd, groups, groups, 1);
+        }
+        image_barriers(device, cmd, &[ImageBarrier::new(&image, Access::COMPUTE_WRITE, Access::FRAGMENT_SAMPLED)]);
+        Ok(())
+    })?;
+    Ok(image)
+}
+
+/// The LUT's (A, B) texels, row = roughness index, column = N·V index.
+pub fn read_back(device: &Arc<Device>, lut: &Image) -> Result<Vec<[f32; 2]>> {
+    let bytes = read_back_image(device, lut, Access::FRAGMENT_SAMPLED)?;
+    Ok(bytes
+        .chunks_exact(4)
+        .map(|t| [half::f16::from_le_bytes([t[0], t[1]]).to_f32(), half::f16::from_le_bytes([t[2], t[3]]).to_f32()])
+        .collect())
+}

@@ -4,6 +4,7 @@
 pub mod bounds;
 pub mod camera;
 pub mod demo;
+pub mod environment;
 pub mod gltf;
 pub mod light;
 pub mod material;

@@ -1,0 +1,117 @@
+//! Equirectangular environment images on the CPU (issue #4 groundwork): Radiance `.hdr` (via
+//! `image`) and OpenEXR (via `exr`: scanline or tiled, any compression the crate reads, largest
+//! mip level, RGB or RGBA), plus the direction ↔ texel convention of DESIGN.md, shared with
+//! three.js / model-viewer: u = 0.5 + atan2(d.z, d.x) / 2π, v = 0.5 + asin(d.y) / π, v = 1 on
+//! the top row (+Y).
+
+use std::path::{Path, PathBuf};
+
+use glam::{Vec2, Vec3};
+
+#[derive(Debug, thiserror::Error)]
+#[error("'{}': {message}", path.display())]
+pub struct EnvironmentError {
+    pub path: PathBuf,
+    pub message: String,
+}
+
+/// Linear RGB radiance, rows top (+Y) to bottom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvironmentImage {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<[f32; 3]>,
+}
+
+/// (u, v) in [0, 1]² for a unit direction; v = 1 is the top row.
+pub fn direction_to_uv(d: Vec3) -> Vec2 {
+    let d = d.normalize();
+    Vec2::new(0.5 + d.z.atan2(d.x) / std::f32::consts::TAU, 0.5 + d.y.clamp(-1.0, 1.0).asin() / std::f32::consts::PI)
+}
+
+/// The unit direction of (u, v), inverse of `direction_to_uv`.
+pub fn uv_to_direction(uv: Vec2) -> Vec3 {
+    let phi = (uv.x - 0.5) * std::f32::consts::TAU;
+    let theta = (uv.y - 0.5) * std::f32::consts::PI;
+    Vec3::new(theta.cos() * phi.cos(), theta.sin(), theta.cos() * phi.sin())
+}
+
+impl EnvironmentImage {
+    /// Loads `.hdr` or `.exr` (chosen by extension).
+    pub fn load(path: &Path) -> Result<Self, EnvironmentError> {
+        let error = |message: String| EnvironmentError { path: path.to_path_buf(), message };
+        let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+        let image = match extension.as_deref() {
+            Some("hdr") => {
+                let decoded = image::open(path).map_err(|e| error(format!("cannot read it as Radiance HDR: {e}")))?;
+                let rgb = decoded.into_rgb32f();
+                let (width, height) = rgb.dimensions();
+                Self { width, height, pixels: rgb.pixels().map(|p| p.0).collect() }
+            }
+            Some("exr") => {
+                let image = exr::prelude::read_first_rgba_layer_from_file(
+                    path,
+                    |resolution, _| EnvironmentImage {
+                        width: resolution.width() as u32,
+                        height: resolution.height() as u32,
+                        pixels: vec![[0.0; 3]; resolution.width() * resolution.height()],
+                    },
+                    |image: &mut EnvironmentImage, position, (r, g, b, _a): (f32, f32, f32, f32)| {
+                        let i = position.y() * image.width as usize + position.x();
+                        image.pixels[i] = [r, g, b];
+                    },
+                )
+                .map_err(|e| error(format!("cannot read it as OpenEXR: {e}")))?;
+                image.layer_data.channel_data.pixels
+            }
+            _ => return Err(error("an environment must be a .hdr or .exr file".into())),
+        };
+        if image.width == 0 || image.height == 0 {
+            return Err(error("the image has zero size".into()));
+        }
+        if image.pixels.iter().flatten().any(|c| !c.is_finite()) {
+            return Err(error("the image contains NaN or infinite radiance".into()));
+        }
+        Ok(image)
+    }
+
+    /// A constant environment (white-furnace tests).
+    pub fn uniform(width: u32, height: u32, radiance: Vec3) -> Self {
+        Self { width, height, pixels: vec![radiance.to_array(); (width * height) as usize] }
+    }
+
+    /// The texel containing direction `d` (nearest).
+    pub fn texel(&self, d: Vec3) -> [f32; 3] {
+        let uv = direction_to_uv(d);
+        let x = ((uv.x * self.width as f32) as u32).min(self.width - 1);
+        let y = (((1.0 - uv.y) * self.height as f32) as u32).min(self.height - 1);
+        self.pixels[(y * self.width + x) as usize]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn convention_matches_design() {
+        // +Y is the top row, −Y the bottom; +X is u = 0.5, +Z is u = 0.75, −X the seam (u = 0/1).
+        assert!((direction_to_uv(Vec3::Y).y - 1.0).abs() < 1e-6);
+        assert!(direction_to_uv(Vec3::NEG_Y).y.abs() < 1e-6);
+        assert!((direction_to_uv(Vec3::X) - Vec2::new(0.5, 0.5)).length() < 1e-6);
+        assert!((direction_to_uv(Vec3::Z) - Vec2::new(0.75, 0.5)).length() < 1e-6);
+        assert!((direction_to_uv(Vec3::NEG_Z) - Vec2::new(0.25, 0.5)).length() < 1e-6);
+        for d in [Vec3::new(0.3, 0.5, -0.8), Vec3::new(-0.2, -0.9, 0.1), Vec3::new(0.7, 0.0, 0.7)] {
+            let back = uv_to_direction(direction_to_uv(d));
+            assert!((back - d.normalize()).length() < 1e-5, "{d:?} → {back:?}");
+        }
+    }
+
+    #[test]
+    fn texel_lookup_uses_top_row_for_up() {
+        let mut image = EnvironmentImage::uniform(8, 4, Vec3::ZERO);
+        image.pixels[0] = [1.0, 2.0, 3.0]; // top-left texel: up, u ≈ 0
+        assert_eq!(image.texel(Vec3::new(-1.0, 50.0, -0.01)), [1.0, 2.0, 3.0]);
+        assert_eq!(image.texel(Vec3::NEG_Y), [0.0; 3]);
+    }
+}

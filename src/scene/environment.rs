@@ -80,6 +80,66 @@ impl EnvironmentImage {
         Self { width, height, pixels: vec![radiance.to_array(); (width * height) as usize] }
     }
 
+    /// Builds an image by evaluating `radiance` at every texel centre's direction.
+    pub fn from_fn(width: u32, height: u32, radiance: impl Fn(Vec3) -> Vec3) -> Self {
+        let mut pixels = Vec::with_capacity((width * height) as usize);
+        for y in 0..height {
+            for x in 0..width {
+                let uv = Vec2::new((x as f32 + 0.5) / width as f32, 1.0 - (y as f32 + 0.5) / height as f32);
+                pixels.push(radiance(uv_to_direction(uv)).to_array());
+            }
+        }
+        Self { width, height, pixels }
+    }
+
+    /// The built-in `studio`: a neutral grey gradient (0.6 overhead → 0.15 underfoot) with a
+    /// large soft overhead box (radiance 6) and two side boxes (4 and 2.5), so metals and
+    /// dielectrics both show shape without any file.
+    pub fn studio(width: u32) -> Self {
+        let soft_box = |d: Vec3, center: Vec3, half_size: f32, radiance: f32| {
+            // Angular distance from the box centre, with a soft 25 % edge.
+            let angle = d.dot(center.normalize()).clamp(-1.0, 1.0).acos();
+            radiance * (1.0 - smoothstep(half_size * 0.75, half_size * 1.25, angle))
+        };
+        Self::from_fn(width, width / 2, |d| {
+            let gradient = 0.15 + 0.45 * smoothstep(-1.0, 1.0, d.y);
+            let boxes = soft_box(d, Vec3::new(0.0, 1.0, 0.2), 0.45, 6.0)
+                + soft_box(d, Vec3::new(1.0, 0.35, 0.3), 0.3, 4.0)
+                + soft_box(d, Vec3::new(-1.0, 0.25, 0.5), 0.3, 2.5);
+            Vec3::splat(gradient + boxes)
+        })
+    }
+
+    /// The built-in `sky`: a blue gradient from the zenith to a hazy horizon, a dim brown
+    /// ground, and a sun disc (0.53° across) 35° above the horizon.
+    pub fn sky(width: u32) -> Self {
+        let sun = sun_direction();
+        let cos_sun_radius = (0.265f32).to_radians().cos();
+        Self::from_fn(width, width / 2, |d| {
+            if d.dot(sun) >= cos_sun_radius {
+                return Vec3::new(20000.0, 18000.0, 15000.0);
+            }
+            if d.y < 0.0 {
+                return Vec3::new(0.12, 0.1, 0.08) * (1.0 + d.y * 0.5);
+            }
+            let horizon = Vec3::new(1.2, 1.3, 1.4);
+            let zenith = Vec3::new(0.25, 0.45, 1.0);
+            horizon.lerp(zenith, d.y.sqrt())
+        })
+    }
+}
+
+/// Direction towards the built-in sky's sun (35° elevation, azimuth 30° from +Z towards +X).
+pub fn sun_direction() -> Vec3 {
+    crate::scene::camera::orbit_direction(30.0, 55.0)
+}
+
+fn smoothstep(edge0: f32, edge1: f32, x: f32) -> f32 {
+    let t = ((x - edge0) / (edge1 - edge0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+impl EnvironmentImage {
     /// The texel containing direction `d` (nearest).
     pub fn texel(&self, d: Vec3) -> [f32; 3] {
         let uv = direction_to_uv(d);
@@ -105,6 +165,24 @@ mod tests {
             let back = uv_to_direction(direction_to_uv(d));
             assert!((back - d.normalize()).length() < 1e-5, "{d:?} → {back:?}");
         }
+    }
+
+    #[test]
+    fn built_in_environments_have_their_features() {
+        let studio = EnvironmentImage::studio(256);
+        assert_eq!((studio.width, studio.height), (256, 128));
+        let lum = |c: [f32; 3]| c[0] + c[1] + c[2];
+        assert!(lum(studio.texel(Vec3::new(0.0, 1.0, 0.2))) > 15.0, "overhead box");
+        assert!(lum(studio.texel(Vec3::NEG_Y)) < 1.0, "dark floor");
+        assert!(lum(studio.texel(Vec3::new(0.0, 0.3, -1.0))) < lum(studio.texel(Vec3::new(1.0, 0.35, 0.3))));
+        let sky = EnvironmentImage::sky(1024);
+        let brightest =
+            (0..sky.pixels.len()).max_by(|&a, &b| lum(sky.pixels[a]).total_cmp(&lum(sky.pixels[b]))).unwrap();
+        let (x, y) = (brightest as u32 % sky.width, brightest as u32 / sky.width);
+        let d =
+            uv_to_direction(Vec2::new((x as f32 + 0.5) / sky.width as f32, 1.0 - (y as f32 + 0.5) / sky.height as f32));
+        assert!(d.dot(sun_direction()) > 0.999, "the sun sits at sun_direction(): {d:?}");
+        assert!(lum(sky.texel(Vec3::Y)) < lum(sky.texel(Vec3::new(1.0, 0.05, 0.0))), "hazy horizon, deeper zenith");
     }
 
     #[test]

@@ -1,18 +1,14 @@
 //! Loading the shared environment panoramas: Radiance .hdr, OpenEXR scanline PIZ (B/G/R half),
 //! tiled + mip-mapped ZIP (largest level, non-power-of-two 1000×500, with and without alpha).
 
+mod common;
+
 use std::path::PathBuf;
 
 use glint::scene::environment::EnvironmentImage;
 
 fn environments() -> Option<PathBuf> {
-    let dir = PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
-    if dir.join("environments").is_dir() {
-        return Some(dir.join("environments"));
-    }
-    assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but no shared assets at {}", dir.display());
-    eprintln!("SKIPPED: no shared assets at {}", dir.display());
-    None
+    common::shared_assets().map(|dir| dir.join("environments"))
 }
 
 #[test]

@@ -11,21 +11,6 @@ use glam::Vec3;
 use glint::scene::gltf::{load, load_slice};
 use glint::{FrameSettings, OffscreenTarget, Renderer, Tonemap};
 
-/// `GLINT_ASSETS` (default `../shared/assets`); `None` (skip) when absent, except under CI.
-fn assets() -> Option<PathBuf> {
-    let dir = PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
-    if dir.join("models").is_dir() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var("CI").map_or(true, |v| v != "true"),
-        "CI=true but the shared assets are missing at {}",
-        dir.display()
-    );
-    eprintln!("SKIPPED: no shared assets at {} (set GLINT_ASSETS)", dir.display());
-    None
-}
-
 fn model_files(assets: &Path) -> Vec<PathBuf> {
     let mut files = Vec::new();
     let mut stack = vec![assets.join("models")];
@@ -45,7 +30,7 @@ fn model_files(assets: &Path) -> Vec<PathBuf> {
 
 #[test]
 fn every_sample_model_renders_validation_clean() {
-    let Some(assets) = assets() else { return };
+    let Some(assets) = common::shared_assets() else { return };
     let Some(device) = common::gpu() else { return };
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 96, 96).expect("target");
@@ -127,7 +112,7 @@ fn mutate(original: &[u8], i: usize, rng: &mut common::Rng) -> Vec<u8> {
 
 #[test]
 fn mutated_corpus_never_panics_or_hangs() {
-    let Some(assets) = assets() else { return };
+    let Some(assets) = common::shared_assets() else { return };
     let files: Vec<PathBuf> =
         model_files(&assets).into_iter().filter(|f| std::fs::metadata(f).is_ok_and(|m| m.len() < 600_000)).collect();
     assert!(!files.is_empty());

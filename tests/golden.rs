@@ -6,7 +6,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 const SIZE: u32 = 256;
@@ -44,16 +44,6 @@ const CASES: &[Case] = &[
     Case { name: "duck", file: "Duck/glTF/Duck.gltf", max_mean_flip: 0.01 },
 ];
 
-fn assets() -> Option<PathBuf> {
-    let dir = PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
-    if dir.join("models").is_dir() {
-        return Some(dir);
-    }
-    assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but no shared assets at {}", dir.display());
-    eprintln!("SKIPPED: no shared assets at {}", dir.display());
-    None
-}
-
 fn render(model: &Path, out: &Path) {
     let result = Command::new(env!("CARGO_BIN_EXE_glint"))
         .arg("render")
@@ -73,7 +63,7 @@ fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
 
 #[test]
 fn sample_models_match_goldens() {
-    let Some(assets) = assets() else { return };
+    let Some(assets) = common::shared_assets() else { return };
     if common::gpu().is_none() {
         return;
     }

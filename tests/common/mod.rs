@@ -69,3 +69,15 @@ impl Rng {
         (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+/// The shared assets folder (`GLINT_ASSETS`, default `../shared/assets`), or `None` (test
+/// skipped, with a notice) when it is absent — except under `CI=true`, where that fails.
+pub fn shared_assets() -> Option<std::path::PathBuf> {
+    let dir = std::path::PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
+    if dir.join("models").is_dir() {
+        return Some(dir);
+    }
+    assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but no shared assets at {}", dir.display());
+    eprintln!("SKIPPED: no shared assets at {} (set GLINT_ASSETS)", dir.display());
+    None
+}

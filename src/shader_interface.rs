@@ -60,6 +60,12 @@ pub const BRDF_LUT_SIZE: u32 = 128;
 pub const BRDF_LUT_SAMPLES: u32 = 4096;
 pub const BINDING_LUT_OUTPUT: u32 = 0;
 
+/// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
+pub const BINDING_BAKE_SOURCE: u32 = 0;
+pub const BINDING_BAKE_DESTINATION: u32 = 1;
+/// Edge of the environment cube's level 0.
+pub const ENVIRONMENT_CUBE_SIZE: u32 = 512;
+
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;
 pub const LOCATION_NORMAL: u32 = 1;
@@ -106,6 +112,9 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BRDF_LUT_SIZE", BRDF_LUT_SIZE),
     ("BRDF_LUT_SAMPLES", BRDF_LUT_SAMPLES),
     ("BINDING_LUT_OUTPUT", BINDING_LUT_OUTPUT),
+    ("BINDING_BAKE_SOURCE", BINDING_BAKE_SOURCE),
+    ("BINDING_BAKE_DESTINATION", BINDING_BAKE_DESTINATION),
+    ("ENVIRONMENT_CUBE_SIZE", ENVIRONMENT_CUBE_SIZE),
     ("LOCATION_POSITION", LOCATION_POSITION),
     ("LOCATION_NORMAL", LOCATION_NORMAL),
     ("LOCATION_TANGENT", LOCATION_TANGENT),

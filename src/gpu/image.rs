@@ -21,6 +21,8 @@ pub struct ImageDesc {
     /// Also viewable as a storage image in the format's UNORM twin (MUTABLE_FORMAT |
     /// EXTENDED_USAGE), so an sRGB image can be written by compute shaders.
     pub mutable_format: bool,
+    /// A cube map: six square layers, CUBE_COMPATIBLE, default view of type CUBE.
+    pub cube: bool,
 }
 
 impl ImageDesc {
@@ -32,6 +34,18 @@ impl ImageDesc {
             samples: vk::SampleCountFlags::TYPE_1,
             mip_levels: 1,
             mutable_format: false,
+            cube: false,
+        }
+    }
+    /// A size × size cube map.
+    pub fn cube(size: u32, format: vk::Format) -> Self {
+        Self { cube: true, ..Self::d2(size, size, format) }
+    }
+    pub fn layers(&self) -> u32 {
+        if self.cube {
+            6
+        } else {
+            1
         }
     }
     pub fn mutable_format(mut self) -> Self {
@@ -66,18 +80,21 @@ pub struct Image {
 
 impl Image {
     pub fn new(device: &Arc<Device>, desc: ImageDesc, name: &str) -> Result<Self> {
-        let flags = if desc.mutable_format {
+        let mut flags = if desc.mutable_format {
             vk::ImageCreateFlags::MUTABLE_FORMAT | vk::ImageCreateFlags::EXTENDED_USAGE
         } else {
             vk::ImageCreateFlags::empty()
         };
+        if desc.cube {
+            flags |= vk::ImageCreateFlags::CUBE_COMPATIBLE;
+        }
         let info = vk::ImageCreateInfo::default()
             .flags(flags)
             .image_type(vk::ImageType::TYPE_2D)
             .format(desc.format)
             .extent(vk::Extent3D { width: desc.extent.width, height: desc.extent.height, depth: 1 })
             .mip_levels(desc.mip_levels)
-            .array_layers(1)
+            .array_layers(desc.layers())
             .samples(desc.samples)
             .tiling(vk::ImageTiling::OPTIMAL)
             .usage(desc.usage)
@@ -109,7 +126,7 @@ impl Image {
         let mut view_usage = vk::ImageViewUsageCreateInfo::default().usage(desc.usage & !vk::ImageUsageFlags::STORAGE);
         let mut view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
-            .view_type(vk::ImageViewType::TYPE_2D)
+            .view_type(if desc.cube { vk::ImageViewType::CUBE } else { vk::ImageViewType::TYPE_2D })
             .format(desc.format)
             .subresource_range(full_range(desc.aspect(), desc.mip_levels));
         if desc.mutable_format {
@@ -135,7 +152,10 @@ impl Image {
 }
 
 pub fn full_range(aspect: vk::ImageAspectFlags, mip_levels: u32) -> vk::ImageSubresourceRange {
-    vk::ImageSubresourceRange::default().aspect_mask(aspect).level_count(mip_levels).layer_count(1)
+    vk::ImageSubresourceRange::default()
+        .aspect_mask(aspect)
+        .level_count(mip_levels)
+        .layer_count(vk::REMAINING_ARRAY_LAYERS)
 }
 
 impl Drop for Image {
@@ -148,7 +168,8 @@ impl Drop for Image {
     }
 }
 
-/// A view of some mip levels of an `Image`, possibly in another (compatible) format.
+/// A view of some mip levels of an `Image`, possibly in another (compatible) format; for cube
+/// images a 2D-array view of all six faces (for storage writes and texel fetches).
 pub struct ImageView {
     pub(crate) raw: vk::ImageView,
     device: Arc<Device>,
@@ -166,7 +187,7 @@ impl ImageView {
         let mut view_usage = vk::ImageViewUsageCreateInfo::default().usage(usage);
         let info = vk::ImageViewCreateInfo::default()
             .image(image.raw)
-            .view_type(vk::ImageViewType::TYPE_2D)
+            .view_type(if image.desc.cube { vk::ImageViewType::TYPE_2D_ARRAY } else { vk::ImageViewType::TYPE_2D })
             .format(format)
             .subresource_range(full_range(image.desc.aspect(), mip_count).base_mip_level(base_mip))
             .push_next(&mut view_usage);

@@ -199,11 +199,32 @@ fn image_region(extent: vk::Extent2D) -> vk::BufferImageCopy {
 /// Copies mip 0 of a colour image into host memory (tightly packed rows). The image is in
 /// `current` before and after.
 pub fn read_back_image(device: &Arc<Device>, image: &Image, current: Access) -> Result<Vec<u8>> {
+    read_back_subresource(device, image, 0, 0, current)
+}
+
+/// Copies one layer (cube face) of one mip level into host memory (tightly packed rows).
+pub fn read_back_subresource(
+    device: &Arc<Device>,
+    image: &Image,
+    layer: u32,
+    level: u32,
+    current: Access,
+) -> Result<Vec<u8>> {
     let texel = bytes_per_texel(image.desc.format)
         .ok_or_else(|| Error::Unsupported(format!("reading back {:?} images", image.desc.format)))?;
-    let extent = image.extent();
+    let full = image.extent();
+    let extent = vk::Extent2D { width: (full.width >> level).max(1), height: (full.height >> level).max(1) };
     let size = extent.width as u64 * extent.height as u64 * texel as u64;
     let buffer = Buffer::new(device, BufferDesc::readback(size), "read-back")?;
+    let region = vk::BufferImageCopy::default()
+        .image_subresource(
+            vk::ImageSubresourceLayers::default()
+                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .mip_level(level)
+                .base_array_layer(layer)
+                .layer_count(1),
+        )
+        .image_extent(vk::Extent3D { width: extent.width, height: extent.height, depth: 1 });
     submit_and_wait(device, "read-back", |cmd| {
         image_barriers(device, cmd, &[ImageBarrier::new(image, current, Access::TRANSFER_SRC)]);
         // SAFETY: the image is in TRANSFER_SRC_OPTIMAL and the buffer holds `size` bytes.
@@ -213,7 +234,7 @@ pub fn read_back_image(device: &Arc<Device>, image: &Image, current: Access) -> 
                 image.raw,
                 vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
                 buffer.raw,
-                &[image_region(extent)],
+                &[region],
             )
         };
         transfer_to_host_barrier(device, cmd);

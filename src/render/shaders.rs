@@ -15,6 +15,19 @@ pub const MIPGEN_RGBA8_COMP: ShaderSource = ShaderSource { name: "mipgen_rgba8.c
 
 pub const BRDF_LUT_COMP: ShaderSource = ShaderSource { name: "ibl/brdf_lut.comp", spirv: spirv::IBL__BRDF_LUT_COMP };
 
+pub const EQUIRECT_TO_CUBE_COMP: ShaderSource =
+    ShaderSource { name: "ibl/equirect_to_cube.comp", spirv: spirv::IBL__EQUIRECT_TO_CUBE_COMP };
+pub const CUBE_DOWNSAMPLE_COMP: ShaderSource =
+    ShaderSource { name: "ibl/cube_downsample.comp", spirv: spirv::IBL__CUBE_DOWNSAMPLE_COMP };
+
 /// Every embedded shader, for tests that reflect over them.
-pub const ALL: &[ShaderSource] =
-    &[PBR_FORWARD_VERT, PBR_FORWARD_FRAG, FULLSCREEN_VERT, TONEMAP_FRAG, MIPGEN_RGBA8_COMP, BRDF_LUT_COMP];
+pub const ALL: &[ShaderSource] = &[
+    PBR_FORWARD_VERT,
+    PBR_FORWARD_FRAG,
+    FULLSCREEN_VERT,
+    TONEMAP_FRAG,
+    MIPGEN_RGBA8_COMP,
+    BRDF_LUT_COMP,
+    EQUIRECT_TO_CUBE_COMP,
+    CUBE_DOWNSAMPLE_COMP,
+];

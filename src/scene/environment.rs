@@ -140,6 +140,22 @@ fn smoothstep(edge0: f32, edge1: f32, x: f32) -> f32 {
 }
 
 impl EnvironmentImage {
+    /// Bilinear radiance in direction `d`: texel centres at half-integers, longitude wraps,
+    /// latitude clamps (the sampler state the GPU bake uses).
+    pub fn sample(&self, d: Vec3) -> [f32; 3] {
+        let uv = direction_to_uv(d);
+        let x = uv.x * self.width as f32 - 0.5;
+        let y = (1.0 - uv.y) * self.height as f32 - 0.5;
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let column = |i: f32| (i as i64).rem_euclid(self.width as i64) as u32;
+        let row = |j: f32| (j as i64).clamp(0, self.height as i64 - 1) as u32;
+        let at = |i: f32, j: f32| Vec3::from(self.pixels[(row(j) * self.width + column(i)) as usize]);
+        let top = at(x0, y0).lerp(at(x0 + 1.0, y0), fx);
+        let bottom = at(x0, y0 + 1.0).lerp(at(x0 + 1.0, y0 + 1.0), fx);
+        top.lerp(bottom, fy).to_array()
+    }
+
     /// The texel containing direction `d` (nearest).
     pub fn texel(&self, d: Vec3) -> [f32; 3] {
         let uv = direction_to_uv(d);

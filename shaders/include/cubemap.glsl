@@ -1,0 +1,28 @@
+#ifndef CUBEMAP_GLSL
+#define CUBEMAP_GLSL
+
+// Cube-map texel ↔ direction (Vulkan spec §16.5.4, "Cube Map Face Selection") and the
+// equirectangular convention of DESIGN.md (mirrored by src/scene/environment.rs).
+
+#include "common.glsl"
+
+// Direction through texel `texel` of face `face` (0..5 = +X −X +Y −Y +Z −Z) of a size² face.
+vec3 cube_direction(uint face, ivec2 texel, uint size) {
+    vec2 st = (vec2(texel) + 0.5) / float(size) * 2.0 - 1.0;  // sc, tc of the spec's table
+    vec3 d;
+    if (face == 0u) d = vec3(1.0, -st.y, -st.x);
+    else if (face == 1u) d = vec3(-1.0, -st.y, st.x);
+    else if (face == 2u) d = vec3(st.x, 1.0, st.y);
+    else if (face == 3u) d = vec3(st.x, -1.0, -st.y);
+    else if (face == 4u) d = vec3(st.x, -st.y, 1.0);
+    else d = vec3(-st.x, -st.y, -1.0);
+    return normalize(d);
+}
+
+// Texture coordinates of direction d in an equirect image whose row 0 is +Y: u = 0.5 +
+// atan2(d.z, d.x)/2π, and DESIGN.md's v = 0.5 + asin(d.y)/π (1 at the top) flipped to t = 1 − v.
+vec2 equirect_uv(vec3 d) {
+    return vec2(0.5 + atan(d.z, d.x) / (2.0 * PI), 0.5 - asin(clamp(d.y, -1.0, 1.0)) / PI);
+}
+
+#endif

@@ -1,0 +1,89 @@
+//! A compute bake pass with the layout every IBL bake shares: a sampled source at
+//! BINDING_BAKE_SOURCE and a storage destination at BINDING_BAKE_DESTINATION.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
+use crate::gpu::image::ImageView;
+use crate::gpu::pipeline::{Pipeline, PipelineLayout};
+use crate::gpu::shader::ShaderSource;
+use crate::gpu::{Device, Result, Sampler};
+use crate::shader_interface as si;
+
+pub struct BakePass {
+    set_layout: DescriptorSetLayout,
+    layout: PipelineLayout,
+    pipeline: Pipeline,
+    device: Arc<Device>,
+}
+
+impl BakePass {
+    pub fn new(device: &Arc<Device>, shader: ShaderSource, specialization: &[(u32, u32)]) -> Result<Self> {
+        let compute = vk::ShaderStageFlags::COMPUTE;
+        let set_layout = DescriptorSetLayout::new(
+            device,
+            &[
+                (si::BINDING_BAKE_SOURCE, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, compute),
+                (si::BINDING_BAKE_DESTINATION, vk::DescriptorType::STORAGE_IMAGE, compute),
+            ],
+            &format!("{} set layout", shader.name),
+        )?;
+        let layout = PipelineLayout::new(
+            device,
+            &[&set_layout],
+            0,
+            vk::ShaderStageFlags::empty(),
+            &format!("{} layout", shader.name),
+        )?;
+        let pipeline = Pipeline::compute(device, shader, specialization, &layout, shader.name)?;
+        Ok(Self { set_layout, layout, pipeline, device: device.clone() })
+    }
+
+    /// Records one dispatch of `groups` reading `source` (through `sampler`) and writing
+    /// `destination`. The set comes from `pool`, which must outlive the submission.
+    pub fn record(
+        &self,
+        cmd: vk::CommandBuffer,
+        pool: &DescriptorPool,
+        source: &ImageView,
+        sampler: &Sampler,
+        destination: &ImageView,
+        groups: [u32; 3],
+    ) -> Result<()> {
+        let set = pool.allocate(&self.set_layout, "bake set")?;
+        write_descriptors(
+            &self.device,
+            set,
+            &[
+                DescriptorWrite::SampledView { binding: si::BINDING_BAKE_SOURCE, view: source, sampler },
+                DescriptorWrite::StorageView { binding: si::BINDING_BAKE_DESTINATION, view: destination },
+            ],
+        );
+        // SAFETY: cmd is recording; pipeline, layout and set outlive the waited-for submission.
+        unsafe {
+            self.device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::COMPUTE, self.pipeline.raw());
+            self.device.raw.cmd_bind_descriptor_sets(
+                cmd,
+                vk::PipelineBindPoint::COMPUTE,
+                self.layout.raw(),
+                0,
+                &[set],
+                &[],
+            );
+            self.device.raw.cmd_dispatch(cmd, groups[0], groups[1], groups[2]);
+        }
+        Ok(())
+    }
+}
+
+/// Descriptor pool for `sets` bake dispatches.
+pub fn bake_pool(device: &Arc<Device>, sets: u32) -> Result<DescriptorPool> {
+    DescriptorPool::new(
+        device,
+        sets,
+        &[(vk::DescriptorType::COMBINED_IMAGE_SAMPLER, sets), (vk::DescriptorType::STORAGE_IMAGE, sets)],
+        "bake descriptors",
+    )
+}

@@ -1,0 +1,92 @@
+//! GPU IBL bakes against CPU references: the environment cube (every texel of level 0 vs a
+//! bilinear lookup of the panorama in the same direction; every further level vs the 2×2
+//! average of the level above).
+
+mod common;
+
+use glam::Vec3;
+use glint::gpu::upload::read_back_subresource;
+use glint::gpu::Access;
+use glint::render::ibl::cubemap::bake_environment_cube;
+use glint::scene::environment::EnvironmentImage;
+
+/// Direction through texel (x, y) of `face` — Vulkan's cube face table, written out again here.
+fn direction(face: u32, x: u32, y: u32, size: u32) -> Vec3 {
+    let s = (x as f32 + 0.5) / size as f32 * 2.0 - 1.0;
+    let t = (y as f32 + 0.5) / size as f32 * 2.0 - 1.0;
+    match face {
+        0 => Vec3::new(1.0, -t, -s),
+        1 => Vec3::new(-1.0, -t, s),
+        2 => Vec3::new(s, 1.0, t),
+        3 => Vec3::new(s, -1.0, -t),
+        4 => Vec3::new(s, -t, 1.0),
+        _ => Vec3::new(-s, -t, -1.0),
+    }
+    .normalize()
+}
+
+fn texels(bytes: &[u8]) -> Vec<[f32; 3]> {
+    bytes
+        .chunks_exact(8)
+        .map(|t| std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32()))
+        .collect()
+}
+
+#[test]
+fn environment_cube_matches_the_panorama() {
+    let Some(device) = common::gpu() else { return };
+    let env = EnvironmentImage::studio(512);
+    let size = 64;
+    let cube = bake_environment_cube(&device, &env, size, Access::FRAGMENT_SAMPLED).expect("bake");
+    assert_eq!(cube.desc.mip_levels, 7);
+    let (mut worst, mut sum, mut count) = (0.0f32, 0.0f64, 0usize);
+    let mut levels: Vec<Vec<Vec<[f32; 3]>>> = Vec::new();
+    for level in 0..cube.desc.mip_levels {
+        let faces: Vec<Vec<[f32; 3]>> = (0..6)
+            .map(|face| texels(&read_back_subresource(&device, &cube, face, level, Access::FRAGMENT_SAMPLED).unwrap()))
+            .collect();
+        levels.push(faces);
+    }
+    for face in 0..6u32 {
+        for y in 0..size {
+            for x in 0..size {
+                let gpu = levels[0][face as usize][(y * size + x) as usize];
+                let cpu = env.sample(direction(face, x, y, size));
+                for c in 0..3 {
+                    let e = (gpu[c] - cpu[c]).abs() / cpu[c].max(0.05);
+                    worst = worst.max(e);
+                    sum += e as f64;
+                    count += 1;
+                }
+            }
+        }
+    }
+    let mean = sum / count as f64;
+    println!("level 0 vs bilinear panorama lookup: mean relative error {mean:.2e}, max {worst:.2e}");
+    // The max is bounded by the sampler's sub-texel weight precision (lavapipe: 8 bits, so up
+    // to 1/256 of the jump across a soft-box edge), not by f16 storage (~5e-4).
+    assert!(mean < 1e-3, "mean {mean}");
+    assert!(worst < 2e-2, "max {worst}");
+    // Box filter: each texel of level l is the mean of its four children in level l − 1
+    // (within f16 rounding of the parent values).
+    let mut worst_mip: f32 = 0.0;
+    for level in 1..levels.len() {
+        let edge = size >> level;
+        for face in 0..6 {
+            for y in 0..edge {
+                for x in 0..edge {
+                    let child =
+                        |dx: u32, dy: u32| levels[level - 1][face][((2 * y + dy) * 2 * edge + 2 * x + dx) as usize];
+                    let parent = levels[level][face][(y * edge + x) as usize];
+                    for c in 0..3 {
+                        let mean = (child(0, 0)[c] + child(1, 0)[c] + child(0, 1)[c] + child(1, 1)[c]) / 4.0;
+                        worst_mip = worst_mip.max((parent[c] - mean).abs() / mean.max(0.05));
+                    }
+                }
+            }
+        }
+    }
+    println!("mip levels vs 2x2 means: max relative error {worst_mip:.2e}");
+    assert!(worst_mip < 2e-3, "{worst_mip}");
+    common::assert_validation_clean(&device);
+}

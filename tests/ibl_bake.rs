@@ -2,6 +2,8 @@
 //! bilinear lookup of the panorama in the same direction; every further level vs the 2×2
 //! average of the level above).
 
+#![allow(clippy::needless_range_loop)] // texel loops index several arrays in step
+
 mod common;
 
 use glam::Vec3;

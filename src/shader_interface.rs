@@ -65,6 +65,9 @@ pub const BINDING_BAKE_SOURCE: u32 = 0;
 pub const BINDING_BAKE_DESTINATION: u32 = 1;
 /// Edge of the environment cube's level 0.
 pub const ENVIRONMENT_CUBE_SIZE: u32 = 512;
+/// Edge of the irradiance cube and its cosine samples per texel.
+pub const IRRADIANCE_SIZE: u32 = 32;
+pub const IRRADIANCE_SAMPLES: u32 = 512;
 
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;

@@ -92,3 +92,47 @@ fn environment_cube_matches_the_panorama() {
     assert!(worst_mip < 2e-3, "{worst_mip}");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn irradiance_of_a_bright_upper_hemisphere_is_analytic() {
+    // L = 1 above the horizon, 0 below: E(n)/π = (1 + n_y)/2 for a unit normal — 1 facing up,
+    // 0 facing down, 0.5 at the horizon (the cosine lobe is cut in half).
+    let Some(device) = common::gpu() else { return };
+    use glint::render::ibl::irradiance::bake_irradiance;
+    let env = EnvironmentImage::from_fn(512, 256, |d| if d.y > 0.0 { Vec3::ONE } else { Vec3::ZERO });
+    let cube = bake_environment_cube(&device, &env, 128, Access::COMPUTE_SAMPLED).expect("cube");
+    let irradiance = bake_irradiance(&device, &cube, Access::FRAGMENT_SAMPLED).expect("irradiance");
+    let size = irradiance.extent().width;
+    let faces: Vec<Vec<[f32; 3]>> = (0..6)
+        .map(|f| texels(&read_back_subresource(&device, &irradiance, f, 0, Access::FRAGMENT_SAMPLED).unwrap()))
+        .collect();
+    // Texel-centre values at the six axes (face centres) and across every texel.
+    let centre = |face: usize| faces[face][((size / 2) * size + size / 2) as usize][1];
+    let d_centre = |face: u32| direction(face, size / 2, size / 2, size);
+    println!(
+        "+Y {:.4} (exact {:.4}), −Y {:.4}, +X {:.4} (exact {:.4}), +Z {:.4}",
+        centre(2),
+        (1.0 + d_centre(2).y) / 2.0,
+        centre(3),
+        centre(0),
+        (1.0 + d_centre(0).y) / 2.0,
+        centre(4)
+    );
+    let mut worst: f32 = 0.0;
+    for face in 0..6u32 {
+        for y in 0..size {
+            for x in 0..size {
+                let n = direction(face, x, y, size);
+                let exact = (1.0 + n.y) / 2.0;
+                let gpu = faces[face as usize][(y * size + x) as usize][1];
+                worst = worst.max((gpu - exact).abs());
+            }
+        }
+    }
+    println!("max |irradiance − (1 + n_y)/2| over every texel: {worst:.4}");
+    assert!((centre(2) - (1.0 + d_centre(2).y) / 2.0).abs() <= 0.01, "up");
+    assert!(centre(3) <= 0.01, "down");
+    assert!((centre(0) - (1.0 + d_centre(0).y) / 2.0).abs() <= 0.01, "horizon");
+    assert!(worst <= 0.02, "{worst}");
+    common::assert_validation_clean(&device);
+}

@@ -20,6 +20,9 @@ pub const EQUIRECT_TO_CUBE_COMP: ShaderSource =
 pub const CUBE_DOWNSAMPLE_COMP: ShaderSource =
     ShaderSource { name: "ibl/cube_downsample.comp", spirv: spirv::IBL__CUBE_DOWNSAMPLE_COMP };
 
+pub const IRRADIANCE_COMP: ShaderSource =
+    ShaderSource { name: "ibl/irradiance.comp", spirv: spirv::IBL__IRRADIANCE_COMP };
+
 /// Every embedded shader, for tests that reflect over them.
 pub const ALL: &[ShaderSource] = &[
     PBR_FORWARD_VERT,
@@ -30,4 +33,5 @@ pub const ALL: &[ShaderSource] = &[
     BRDF_LUT_COMP,
     EQUIRECT_TO_CUBE_COMP,
     CUBE_DOWNSAMPLE_COMP,
+    IRRADIANCE_COMP,
 ];

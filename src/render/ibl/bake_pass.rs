@@ -9,8 +9,26 @@ use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLa
 use crate::gpu::image::ImageView;
 use crate::gpu::pipeline::{Pipeline, PipelineLayout};
 use crate::gpu::shader::ShaderSource;
-use crate::gpu::{Device, Result, Sampler};
+use crate::gpu::{Device, Image, Result, Sampler};
 use crate::shader_interface as si;
+
+/// Push constants of every bake shader (`BakeConstants` in include/bake.glsl).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct BakeConstants {
+    /// Solid angle of one texel of the source cube's level 0 (for mip-filtered sampling).
+    pub source_texel_solid_angle: f32,
+    /// Perceptual roughness of the level being written (prefilter).
+    pub roughness: f32,
+    pub samples: u32,
+    pub _pad: u32,
+}
+
+/// A bake's sampled input: a view made for the bake, or an image's default view (e.g. a cube).
+pub enum BakeSource<'a> {
+    View(&'a ImageView),
+    Image(&'a Image),
+}
 
 pub struct BakePass {
     set_layout: DescriptorSetLayout,
@@ -33,8 +51,8 @@ impl BakePass {
         let layout = PipelineLayout::new(
             device,
             &[&set_layout],
-            0,
-            vk::ShaderStageFlags::empty(),
+            std::mem::size_of::<BakeConstants>() as u32,
+            compute,
             &format!("{} layout", shader.name),
         )?;
         let pipeline = Pipeline::compute(device, shader, specialization, &layout, shader.name)?;
@@ -47,19 +65,22 @@ impl BakePass {
         &self,
         cmd: vk::CommandBuffer,
         pool: &DescriptorPool,
-        source: &ImageView,
+        source: BakeSource<'_>,
         sampler: &Sampler,
         destination: &ImageView,
+        constants: BakeConstants,
         groups: [u32; 3],
     ) -> Result<()> {
         let set = pool.allocate(&self.set_layout, "bake set")?;
+        let binding = si::BINDING_BAKE_SOURCE;
+        let source = match source {
+            BakeSource::View(view) => DescriptorWrite::SampledView { binding, view, sampler },
+            BakeSource::Image(image) => DescriptorWrite::SampledImage { binding, image, sampler },
+        };
         write_descriptors(
             &self.device,
             set,
-            &[
-                DescriptorWrite::SampledView { binding: si::BINDING_BAKE_SOURCE, view: source, sampler },
-                DescriptorWrite::StorageView { binding: si::BINDING_BAKE_DESTINATION, view: destination },
-            ],
+            &[source, DescriptorWrite::StorageView { binding: si::BINDING_BAKE_DESTINATION, view: destination }],
         );
         // SAFETY: cmd is recording; pipeline, layout and set outlive the waited-for submission.
         unsafe {
@@ -71,6 +92,13 @@ impl BakePass {
                 0,
                 &[set],
                 &[],
+            );
+            self.device.raw.cmd_push_constants(
+                cmd,
+                self.layout.raw(),
+                vk::ShaderStageFlags::COMPUTE,
+                0,
+                bytemuck::bytes_of(&constants),
             );
             self.device.raw.cmd_dispatch(cmd, groups[0], groups[1], groups[2]);
         }

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::bake_pass::{bake_pool, BakePass};
+use super::bake_pass::{bake_pool, BakeConstants, BakePass, BakeSource};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::command::submit_and_wait;
 use crate::gpu::image::ImageView;
@@ -70,7 +70,15 @@ pub fn bake_environment_cube(
     let groups = |edge: u32| [edge.div_ceil(si::COMPUTE_TILE), edge.div_ceil(si::COMPUTE_TILE), 6];
     submit_and_wait(device, "environment cube bake", |cmd| {
         image_barriers(device, cmd, &[ImageBarrier::new(&cube, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
-        to_cube.record(cmd, &pool, &source, &equirect_sampler, &views[0], groups(size))?;
+        to_cube.record(
+            cmd,
+            &pool,
+            BakeSource::View(&source),
+            &equirect_sampler,
+            &views[0],
+            BakeConstants::default(),
+            groups(size),
+        )?;
         for level in 1..levels {
             let previous = ImageBarrier::new(&cube, Access::COMPUTE_WRITE, Access::COMPUTE_SAMPLED).mips(level - 1, 1);
             image_barriers(device, cmd, &[previous]);
@@ -78,9 +86,10 @@ pub fn bake_environment_cube(
             downsample.record(
                 cmd,
                 &pool,
-                &views[level as usize - 1],
+                BakeSource::View(&views[level as usize - 1]),
                 &fetch_sampler,
                 &views[level as usize],
+                BakeConstants::default(),
                 groups(edge),
             )?;
         }

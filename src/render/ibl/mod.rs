@@ -4,3 +4,4 @@
 mod bake_pass;
 pub mod brdf_lut;
 pub mod cubemap;
+pub mod irradiance;

@@ -30,6 +30,13 @@ pub enum BakeSource<'a> {
     Image(&'a Image),
 }
 
+/// What one dispatch reads (through `sampler`) and writes.
+pub struct BakeIo<'a> {
+    pub source: BakeSource<'a>,
+    pub sampler: &'a Sampler,
+    pub destination: &'a ImageView,
+}
+
 pub struct BakePass {
     set_layout: DescriptorSetLayout,
     layout: PipelineLayout,
@@ -59,18 +66,17 @@ impl BakePass {
         Ok(Self { set_layout, layout, pipeline, device: device.clone() })
     }
 
-    /// Records one dispatch of `groups` reading `source` (through `sampler`) and writing
-    /// `destination`. The set comes from `pool`, which must outlive the submission.
+    /// Records one dispatch of `groups`. The set comes from `pool`, which must outlive the
+    /// submission.
     pub fn record(
         &self,
         cmd: vk::CommandBuffer,
         pool: &DescriptorPool,
-        source: BakeSource<'_>,
-        sampler: &Sampler,
-        destination: &ImageView,
+        io: BakeIo<'_>,
         constants: BakeConstants,
         groups: [u32; 3],
     ) -> Result<()> {
+        let BakeIo { source, sampler, destination } = io;
         let set = pool.allocate(&self.set_layout, "bake set")?;
         let binding = si::BINDING_BAKE_SOURCE;
         let source = match source {

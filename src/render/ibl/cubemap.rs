@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::bake_pass::{bake_pool, BakeConstants, BakePass, BakeSource};
+use super::bake_pass::{bake_pool, BakeConstants, BakeIo, BakePass, BakeSource};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::command::submit_and_wait;
 use crate::gpu::image::ImageView;
@@ -70,28 +70,18 @@ pub fn bake_environment_cube(
     let groups = |edge: u32| [edge.div_ceil(si::COMPUTE_TILE), edge.div_ceil(si::COMPUTE_TILE), 6];
     submit_and_wait(device, "environment cube bake", |cmd| {
         image_barriers(device, cmd, &[ImageBarrier::new(&cube, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
-        to_cube.record(
-            cmd,
-            &pool,
-            BakeSource::View(&source),
-            &equirect_sampler,
-            &views[0],
-            BakeConstants::default(),
-            groups(size),
-        )?;
+        let io = BakeIo { source: BakeSource::View(&source), sampler: &equirect_sampler, destination: &views[0] };
+        to_cube.record(cmd, &pool, io, BakeConstants::default(), groups(size))?;
         for level in 1..levels {
             let previous = ImageBarrier::new(&cube, Access::COMPUTE_WRITE, Access::COMPUTE_SAMPLED).mips(level - 1, 1);
             image_barriers(device, cmd, &[previous]);
             let edge = (size >> level).max(1);
-            downsample.record(
-                cmd,
-                &pool,
-                BakeSource::View(&views[level as usize - 1]),
-                &fetch_sampler,
-                &views[level as usize],
-                BakeConstants::default(),
-                groups(edge),
-            )?;
+            let io = BakeIo {
+                source: BakeSource::View(&views[level as usize - 1]),
+                sampler: &fetch_sampler,
+                destination: &views[level as usize],
+            };
+            downsample.record(cmd, &pool, io, BakeConstants::default(), groups(edge))?;
         }
         let last = ImageBarrier::new(&cube, Access::COMPUTE_WRITE, Access::COMPUTE_SAMPLED).mips(levels - 1, 1);
         image_barriers(device, cmd, &[last]);

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::bake_pass::{bake_pool, BakeConstants, BakePass, BakeSource};
+use super::bake_pass::{bake_pool, BakeConstants, BakeIo, BakePass, BakeSource};
 use super::cubemap::CUBE_FORMAT;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::command::submit_and_wait;
@@ -54,7 +54,8 @@ pub fn bake_irradiance(device: &Arc<Device>, environment: &Image, final_access: 
     submit_and_wait(device, "irradiance bake", |cmd| {
         image_barriers(device, cmd, &[ImageBarrier::new(&irradiance, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
         let groups = [size.div_ceil(si::COMPUTE_TILE), size.div_ceil(si::COMPUTE_TILE), 6];
-        pass.record(cmd, &pool, BakeSource::Image(environment), &sampler, &target, constants, groups)?;
+        let io = BakeIo { source: BakeSource::Image(environment), sampler: &sampler, destination: &target };
+        pass.record(cmd, &pool, io, constants, groups)?;
         image_barriers(device, cmd, &[ImageBarrier::new(&irradiance, Access::COMPUTE_WRITE, final_access)]);
         Ok(())
     })?;

@@ -68,6 +68,9 @@ pub const ENVIRONMENT_CUBE_SIZE: u32 = 512;
 /// Edge of the irradiance cube and its cosine samples per texel.
 pub const IRRADIANCE_SIZE: u32 = 32;
 pub const IRRADIANCE_SAMPLES: u32 = 512;
+/// Edge of the prefiltered specular cube's level 0 (levels: log2 + 1) and GGX samples.
+pub const PREFILTER_SIZE: u32 = 256;
+pub const PREFILTER_SAMPLES: u32 = 128;
 
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;
@@ -118,6 +121,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_BAKE_SOURCE", BINDING_BAKE_SOURCE),
     ("BINDING_BAKE_DESTINATION", BINDING_BAKE_DESTINATION),
     ("ENVIRONMENT_CUBE_SIZE", ENVIRONMENT_CUBE_SIZE),
+    ("PREFILTER_SIZE", PREFILTER_SIZE),
     ("LOCATION_POSITION", LOCATION_POSITION),
     ("LOCATION_NORMAL", LOCATION_NORMAL),
     ("LOCATION_TANGENT", LOCATION_TANGENT),

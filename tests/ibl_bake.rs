@@ -136,3 +136,44 @@ fn irradiance_of_a_bright_upper_hemisphere_is_analytic() {
     assert!(worst <= 0.02, "{worst}");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn prefiltered_cube_preserves_a_uniform_environment_and_mirrors_at_roughness_zero() {
+    let Some(device) = common::gpu() else { return };
+    use glint::render::ibl::prefilter::bake_prefiltered;
+    // Uniform radiance 0.75: every roughness level must return it (weights normalise).
+    let uniform = EnvironmentImage::uniform(256, 128, Vec3::splat(0.75));
+    let cube = bake_environment_cube(&device, &uniform, 128, Access::COMPUTE_SAMPLED).expect("cube");
+    let prefiltered = bake_prefiltered(&device, &cube, Access::FRAGMENT_SAMPLED).expect("prefilter");
+    let mut worst: f32 = 0.0;
+    for level in 0..prefiltered.desc.mip_levels {
+        for face in 0..6 {
+            let t =
+                texels(&read_back_subresource(&device, &prefiltered, face, level, Access::FRAGMENT_SAMPLED).unwrap());
+            worst = t.iter().flatten().fold(worst, |w, &c| w.max((c - 0.75).abs()));
+        }
+    }
+    println!("uniform environment: max |prefiltered − 0.75| over all levels {worst:.2e}");
+    assert!(worst < 2e-3, "{worst}");
+    // Roughness 0 is the environment itself: compare level 0 (256²) with the studio cube's
+    // level of the same resolution.
+    let studio = EnvironmentImage::studio(1024);
+    let cube = bake_environment_cube(&device, &studio, 512, Access::COMPUTE_SAMPLED).expect("cube");
+    let prefiltered = bake_prefiltered(&device, &cube, Access::FRAGMENT_SAMPLED).expect("prefilter");
+    let mut sum = 0.0f64;
+    let mut count = 0usize;
+    for face in 0..6 {
+        let mirror = texels(&read_back_subresource(&device, &prefiltered, face, 0, Access::FRAGMENT_SAMPLED).unwrap());
+        let env = texels(&read_back_subresource(&device, &cube, face, 1, Access::COMPUTE_SAMPLED).unwrap());
+        for (m, e) in mirror.iter().zip(&env) {
+            for c in 0..3 {
+                sum += ((m[c] - e[c]).abs() / e[c].max(0.05)) as f64;
+                count += 1;
+            }
+        }
+    }
+    let mean = sum / count as f64;
+    println!("roughness-0 level vs the environment at 256²: mean relative difference {mean:.2e}");
+    assert!(mean < 2e-2, "{mean}");
+    common::assert_validation_clean(&device);
+}

@@ -23,6 +23,8 @@ pub const CUBE_DOWNSAMPLE_COMP: ShaderSource =
 pub const IRRADIANCE_COMP: ShaderSource =
     ShaderSource { name: "ibl/irradiance.comp", spirv: spirv::IBL__IRRADIANCE_COMP };
 
+pub const PREFILTER_COMP: ShaderSource = ShaderSource { name: "ibl/prefilter.comp", spirv: spirv::IBL__PREFILTER_COMP };
+
 /// Every embedded shader, for tests that reflect over them.
 pub const ALL: &[ShaderSource] = &[
     PBR_FORWARD_VERT,
@@ -34,4 +36,5 @@ pub const ALL: &[ShaderSource] = &[
     EQUIRECT_TO_CUBE_COMP,
     CUBE_DOWNSAMPLE_COMP,
     IRRADIANCE_COMP,
+    PREFILTER_COMP,
 ];

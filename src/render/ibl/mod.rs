@@ -5,3 +5,4 @@ mod bake_pass;
 pub mod brdf_lut;
 pub mod cubemap;
 pub mod irradiance;
+pub mod prefilter;

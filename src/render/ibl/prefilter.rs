@@ -1,0 +1,64 @@
+//! The GGX-prefiltered specular cube (`shaders/ibl/prefilter.comp`): PREFILTER_SIZE² faces,
+//! one mip per roughness step, roughness = level / (levels − 1).
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use super::bake_pass::{bake_pool, BakeConstants, BakeIo, BakePass, BakeSource};
+use super::cubemap::CUBE_FORMAT;
+use super::irradiance::{cube_sampler, texel_solid_angle};
+use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
+use crate::gpu::command::submit_and_wait;
+use crate::gpu::image::ImageView;
+use crate::gpu::{Device, Image, ImageDesc, Result};
+use crate::render::shaders;
+use crate::shader_interface as si;
+
+pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access: Access) -> Result<Image> {
+    let size = si::PREFILTER_SIZE;
+    let prefiltered = Image::new(
+        device,
+        ImageDesc::cube(size, CUBE_FORMAT)
+            .usage(vk::ImageUsageFlags::STORAGE | vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_SRC)
+            .full_mips(),
+        "prefiltered cube",
+    )?;
+    let levels = prefiltered.desc.mip_levels;
+    let mut views = Vec::new();
+    for level in 0..levels {
+        views.push(ImageView::new(
+            device,
+            &prefiltered,
+            CUBE_FORMAT,
+            (level, 1),
+            vk::ImageUsageFlags::STORAGE,
+            "prefiltered level",
+        )?);
+    }
+    let pass = BakePass::new(device, shaders::PREFILTER_COMP, &[])?;
+    let sampler = cube_sampler(device)?;
+    let pool = bake_pool(device, levels)?;
+    submit_and_wait(device, "prefilter bake", |cmd| {
+        image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
+        for level in 0..levels {
+            let edge = (size >> level).max(1);
+            let constants = BakeConstants {
+                source_texel_solid_angle: texel_solid_angle(environment.extent().width),
+                roughness: level as f32 / (levels - 1).max(1) as f32,
+                samples: si::PREFILTER_SAMPLES,
+                _pad: 0,
+            };
+            let io = BakeIo {
+                source: BakeSource::Image(environment),
+                sampler: &sampler,
+                destination: &views[level as usize],
+            };
+            let groups = [edge.div_ceil(si::COMPUTE_TILE), edge.div_ceil(si::COMPUTE_TILE), 6];
+            pass.record(cmd, &pool, io, constants, groups)?;
+        }
+        image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::COMPUTE_WRITE, final_access)]);
+        Ok(())
+    })?;
+    Ok(prefiltered)
+}

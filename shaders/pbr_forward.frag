@@ -6,6 +6,7 @@
 #include "bindings.glsl"
 #include "lights.glsl"
 #include "material_inputs.glsl"
+#include "ibl.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 
@@ -59,6 +60,10 @@ void main() {
 
         vec3 V = normalize(frame.camera_position.xyz - in_world_position);
         radiance = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
+        if ((frame.ibl_flags & IBL_ENABLED) != 0u) {
+            float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
+            radiance += evaluate_ibl(s, V, 1.0 + m.occlusion_strength * (ao - 1.0));
+        }
         for (uint i = 0u; i < frame.light_count; ++i) {
             vec3 L;
             vec3 incident = light_incident(lights[i], in_world_position, L);

@@ -31,6 +31,13 @@ pub const SPEC_TONEMAP_OPERATOR: u32 = 0;
 pub const SET_FRAME: u32 = 0;
 pub const BINDING_FRAME_UNIFORMS: u32 = 0;
 pub const BINDING_LIGHTS: u32 = 1;
+/// Image-based lighting in set 0: irradiance cube, prefiltered cube, BRDF LUT.
+pub const BINDING_IRRADIANCE: u32 = 2;
+pub const BINDING_PREFILTERED: u32 = 3;
+pub const BINDING_BRDF_LUT: u32 = 4;
+/// `FrameUniforms::ibl_flags` bits.
+pub const IBL_ENABLED: u32 = 1;
+pub const IBL_MULTISCATTER: u32 = 2;
 pub const SET_MATERIAL: u32 = 1;
 pub const BINDING_MATERIALS: u32 = 0;
 /// Material textures in set 1; every binding always holds a texture (a neutral 1×1 fallback
@@ -100,6 +107,11 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),
+    ("BINDING_IRRADIANCE", BINDING_IRRADIANCE),
+    ("BINDING_PREFILTERED", BINDING_PREFILTERED),
+    ("BINDING_BRDF_LUT", BINDING_BRDF_LUT),
+    ("IBL_ENABLED", IBL_ENABLED),
+    ("IBL_MULTISCATTER", IBL_MULTISCATTER),
     ("SET_MATERIAL", SET_MATERIAL),
     ("BINDING_MATERIALS", BINDING_MATERIALS),
     ("BINDING_BASE_COLOR_TEXTURE", BINDING_BASE_COLOR_TEXTURE),

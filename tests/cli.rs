@@ -50,7 +50,8 @@ fn bad_options_give_one_sentence_and_fail() {
     assert_one_sentence_error(&["render", "-o", out, "--light", "dir:0,0,0:3"], "non-zero direction");
     assert_one_sentence_error(&["render", "-o", out, "--fov", "180"], "field of view");
     assert_one_sentence_error(&["render", "-o", out, "--orbit", "0,90,1", "--eye", "0,0,3"], "--eye");
-    assert_one_sentence_error(&["render", "-o", out, "--env", "studio"], "not supported yet");
+    assert_one_sentence_error(&["render", "-o", out, "--env", "no-such-sky.exr"], "no-such-sky.exr");
+    assert_one_sentence_error(&["render", "-o", out, "--env", "picture.png"], ".hdr or .exr");
     assert_one_sentence_error(&["render", "-o", &dir.join("x.jpg").to_string_lossy()], ".png or .exr");
     assert_one_sentence_error(&["render", "-o", "/proc/glint-no-such-dir/out.png"], "/proc/glint-no-such-dir/out.png");
     assert_one_sentence_error(&["render", "-o", "/proc/out.png"], "cannot write '/proc/out.png'");
@@ -66,7 +67,7 @@ fn failed_run_keeps_existing_output() {
     let dir = common::artefact_dir("cli-keep-output");
     let path = dir.join("precious.png");
     std::fs::write(&path, b"user data").unwrap();
-    assert_one_sentence_error(&["render", "-o", path.to_str().unwrap(), "--env", "park.hdr"], "not supported yet");
+    assert_one_sentence_error(&["render", "-o", path.to_str().unwrap(), "--env", "park.hdr"], "park.hdr");
     assert_eq!(std::fs::read(&path).unwrap(), b"user data");
 }
 

@@ -84,8 +84,7 @@ fn forward_pass_matches_analytic_sphere() {
             for (light_name, light) in lights() {
                 let scene = single_sphere(material.clone(), vec![light], 512);
                 let gpu_scene = renderer.upload(&scene).expect("upload");
-                let settings =
-                    FrameSettings { brdf: variant, tonemap: Tonemap::Linear, exposure: 1.0, background: None, msaa: 1 };
+                let settings = FrameSettings { brdf: variant, tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
                 renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
                 let gpu = renderer.read_back_hdr().expect("read back");
                 let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, variant, 1.0);

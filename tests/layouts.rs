@@ -85,8 +85,8 @@ fn rust_mirrors_match_spirv_offsets() {
             ("camera_position", offset_of!(FrameUniforms, camera_position)),
             ("light_count", offset_of!(FrameUniforms, light_count)),
             ("exposure", offset_of!(FrameUniforms, exposure)),
-            ("_pad0", offset_of!(FrameUniforms, _pad0)),
-            ("_pad1", offset_of!(FrameUniforms, _pad1)),
+            ("environment_intensity", offset_of!(FrameUniforms, environment_intensity)),
+            ("ibl_flags", offset_of!(FrameUniforms, ibl_flags)),
         ],
     );
     check(

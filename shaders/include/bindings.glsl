@@ -12,6 +12,10 @@ layout(set = SET_FRAME, binding = BINDING_LIGHTS, std430) readonly buffer LightB
     GpuLight lights[];
 };
 
+layout(set = SET_FRAME, binding = BINDING_IRRADIANCE) uniform samplerCube irradiance_map;
+layout(set = SET_FRAME, binding = BINDING_PREFILTERED) uniform samplerCube prefiltered_map;
+layout(set = SET_FRAME, binding = BINDING_BRDF_LUT) uniform sampler2D brdf_lut;
+
 layout(set = SET_MATERIAL, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
 };

@@ -10,8 +10,8 @@ struct FrameUniforms {
     vec4 camera_position;   // xyz: eye in world space
     uint light_count;
     float exposure;         // the HDR target holds radiance × exposure
-    uint _pad0;
-    uint _pad1;
+    float environment_intensity;
+    uint ibl_flags;         // IBL_ENABLED | IBL_MULTISCATTER
 };
 
 // One KHR_lights_punctual light (std430).

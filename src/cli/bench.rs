@@ -39,6 +39,7 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         session.device.info.name
     );
     println!("  {:<22}{:>10.1} ms", "load", stats.load_ms);
+    println!("  {:<22}{:>10.1} ms", "IBL bake", stats.bake_ms);
     println!("  {:<22}{:>10.1} ms", "upload", stats.upload_ms);
     println!("  {:<22}{:>10.1} ms", "start to first frame", stats.first_frame_ms);
     println!(

@@ -34,6 +34,7 @@ pub fn render_frames(
     }
     let stats = Stats {
         load_ms: session.load_ms,
+        bake_ms: session.bake_ms,
         upload_ms: session.upload_ms,
         first_frame_ms,
         frame_ms: median(&gpu_ms),

@@ -58,10 +58,19 @@ pub struct FrameOptions {
     #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size)]
     pub size: (u32, u32),
 
-    /// Image-based lighting: `none` (equirect .hdr/.exr files and the built-in `studio`/`sky`
-    /// environments arrive with image-based lighting, issue #4)
-    #[arg(long, value_name = "PATH|studio|none", default_value = "none")]
+    /// Image-based lighting: an equirect .hdr/.exr panorama, the built-in `studio` or `sky`, or
+    /// `none` (punctual lights only) [default: none for now; `studio` once the IBL issue (#4)
+    /// is complete]
+    #[arg(long, value_name = "PATH|studio|sky|none", default_value = "none")]
     pub env: String,
+
+    /// Scale of the image-based lighting
+    #[arg(long, value_name = "F", default_value_t = 1.0, value_parser = parse_non_negative)]
+    pub env_intensity: f32,
+
+    /// Turn off multiple-scattering energy compensation of the IBL specular term
+    #[arg(long)]
+    pub no_multiscatter: bool,
 
     /// Use the scene's glTF camera N (0-based) [default: camera 0 if the scene has one]
     #[arg(long, value_name = "N", conflicts_with_all = ["orbit", "eye"])]
@@ -193,6 +202,15 @@ fn parse_positive(s: &str) -> Result<f32, String> {
         Ok(v)
     } else {
         Err(format!("the value must be positive, got '{s}'"))
+    }
+}
+
+fn parse_non_negative(s: &str) -> Result<f32, String> {
+    let v = parse_f32(s, "the value")?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("the value must not be negative, got '{s}'"))
     }
 }
 

@@ -5,11 +5,12 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
 
-use anyhow::{bail, Result};
+use anyhow::Result;
 
 use super::options::{Background, FrameOptions};
 use glint::gpu::{Device, DeviceDesc};
 use glint::scene::demo::demo_scene;
+use glint::scene::environment::EnvironmentImage;
 use glint::{Camera, FrameSettings, GpuScene, Light, Renderer, Scene};
 
 pub struct Session {
@@ -22,14 +23,14 @@ pub struct Session {
     pub settings: FrameSettings,
     pub size: (u32, u32),
     pub load_ms: f64,
+    pub bake_ms: f64,
     pub upload_ms: f64,
 }
 
 /// Loads the scene (or builds the demo), creates the device and renderer and uploads.
 pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Session> {
-    check_environment(&options.env)?;
-
     let load_start = Instant::now();
+    let environment_image = load_environment(&options.env)?;
     let (scene, scene_name) = load_scene(scene_path)?;
     let load_ms = ms_since(load_start);
 
@@ -37,7 +38,7 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
     let camera = camera_for(&scene, options)?;
     let mut lights = if options.no_lights { Vec::new() } else { scene.lights.clone() };
     lights.extend(options.light.iter().copied());
-    if lights.is_empty() && !options.no_lights {
+    if lights.is_empty() && !options.no_lights && environment_image.is_none() {
         log::info!("the scene has no lights; adding the default key and fill lights");
         lights = default_lights(&camera);
     }
@@ -49,6 +50,12 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
 
     let device = Device::new(&DeviceDesc::from_env())?;
     let renderer = Renderer::new(&device)?;
+    let mut renderer = renderer;
+    let bake_start = Instant::now();
+    if let Some(image) = &environment_image {
+        renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(image)?)));
+    }
+    let bake_ms = ms_since(bake_start);
     let upload_start = Instant::now();
     let gpu_scene = renderer.upload_consuming(scene)?;
     let upload_ms = ms_since(upload_start);
@@ -66,6 +73,8 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         exposure: options.exposure,
         background,
         msaa,
+        environment_intensity: options.env_intensity,
+        multiscatter: !options.no_multiscatter,
     };
     Ok(Session {
         device,
@@ -77,15 +86,19 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         settings,
         size: options.size,
         load_ms,
+        bake_ms,
         upload_ms,
     })
 }
 
-fn check_environment(env: &str) -> Result<()> {
-    if env.eq_ignore_ascii_case("none") {
-        return Ok(());
-    }
-    bail!("--env {env}: image-based lighting is not supported yet (issue #4); use --env none")
+/// `--env`: `none`, a built-in panorama, or an .hdr/.exr file.
+fn load_environment(env: &str) -> Result<Option<EnvironmentImage>> {
+    Ok(match env.to_ascii_lowercase().as_str() {
+        "none" => None,
+        "studio" => Some(EnvironmentImage::studio(1024)),
+        "sky" => Some(EnvironmentImage::sky(1024)),
+        _ => Some(EnvironmentImage::load(Path::new(env))?),
+    })
 }
 
 fn load_scene(path: Option<&Path>) -> Result<(Scene, String)> {

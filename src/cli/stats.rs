@@ -6,6 +6,8 @@ use std::time::Instant;
 #[derive(Clone, Debug, Default)]
 pub struct Stats {
     pub load_ms: f64,
+    /// Image-based-lighting bake (0 without an environment).
+    pub bake_ms: f64,
     pub upload_ms: f64,
     /// Process start until the first frame's GPU work completed.
     pub first_frame_ms: f64,
@@ -20,8 +22,8 @@ pub struct Stats {
 impl Stats {
     pub fn to_json(&self) -> String {
         format!(
-            "{{\"load_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1}}}",
-            self.load_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb
+            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1}}}",
+            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb
         )
     }
 }

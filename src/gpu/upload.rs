@@ -15,7 +15,7 @@ use super::image::Image;
 
 enum Copy {
     Buffer { staging: usize, dst: vk::Buffer, size: u64 },
-    Image { staging: usize, dst: vk::Image, extent: vk::Extent2D, mips: u32, final_access: Access },
+    Image { staging: usize, dst: vk::Image, extent: vk::Extent2D, layers: u32, mips: u32, final_access: Access },
 }
 
 /// Collects uploads and submits them as one batch.
@@ -58,6 +58,7 @@ impl Uploader {
             staging,
             dst: image.raw,
             extent: image.extent(),
+            layers: image.desc.layers(),
             mips: image.desc.mip_levels,
             final_access,
         });
@@ -72,6 +73,7 @@ impl Uploader {
             staging,
             dst: image.raw,
             extent: image.extent(),
+            layers: image.desc.layers(),
             mips: 1,
             final_access: level0_access,
         });
@@ -91,8 +93,16 @@ impl Uploader {
                         // SAFETY: both buffers are alive and large enough; cmd is recording.
                         unsafe { device.raw.cmd_copy_buffer(cmd, self.staging[staging].raw, dst, &[region]) };
                     }
-                    Copy::Image { staging, dst, extent, mips, final_access } => {
-                        record_image_upload(device, cmd, self.staging[staging].raw, dst, extent, mips, final_access);
+                    Copy::Image { staging, dst, extent, layers, mips, final_access } => {
+                        record_image_upload(
+                            device,
+                            cmd,
+                            self.staging[staging].raw,
+                            dst,
+                            (extent, layers),
+                            mips,
+                            final_access,
+                        );
                     }
                 }
             }
@@ -117,7 +127,7 @@ fn level_barrier(image: vk::Image, level: u32, from: Access, to: Access) -> vk::
                 .aspect_mask(vk::ImageAspectFlags::COLOR)
                 .base_mip_level(level)
                 .level_count(1)
-                .layer_count(1),
+                .layer_count(vk::REMAINING_ARRAY_LAYERS),
         )
 }
 
@@ -134,7 +144,7 @@ fn record_image_upload(
     cmd: vk::CommandBuffer,
     staging: vk::Buffer,
     image: vk::Image,
-    extent: vk::Extent2D,
+    (extent, layers): (vk::Extent2D, u32),
     mips: u32,
     final_access: Access,
 ) {
@@ -147,7 +157,7 @@ fn record_image_upload(
             staging,
             image,
             vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-            &[image_region(extent)],
+            &[image_region(extent, layers)],
         )
     };
     let size = |level: u32| vk::Offset3D {
@@ -188,10 +198,11 @@ fn record_image_upload(
     barriers(device, cmd, &finals);
 }
 
-fn image_region(extent: vk::Extent2D) -> vk::BufferImageCopy {
+/// Mip 0 of `layers` layers, tightly packed one after another.
+fn image_region(extent: vk::Extent2D, layers: u32) -> vk::BufferImageCopy {
     vk::BufferImageCopy::default()
         .image_subresource(
-            vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).layer_count(1),
+            vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).layer_count(layers),
         )
         .image_extent(vk::Extent3D { width: extent.width, height: extent.height, depth: 1 })
 }

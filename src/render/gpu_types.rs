@@ -16,8 +16,8 @@ pub struct FrameUniforms {
     pub camera_position: [f32; 4],
     pub light_count: u32,
     pub exposure: f32,
-    pub _pad0: u32,
-    pub _pad1: u32,
+    pub environment_intensity: f32,
+    pub ibl_flags: u32,
 }
 const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 96);
 

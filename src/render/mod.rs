@@ -1,6 +1,7 @@
 //! `Renderer`: owns the passes and the frame slots, and draws a `GpuScene` into a
 //! `RenderTarget` the caller owns: pbr_forward → tonemap, in that fixed order.
 
+pub mod environment;
 pub mod frame_targets;
 pub mod gpu_scene;
 pub mod gpu_types;
@@ -23,6 +24,7 @@ use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, FRA
 use crate::scene::{Camera, Light, Scene};
 use crate::settings::{BrdfVariant, Tonemap};
 use crate::shader_interface as si;
+pub use environment::Environment;
 use frame_targets::FrameTargets;
 pub use gpu_scene::GpuScene;
 use gpu_types::{FrameUniforms, GpuLight};
@@ -43,11 +45,23 @@ pub struct FrameSettings {
     pub background: Option<Vec3>,
     /// Samples per pixel; must be one `Renderer::supported_sample_count` accepts.
     pub msaa: u32,
+    /// Scale of the image-based lighting (when an environment is set).
+    pub environment_intensity: f32,
+    /// Fdez-Agüera multiple-scattering energy compensation for the IBL specular term.
+    pub multiscatter: bool,
 }
 
 impl Default for FrameSettings {
     fn default() -> Self {
-        Self { brdf: BrdfVariant::Khronos, tonemap: Tonemap::Neutral, exposure: 1.0, background: None, msaa: 4 }
+        Self {
+            brdf: BrdfVariant::Khronos,
+            tonemap: Tonemap::Neutral,
+            exposure: 1.0,
+            background: None,
+            msaa: 4,
+            environment_intensity: 1.0,
+            multiscatter: true,
+        }
     }
 }
 
@@ -58,6 +72,9 @@ pub struct Renderer {
     slots: Vec<FrameSlot>,
     frame_index: usize,
     gpu_times_ms: Vec<f64>,
+    /// The IBL set the forward pass binds (the black placeholder when there is none).
+    environment: Arc<Environment>,
+    placeholder_environment: Arc<Environment>,
     /// Built on the first upload that has textures.
     mipgen: std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>,
     frame_layout: DescriptorSetLayout,
@@ -76,6 +93,9 @@ impl Renderer {
                     vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
                 ),
                 (si::BINDING_LIGHTS, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::FRAGMENT),
+                (si::BINDING_IRRADIANCE, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
+                (si::BINDING_PREFILTERED, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
+                (si::BINDING_BRDF_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
             ],
             "frame set layout",
         )?;
@@ -96,6 +116,7 @@ impl Renderer {
         let forward = PbrForwardPass::new(device, &frame_layout, &scene_layout)?;
         let tonemap = TonemapPass::new(device)?;
         let slots = (0..FRAMES_IN_FLIGHT).map(|i| FrameSlot::new(device, i)).collect::<Result<Vec<_>>>()?;
+        let placeholder_environment = Arc::new(Environment::placeholder(device)?);
         Ok(Self {
             forward,
             tonemap,
@@ -103,6 +124,8 @@ impl Renderer {
             slots,
             frame_index: 0,
             gpu_times_ms: Vec::new(),
+            environment: placeholder_environment.clone(),
+            placeholder_environment,
             mipgen: std::sync::Mutex::new(None),
             frame_layout,
             scene_layout,
@@ -112,6 +135,17 @@ impl Renderer {
 
     pub fn device(&self) -> &Arc<Device> {
         &self.device
+    }
+
+    /// Lights subsequent frames with `environment` (image-based lighting), or with punctual
+    /// lights only when `None`.
+    pub fn set_environment(&mut self, environment: Option<Arc<Environment>>) {
+        self.environment = environment.unwrap_or_else(|| self.placeholder_environment.clone());
+    }
+
+    /// Bakes an environment panorama into the IBL set (compute; waits for the GPU).
+    pub fn bake_environment(&self, image: &crate::scene::environment::EnvironmentImage) -> Result<Environment> {
+        Environment::bake(&self.device, image)
     }
 
     /// The supported sample count nearest to `requested` (ties go to the larger count).
@@ -190,8 +224,12 @@ impl Renderer {
             camera_position: camera.eye.extend(1.0).to_array(),
             light_count: lights.len() as u32,
             exposure: settings.exposure,
-            _pad0: 0,
-            _pad1: 0,
+            environment_intensity: settings.environment_intensity,
+            ibl_flags: if self.environment.enabled {
+                si::IBL_ENABLED | if settings.multiscatter { si::IBL_MULTISCATTER } else { 0 }
+            } else {
+                0
+            },
         };
         let gpu_lights: Vec<GpuLight> = lights.iter().map(GpuLight::from).collect();
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
@@ -213,6 +251,21 @@ impl Renderer {
                     buffer: &slot.ring.buffer,
                     offset: light_offset,
                     range: light_size,
+                },
+                DescriptorWrite::SampledImage {
+                    binding: si::BINDING_IRRADIANCE,
+                    image: &self.environment.irradiance,
+                    sampler: &self.environment.cube_sampler,
+                },
+                DescriptorWrite::SampledImage {
+                    binding: si::BINDING_PREFILTERED,
+                    image: &self.environment.prefiltered,
+                    sampler: &self.environment.cube_sampler,
+                },
+                DescriptorWrite::SampledImage {
+                    binding: si::BINDING_BRDF_LUT,
+                    image: self.environment.lut(settings.brdf),
+                    sampler: &self.environment.lut_sampler,
                 },
             ],
         );

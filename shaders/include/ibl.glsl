@@ -1,0 +1,35 @@
+#ifndef IBL_GLSL
+#define IBL_GLSL
+
+// Image-based lighting with the split sum (Karis 2013) and multiple-scattering energy
+// compensation (Fdez-Agüera 2019, "A Multiple-Scattering Microfacet Model for Real-Time
+// Image-based Lighting"). Occlusion applies here only (glTF: it scales indirect light).
+
+#include "bindings.glsl"
+#include "surface_shading.glsl"
+
+vec3 evaluate_ibl(Surface s, vec3 V, float occlusion) {
+    vec3 n = s.normal;
+    float NoV = max(dot(n, V), MIN_N_DOT_V);
+    // LUT texel centres: x = N·V, y = roughness (shaders/ibl/brdf_lut.comp).
+    vec2 ab = texture(brdf_lut, vec2(NoV, s.roughness)).rg;
+    float max_lod = float(textureQueryLevels(prefiltered_map) - 1);
+    vec3 specular_light = textureLod(prefiltered_map, reflect(-V, n), s.roughness * max_lod).rgb;
+    vec3 irradiance = texture(irradiance_map, n).rgb;
+
+    vec3 f0 = mix(vec3(s.f0), s.base_color, s.metallic);
+    vec3 single = f0 * ab.x + ab.y;                      // single-scatter directional albedo
+    vec3 multiple = vec3(0.0);
+    if ((frame.ibl_flags & IBL_MULTISCATTER) != 0u) {
+        float ess = ab.x + ab.y;
+        float ems = 1.0 - ess;
+        vec3 f_avg = f0 + (1.0 - f0) / 21.0;
+        multiple = single * f_avg / (1.0 - ems * f_avg) * ems;
+    }
+    // Diffuse gets what neither scattering order reflected (dielectric part only).
+    vec3 diffuse_color = s.base_color * (1.0 - s.metallic) * (1.0 - (single + multiple));
+    vec3 radiance = single * specular_light + (multiple + diffuse_color) * irradiance;
+    return radiance * occlusion * frame.environment_intensity;
+}
+
+#endif

@@ -1,0 +1,61 @@
+//! White furnace: in a uniform environment of radiance 1 a white sphere must reflect 1 —
+//! nothing created, almost nothing lost — for dielectrics and metals at every roughness, with
+//! multiple-scattering compensation on (Fdez-Agüera 2019). Without it the loss is reported.
+
+mod common;
+
+use std::sync::Arc;
+
+use glam::{Vec3, Vec4};
+use glint::scene::demo::single_sphere;
+use glint::scene::environment::EnvironmentImage;
+use glint::{Camera, FrameSettings, Material, OffscreenTarget, Renderer, Tonemap};
+
+const SIZE: u32 = 128;
+
+#[test]
+fn white_furnace() {
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let environment = renderer.bake_environment(&EnvironmentImage::uniform(256, 128, Vec3::ONE)).expect("bake");
+    renderer.set_environment(Some(Arc::new(environment)));
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.0, 0.0, 3.5), Vec3::ZERO, 45f32.to_radians());
+    let mut failures = Vec::new();
+    for metallic in [0.0, 1.0] {
+        for roughness in [0.0, 0.25, 0.5, 0.75, 1.0] {
+            let mut row = Vec::new();
+            for multiscatter in [true, false] {
+                let mut material = Material::new("white", Vec3::ONE, metallic, roughness);
+                material.base_color = Vec4::ONE;
+                let scene = single_sphere(material, vec![], 256);
+                let gpu_scene = renderer.upload(&scene).expect("upload");
+                let settings = FrameSettings {
+                    tonemap: Tonemap::Linear,
+                    msaa: 1,
+                    multiscatter,
+                    background: None,
+                    ..Default::default()
+                };
+                renderer.render(&gpu_scene, &camera, &[], &settings, &target.target()).expect("render");
+                let hdr = renderer.read_back_hdr().expect("read back");
+                // Mean over fully covered pixels (the silhouette excluded), all channels.
+                let covered: Vec<f32> = hdr.iter().filter(|p| p[3] >= 1.0).flat_map(|p| [p[0], p[1], p[2]]).collect();
+                assert!(covered.len() > 3 * 3000, "sphere too small");
+                let mean = covered.iter().map(|&c| c as f64).sum::<f64>() / covered.len() as f64;
+                row.push(mean);
+                if multiscatter && !(0.98..=1.005).contains(&mean) {
+                    failures.push(format!("metallic {metallic} roughness {roughness}: {mean:.4}"));
+                }
+            }
+            println!(
+                "metallic {metallic} roughness {roughness:.2}: multi-scatter on {:.4}, off {:.4} (loss {:.2} %)",
+                row[0],
+                row[1],
+                (1.0 - row[1]) * 100.0
+            );
+        }
+    }
+    assert!(failures.is_empty(), "outside [0.98, 1.005]: {failures:?}");
+    common::assert_validation_clean(&device);
+}

@@ -59,3 +59,49 @@ fn white_furnace() {
     assert!(failures.is_empty(), "outside [0.98, 1.005]: {failures:?}");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn skybox_shows_the_environment_where_design_md_puts_it() {
+    // An environment coloured by direction: red towards +X, blue towards +Z, green up, grey
+    // elsewhere. Looking along an axis, the skybox's centre pixel must show that axis's colour;
+    // --env-rotation 90 (+Z towards +X) must bring the blue +Z side to +X.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let env = EnvironmentImage::from_fn(256, 128, |d| {
+        if d.x > 0.8 {
+            Vec3::new(1.0, 0.0, 0.0)
+        } else if d.z > 0.8 {
+            Vec3::new(0.0, 0.0, 1.0)
+        } else if d.y > 0.8 {
+            Vec3::new(0.0, 1.0, 0.0)
+        } else {
+            Vec3::splat(0.2)
+        }
+    });
+    renderer.set_environment(Some(Arc::new(renderer.bake_environment(&env).expect("bake"))));
+    let empty = renderer.upload(&glint::Scene::default()).expect("upload");
+    let target = OffscreenTarget::new(&device, 33, 33).expect("target");
+    let mut centre = |look: Vec3, rotation: f32| -> [f32; 3] {
+        let camera =
+            Camera { up: if look.y.abs() > 0.9 { Vec3::Z } else { Vec3::Y }, ..Camera::look_at(Vec3::ZERO, look, 0.3) };
+        let settings = FrameSettings {
+            tonemap: Tonemap::Linear,
+            msaa: 1,
+            skybox: Some(0.0),
+            environment_rotation_deg: rotation,
+            ..Default::default()
+        };
+        renderer.render(&empty, &camera, &[], &settings, &target.target()).expect("render");
+        let p = renderer.read_back_hdr().expect("read back")[16 * 33 + 16];
+        [p[0], p[1], p[2]]
+    };
+    let (x, z, y) = (centre(Vec3::X, 0.0), centre(Vec3::Z, 0.0), centre(Vec3::Y, 0.0));
+    println!("+X {x:?}, +Z {z:?}, +Y {y:?}");
+    assert!(x[0] > 0.9 && x[2] < 0.1, "+X shows red");
+    assert!(z[2] > 0.9 && z[0] < 0.1, "+Z shows blue");
+    assert!(y[1] > 0.9, "+Y shows green");
+    let rotated = centre(Vec3::X, 90.0);
+    println!("+X with --env-rotation 90: {rotated:?}");
+    assert!(rotated[2] > 0.9 && rotated[0] < 0.1, "rotation 90° brings +Z to +X");
+    common::assert_validation_clean(&device);
+}

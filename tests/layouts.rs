@@ -87,6 +87,8 @@ fn rust_mirrors_match_spirv_offsets() {
             ("exposure", offset_of!(FrameUniforms, exposure)),
             ("environment_intensity", offset_of!(FrameUniforms, environment_intensity)),
             ("ibl_flags", offset_of!(FrameUniforms, ibl_flags)),
+            ("inverse_view_proj", offset_of!(FrameUniforms, inverse_view_proj)),
+            ("environment_rotation", offset_of!(FrameUniforms, environment_rotation)),
         ],
     );
     check(

@@ -8,14 +8,22 @@
 #include "bindings.glsl"
 #include "surface_shading.glsl"
 
+// A world direction in the environment's frame. --env-rotation θ turns the environment about
+// +Y in the orbit angle's sense (+Z towards +X), R_y(θ); lookups apply R_y(−θ).
+vec3 environment_direction(vec3 d) {
+    float c = frame.environment_rotation.x;
+    float s = frame.environment_rotation.y;
+    return vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
+}
+
 vec3 evaluate_ibl(Surface s, vec3 V, float occlusion) {
     vec3 n = s.normal;
     float NoV = max(dot(n, V), MIN_N_DOT_V);
     // LUT texel centres: x = N·V, y = roughness (shaders/ibl/brdf_lut.comp).
     vec2 ab = texture(brdf_lut, vec2(NoV, s.roughness)).rg;
     float max_lod = float(textureQueryLevels(prefiltered_map) - 1);
-    vec3 specular_light = textureLod(prefiltered_map, reflect(-V, n), s.roughness * max_lod).rgb;
-    vec3 irradiance = texture(irradiance_map, n).rgb;
+    vec3 specular_light = textureLod(prefiltered_map, environment_direction(reflect(-V, n)), s.roughness * max_lod).rgb;
+    vec3 irradiance = texture(irradiance_map, environment_direction(n)).rgb;
 
     vec3 f0 = mix(vec3(s.f0), s.base_color, s.metallic);
     vec3 single = f0 * ab.x + ab.y;                      // single-scatter directional albedo

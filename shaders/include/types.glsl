@@ -12,6 +12,8 @@ struct FrameUniforms {
     float exposure;         // the HDR target holds radiance × exposure
     float environment_intensity;
     uint ibl_flags;         // IBL_ENABLED | IBL_MULTISCATTER
+    mat4 inverse_view_proj; // clip → world, for the skybox's view rays
+    vec4 environment_rotation; // x: cos, y: sin of the rotation about +Y; z: skybox LOD
 };
 
 // One KHR_lights_punctual light (std430).

@@ -72,6 +72,22 @@ pub struct FrameOptions {
     #[arg(long)]
     pub no_multiscatter: bool,
 
+    /// Rotate the environment about +Y, degrees (positive turns +Z towards +X, like --orbit's θ)
+    #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = parse_any_f32)]
+    pub env_rotation: f32,
+
+    /// Draw the environment as the background (needs --env) [default: off in render]
+    #[arg(long, conflicts_with = "no_skybox")]
+    pub skybox: bool,
+
+    /// Use --background instead of the environment as the background
+    #[arg(long)]
+    pub no_skybox: bool,
+
+    /// Blur the skybox to this roughness (0..1; implies --skybox)
+    #[arg(long, value_name = "ROUGHNESS", value_parser = parse_unit)]
+    pub skybox_blur: Option<f32>,
+
     /// Use the scene's glTF camera N (0-based) [default: camera 0 if the scene has one]
     #[arg(long, value_name = "N", conflicts_with_all = ["orbit", "eye"])]
     pub camera: Option<usize>,
@@ -202,6 +218,19 @@ fn parse_positive(s: &str) -> Result<f32, String> {
         Ok(v)
     } else {
         Err(format!("the value must be positive, got '{s}'"))
+    }
+}
+
+fn parse_any_f32(s: &str) -> Result<f32, String> {
+    parse_f32(s, "the value")
+}
+
+fn parse_unit(s: &str) -> Result<f32, String> {
+    let v = parse_f32(s, "the value")?;
+    if (0.0..=1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("the value must be between 0 and 1, got '{s}'"))
     }
 }
 

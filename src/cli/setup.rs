@@ -75,7 +75,18 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         msaa,
         environment_intensity: options.env_intensity,
         multiscatter: !options.no_multiscatter,
+        environment_rotation_deg: options.env_rotation,
+        skybox: if options.no_skybox {
+            None
+        } else if options.skybox || options.skybox_blur.is_some() {
+            Some(options.skybox_blur.unwrap_or(0.0))
+        } else {
+            None
+        },
     };
+    if settings.skybox.is_some() && environment_image.is_none() {
+        log::warn!("--skybox needs an environment (--env); using the background instead");
+    }
     Ok(Session {
         device,
         renderer,

@@ -67,6 +67,8 @@ pub struct GraphicsPipelineDesc {
     pub dynamic_cull: bool,
     /// Premultiplied-alpha "over" blending (ONE, ONE_MINUS_SRC_ALPHA) without depth writes.
     pub blend: bool,
+    /// Depth test and write (when there is a depth attachment); off for backgrounds.
+    pub depth_test: bool,
     /// (constant_id, value) for the fragment stage.
     pub fragment_specialization: Vec<(u32, u32)>,
 }
@@ -143,8 +145,8 @@ impl Pipeline {
         let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
         // Reverse-Z: depth cleared to 0, nearer fragments have larger depth.
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
-            .depth_test_enable(desc.depth_format.is_some())
-            .depth_write_enable(desc.depth_format.is_some() && !desc.blend)
+            .depth_test_enable(desc.depth_format.is_some() && desc.depth_test)
+            .depth_write_enable(desc.depth_format.is_some() && desc.depth_test && !desc.blend)
             .depth_compare_op(vk::CompareOp::GREATER);
         let blend_attachments = [if desc.blend {
             vk::PipelineColorBlendAttachmentState::default()

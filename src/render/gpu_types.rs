@@ -18,8 +18,10 @@ pub struct FrameUniforms {
     pub exposure: f32,
     pub environment_intensity: f32,
     pub ibl_flags: u32,
+    pub inverse_view_proj: [[f32; 4]; 4],
+    pub environment_rotation: [f32; 4],
 }
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 96);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 176);
 
 /// std430 `GpuLight`.
 #[repr(C)]

@@ -49,6 +49,11 @@ pub struct FrameSettings {
     pub environment_intensity: f32,
     /// Fdez-Agüera multiple-scattering energy compensation for the IBL specular term.
     pub multiscatter: bool,
+    /// Rotation of the environment about +Y, degrees.
+    pub environment_rotation_deg: f32,
+    /// Draw the environment as the background, blurred to this roughness (0 = sharp); `None`
+    /// uses `background`. Ignored without an environment.
+    pub skybox: Option<f32>,
 }
 
 impl Default for FrameSettings {
@@ -61,6 +66,8 @@ impl Default for FrameSettings {
             msaa: 4,
             environment_intensity: 1.0,
             multiscatter: true,
+            environment_rotation_deg: 0.0,
+            skybox: None,
         }
     }
 }
@@ -219,8 +226,13 @@ impl Renderer {
 
         // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
+        let view_proj = camera.projection(aspect) * camera.view();
+        let rotation = settings.environment_rotation_deg.to_radians();
+        let prefiltered_max_lod = (self.environment.prefiltered.desc.mip_levels - 1) as f32;
+        let skybox = self.environment.enabled && settings.skybox.is_some();
+        let skybox_lod = settings.skybox.unwrap_or(0.0).clamp(0.0, 1.0) * prefiltered_max_lod;
         let uniforms = FrameUniforms {
-            view_proj: (camera.projection(aspect) * camera.view()).to_cols_array_2d(),
+            view_proj: view_proj.to_cols_array_2d(),
             camera_position: camera.eye.extend(1.0).to_array(),
             light_count: lights.len() as u32,
             exposure: settings.exposure,
@@ -230,6 +242,8 @@ impl Renderer {
             } else {
                 0
             },
+            inverse_view_proj: view_proj.inverse().to_cols_array_2d(),
+            environment_rotation: [rotation.cos(), rotation.sin(), skybox_lod, 0.0],
         };
         let gpu_lights: Vec<GpuLight> = lights.iter().map(GpuLight::from).collect();
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
@@ -274,7 +288,7 @@ impl Renderer {
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         slot.time_begin(cmd);
         let clear = clear_value(settings.background, settings.exposure);
-        self.forward.record(&ctx, targets, scene, frame_set, camera.view(), settings.brdf, clear)?;
+        self.forward.record(&ctx, targets, scene, frame_set, camera.view(), settings.brdf, clear, skybox)?;
         self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
         slot.time_end(cmd);
         slot.commands.end()?;

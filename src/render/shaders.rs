@@ -25,6 +25,9 @@ pub const IRRADIANCE_COMP: ShaderSource =
 
 pub const PREFILTER_COMP: ShaderSource = ShaderSource { name: "ibl/prefilter.comp", spirv: spirv::IBL__PREFILTER_COMP };
 
+pub const SKYBOX_VERT: ShaderSource = ShaderSource { name: "skybox.vert", spirv: spirv::SKYBOX_VERT };
+pub const SKYBOX_FRAG: ShaderSource = ShaderSource { name: "skybox.frag", spirv: spirv::SKYBOX_FRAG };
+
 /// Every embedded shader, for tests that reflect over them.
 pub const ALL: &[ShaderSource] = &[
     PBR_FORWARD_VERT,
@@ -37,4 +40,6 @@ pub const ALL: &[ShaderSource] = &[
     CUBE_DOWNSAMPLE_COMP,
     IRRADIANCE_COMP,
     PREFILTER_COMP,
+    SKYBOX_VERT,
+    SKYBOX_FRAG,
 ];

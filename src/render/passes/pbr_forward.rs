@@ -25,6 +25,7 @@ struct PipelineKey {
     samples: vk::SampleCountFlags,
     brdf: BrdfVariant,
     blend: bool,
+    skybox: bool,
 }
 
 pub struct PbrForwardPass {
@@ -69,16 +70,22 @@ impl PbrForwardPass {
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.raw());
         }
+        let (vertex, fragment, layout) = if key.skybox {
+            (shaders::SKYBOX_VERT, shaders::SKYBOX_FRAG, None)
+        } else {
+            (shaders::PBR_FORWARD_VERT, shaders::PBR_FORWARD_FRAG, Some(vertex_layout()))
+        };
         let desc = GraphicsPipelineDesc {
-            vertex: shaders::PBR_FORWARD_VERT,
-            fragment: shaders::PBR_FORWARD_FRAG,
-            vertex_layout: Some(vertex_layout()),
+            vertex,
+            fragment,
+            vertex_layout: layout,
             color_format: HDR_FORMAT,
             depth_format: Some(DEPTH_FORMAT),
             samples: key.samples,
-            cull_mode: vk::CullModeFlags::BACK,
-            dynamic_cull: true,
+            cull_mode: if key.skybox { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK },
+            dynamic_cull: !key.skybox,
             blend: key.blend,
+            depth_test: !key.skybox,
             fragment_specialization: vec![(si::SPEC_BRDF_VARIANT, key.brdf.shader_id())],
         };
         let name =
@@ -100,9 +107,15 @@ impl PbrForwardPass {
         view: Mat4,
         brdf: BrdfVariant,
         clear: [f32; 4],
+        skybox: bool,
     ) -> Result<()> {
-        let opaque = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: false })?;
-        let blended = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: true })?;
+        let opaque = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false })?;
+        let blended = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: true, skybox: false })?;
+        let skybox_pipeline = if skybox {
+            Some(self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: false, skybox: true })?)
+        } else {
+            None
+        };
         let device = &self.device;
         let cmd = ctx.cmd;
 
@@ -154,6 +167,18 @@ impl PbrForwardPass {
             device.raw.cmd_begin_rendering(cmd, &rendering);
             device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
             device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
+            if let Some(pipeline) = skybox_pipeline {
+                device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
+                device.raw.cmd_bind_descriptor_sets(
+                    cmd,
+                    vk::PipelineBindPoint::GRAPHICS,
+                    self.layout.raw(),
+                    si::SET_FRAME,
+                    &[frame_set],
+                    &[],
+                );
+                device.raw.cmd_draw(cmd, 3, 1, 0, 0);
+            }
             let mut bound_pipeline = vk::Pipeline::null();
             let mut bound_mesh = usize::MAX;
             let mut bound_material = usize::MAX;

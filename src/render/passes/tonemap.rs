@@ -49,6 +49,7 @@ impl TonemapPass {
             cull_mode: vk::CullModeFlags::NONE,
             dynamic_cull: false,
             blend: false,
+            depth_test: false,
             fragment_specialization: vec![(si::SPEC_TONEMAP_OPERATOR, op.shader_id())],
         };
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &format!("tonemap {op:?}"))?;

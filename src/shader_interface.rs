@@ -64,7 +64,7 @@ pub const COMPUTE_TILE: u32 = 8;
 /// The split-sum BRDF LUT: N·V × roughness texels (R16G16_SFLOAT: A, B) and the GGX
 /// importance samples per texel.
 pub const BRDF_LUT_SIZE: u32 = 128;
-pub const BRDF_LUT_SAMPLES: u32 = 4096;
+pub const BRDF_LUT_SAMPLES: u32 = 1024;
 pub const BINDING_LUT_OUTPUT: u32 = 0;
 
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
@@ -75,7 +75,8 @@ pub const ENVIRONMENT_CUBE_SIZE: u32 = 512;
 /// Edge of the irradiance cube and its cosine samples per texel.
 pub const IRRADIANCE_SIZE: u32 = 32;
 pub const IRRADIANCE_SAMPLES: u32 = 512;
-/// Edge of the prefiltered specular cube's level 0 (levels: log2 + 1) and GGX samples.
+/// Edge of the prefiltered specular cube's level 0 (levels: log2 + 1) and the GGX samples of
+/// level 1 (each further level takes 4× as many, up to 1,024).
 pub const PREFILTER_SIZE: u32 = 256;
 pub const PREFILTER_SAMPLES: u32 = 128;
 

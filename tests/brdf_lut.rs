@@ -1,4 +1,4 @@
-//! The GPU split-sum BRDF LUT (visible-normal sampling, 4,096 Hammersley samples per texel) against
+//! The GPU split-sum BRDF LUT (visible-normal sampling, 1,024 Hammersley samples per texel) against
 //! the f64 oracle (`reference::dfg`, deterministic quadrature): every texel, both variants.
 
 mod common;

@@ -177,3 +177,86 @@ fn prefiltered_cube_preserves_a_uniform_environment_and_mirrors_at_roughness_zer
     assert!(mean < 2e-2, "{mean}");
     common::assert_validation_clean(&device);
 }
+
+/// Which face and texel of a size² cube direction `d` falls in (Vulkan's major-axis rule).
+fn cube_texel(d: Vec3, size: u32) -> (u32, u32, u32) {
+    let a = d.abs();
+    let (face, sc, tc, ma) = if a.x >= a.y && a.x >= a.z {
+        if d.x > 0.0 {
+            (0, -d.z, -d.y, a.x)
+        } else {
+            (1, d.z, -d.y, a.x)
+        }
+    } else if a.y >= a.z {
+        if d.y > 0.0 {
+            (2, d.x, d.z, a.y)
+        } else {
+            (3, d.x, -d.z, a.y)
+        }
+    } else if d.z > 0.0 {
+        (4, d.x, -d.y, a.z)
+    } else {
+        (5, -d.x, -d.y, a.z)
+    };
+    let to_texel = |c: f32| (((c / ma + 1.0) / 2.0 * size as f32) as u32).min(size - 1);
+    (face, to_texel(sc), to_texel(tc))
+}
+
+#[test]
+fn prefiltered_levels_match_a_brute_force_ggx_convolution() {
+    // CPU reference: for n = v = r, the prefilter is ∫ L(l)·D(h)·(n·l) dω / ∫ D(h)·(n·l) dω,
+    // summed over every texel of the panorama with its solid angle (no sampling at all).
+    let Some(device) = common::gpu() else { return };
+    use glint::reference::brdf::D_GGX;
+    use glint::render::ibl::prefilter::bake_prefiltered;
+    let env = EnvironmentImage::studio(256);
+    let cube = bake_environment_cube(&device, &env, 256, Access::COMPUTE_SAMPLED).expect("cube");
+    let prefiltered = bake_prefiltered(&device, &cube, Access::FRAGMENT_SAMPLED).expect("prefilter");
+    let levels = prefiltered.desc.mip_levels;
+    let (w, h) = (env.width as usize, env.height as usize);
+    let texel_directions: Vec<(glam::DVec3, f64, glam::DVec3)> = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .map(|(x, y)| {
+            let uv = glam::Vec2::new((x as f32 + 0.5) / w as f32, 1.0 - (y as f32 + 0.5) / h as f32);
+            let d = glint::scene::environment::uv_to_direction(uv).as_dvec3();
+            let latitude = (uv.y as f64 - 0.5) * std::f64::consts::PI;
+            let solid_angle = latitude.cos() * (std::f64::consts::TAU / w as f64) * (std::f64::consts::PI / h as f64);
+            (d, solid_angle, Vec3::from(env.pixels[y * w + x]).as_dvec3())
+        })
+        .collect();
+    let mut rng = common::Rng::new(5);
+    for level in [2u32, 4, 6] {
+        let roughness = level as f64 / (levels - 1) as f64;
+        let alpha = roughness * roughness;
+        let edge = (256u32 >> level).max(1);
+        let faces: Vec<Vec<[f32; 3]>> = (0..6)
+            .map(|f| texels(&read_back_subresource(&device, &prefiltered, f, level, Access::FRAGMENT_SAMPLED).unwrap()))
+            .collect();
+        let mut squared = 0.0;
+        for _ in 0..200 {
+            let face = (rng.next_f64() * 6.0) as u32 % 6;
+            let (x, y) = ((rng.next_f64() * edge as f64) as u32 % edge, (rng.next_f64() * edge as f64) as u32 % edge);
+            let n = direction(face, x, y, edge).as_dvec3();
+            assert_eq!(cube_texel(n.as_vec3(), edge), (face, x, y), "cube face table round trip");
+            let (mut sum, mut weight) = (glam::DVec3::ZERO, 0.0);
+            for (l, omega, radiance) in &texel_directions {
+                let n_dot_l = n.dot(*l);
+                if n_dot_l <= 0.0 {
+                    continue;
+                }
+                let half = (n + *l).normalize();
+                let wgt = D_GGX(n.dot(half), alpha) * n_dot_l * omega;
+                sum += *radiance * wgt;
+                weight += wgt;
+            }
+            let cpu = sum / weight;
+            let gpu = Vec3::from(faces[face as usize][(y * edge + x) as usize]).as_dvec3();
+            let relative = (gpu - cpu).length() / cpu.length().max(1e-3);
+            squared += relative * relative;
+        }
+        let rms = (squared / 200.0).sqrt();
+        println!("roughness {roughness:.2} (level {level}): RMS relative error {:.2} % over 200 texels", rms * 100.0);
+        assert!(rms <= 0.02, "roughness {roughness}: RMS {rms}");
+    }
+    common::assert_validation_clean(&device);
+}

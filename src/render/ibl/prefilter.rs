@@ -46,7 +46,10 @@ pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access:
             let constants = BakeConstants {
                 source_texel_solid_angle: texel_solid_angle(environment.extent().width),
                 roughness: level as f32 / (levels - 1).max(1) as f32,
-                samples: si::PREFILTER_SAMPLES,
+                // Each level has a quarter of the texels of the one above, so quadrupling its
+                // samples keeps the cost per level constant while rough (wide) lobes get the
+                // samples they need.
+                samples: (si::PREFILTER_SAMPLES << (2 * level.saturating_sub(1))).min(1024),
                 _pad: 0,
             };
             let io = BakeIo {

@@ -25,10 +25,19 @@ pub struct Environment {
 impl Environment {
     /// Bakes the full set from an equirect panorama (compute only; waits for the GPU).
     pub fn bake(device: &Arc<Device>, image: &EnvironmentImage) -> Result<Self> {
+        let mut clock = std::time::Instant::now();
+        let mut stage = |name: &str| {
+            log::info!("IBL bake: {name} {:.1} ms", clock.elapsed().as_secs_f64() * 1e3);
+            clock = std::time::Instant::now();
+        };
         let cube = cubemap::bake_environment_cube(device, image, si::ENVIRONMENT_CUBE_SIZE, Access::COMPUTE_SAMPLED)?;
+        stage("cube");
         let irradiance = irradiance::bake_irradiance(device, &cube, Access::FRAGMENT_SAMPLED)?;
+        stage("irradiance");
         let prefiltered = prefilter::bake_prefiltered(device, &cube, Access::FRAGMENT_SAMPLED)?;
+        stage("prefilter");
         let luts = [brdf_lut::bake(device, BrdfVariant::Khronos)?, brdf_lut::bake(device, BrdfVariant::Seed)?];
+        stage("BRDF LUTs");
         let (cube_sampler, lut_sampler) = Self::samplers(device)?;
         Ok(Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: true })
     }

@@ -59,18 +59,27 @@ void main() {
         s.f0 = m.dielectric_f0;
 
         vec3 V = normalize(frame.camera_position.xyz - in_world_position);
-        radiance = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
-        if ((frame.ibl_flags & IBL_ENABLED) != 0u) {
-            float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
-            radiance += evaluate_ibl(s, V, 1.0 + m.occlusion_strength * (ao - 1.0));
-        }
+        vec3 emitted = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
+        vec3 punctual = vec3(0.0);
         for (uint i = 0u; i < frame.light_count; ++i) {
             vec3 L;
             vec3 incident = light_incident(lights[i], in_world_position, L);
             float NoL = dot(s.normal, L);
             if (NoL > 0.0) {
-                radiance += evaluate_brdf(BRDF_VARIANT, s, V, L) * incident * NoL;
+                punctual += evaluate_brdf(BRDF_VARIANT, s, V, L) * incident * NoL;
             }
+        }
+        IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
+        if ((frame.ibl_flags & IBL_ENABLED) != 0u) {
+            float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
+            ibl = evaluate_ibl(s, V, 1.0 + m.occlusion_strength * (ao - 1.0));
+        }
+        switch (frame.debug_view) {
+            case DEBUG_VIEW_DIFFUSE: radiance = ibl.lambert; break;
+            case DEBUG_VIEW_SPECULAR: radiance = ibl.specular; break;
+            case DEBUG_VIEW_LIGHTS: radiance = punctual; break;
+            case DEBUG_VIEW_IBL: radiance = ibl.diffuse + ibl.specular; break;
+            default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }
     }
     out_radiance = vec4(radiance * frame.exposure * alpha, alpha);

@@ -13,4 +13,4 @@ pub mod shader_interface;
 
 pub use render::{FrameSettings, GpuScene, OffscreenTarget, RenderTarget, Renderer};
 pub use scene::{Camera, Light, Material, Scene};
-pub use settings::{BrdfVariant, Tonemap};
+pub use settings::{BrdfVariant, DebugView, Tonemap};

@@ -44,3 +44,31 @@ impl Tonemap {
         }
     }
 }
+
+/// Which part of the shading a frame shows (debugging and term-by-term tests).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum DebugView {
+    /// The final image.
+    #[default]
+    None,
+    /// The IBL Lambert term: irradiance × diffuse colour, before the Fresnel split.
+    Diffuse,
+    /// The IBL specular term.
+    Specular,
+    /// Punctual lights only.
+    Lights,
+    /// Image-based lighting only.
+    Ibl,
+}
+
+impl DebugView {
+    pub fn shader_id(self) -> u32 {
+        match self {
+            DebugView::None => si::DEBUG_VIEW_NONE,
+            DebugView::Diffuse => si::DEBUG_VIEW_DIFFUSE,
+            DebugView::Specular => si::DEBUG_VIEW_SPECULAR,
+            DebugView::Lights => si::DEBUG_VIEW_LIGHTS,
+            DebugView::Ibl => si::DEBUG_VIEW_IBL,
+        }
+    }
+}

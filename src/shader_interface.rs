@@ -67,6 +67,17 @@ pub const BRDF_LUT_SIZE: u32 = 128;
 pub const BRDF_LUT_SAMPLES: u32 = 1024;
 pub const BINDING_LUT_OUTPUT: u32 = 0;
 
+/// `FrameUniforms::debug_view` values: the final image, or one term of it.
+pub const DEBUG_VIEW_NONE: u32 = 0;
+/// The IBL Lambert term, irradiance(n) × diffuse colour, before the Fresnel split.
+pub const DEBUG_VIEW_DIFFUSE: u32 = 1;
+/// The IBL specular term (single + multiple scattering).
+pub const DEBUG_VIEW_SPECULAR: u32 = 2;
+/// Punctual lights only (no IBL, no emission).
+pub const DEBUG_VIEW_LIGHTS: u32 = 3;
+/// Image-based lighting only (diffuse + specular, no punctual lights or emission).
+pub const DEBUG_VIEW_IBL: u32 = 4;
+
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
 pub const BINDING_BAKE_SOURCE: u32 = 0;
 pub const BINDING_BAKE_DESTINATION: u32 = 1;
@@ -131,6 +142,11 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BRDF_LUT_SIZE", BRDF_LUT_SIZE),
     ("BRDF_LUT_SAMPLES", BRDF_LUT_SAMPLES),
     ("BINDING_LUT_OUTPUT", BINDING_LUT_OUTPUT),
+    ("DEBUG_VIEW_NONE", DEBUG_VIEW_NONE),
+    ("DEBUG_VIEW_DIFFUSE", DEBUG_VIEW_DIFFUSE),
+    ("DEBUG_VIEW_SPECULAR", DEBUG_VIEW_SPECULAR),
+    ("DEBUG_VIEW_LIGHTS", DEBUG_VIEW_LIGHTS),
+    ("DEBUG_VIEW_IBL", DEBUG_VIEW_IBL),
     ("BINDING_BAKE_SOURCE", BINDING_BAKE_SOURCE),
     ("BINDING_BAKE_DESTINATION", BINDING_BAKE_DESTINATION),
     ("ENVIRONMENT_CUBE_SIZE", ENVIRONMENT_CUBE_SIZE),

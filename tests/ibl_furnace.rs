@@ -56,7 +56,27 @@ fn white_furnace() {
             );
         }
     }
-    assert!(failures.is_empty(), "outside [0.98, 1.005]: {failures:?}");
+    // The Lambert term alone (irradiance × diffuse colour) of a white dielectric: exactly the
+    // environment's radiance when the irradiance map holds E/π.
+    for roughness in [0.0, 0.5, 1.0] {
+        let scene = single_sphere(Material::new("white", Vec3::ONE, 0.0, roughness), vec![], 256);
+        let gpu_scene = renderer.upload(&scene).expect("upload");
+        let settings = FrameSettings {
+            tonemap: Tonemap::Linear,
+            msaa: 1,
+            debug_view: glint::DebugView::Diffuse,
+            ..Default::default()
+        };
+        renderer.render(&gpu_scene, &camera, &[], &settings, &target.target()).expect("render");
+        let hdr = renderer.read_back_hdr().expect("read back");
+        let covered: Vec<f32> = hdr.iter().filter(|p| p[3] >= 1.0).flat_map(|p| [p[0], p[1], p[2]]).collect();
+        let mean = covered.iter().map(|&c| c as f64).sum::<f64>() / covered.len() as f64;
+        println!("diffuse term alone, roughness {roughness}: {mean:.4}");
+        if (mean - 1.0).abs() > 0.005 {
+            failures.push(format!("diffuse term at roughness {roughness}: {mean:.4}"));
+        }
+    }
+    assert!(failures.is_empty(), "furnace failures: {failures:?}");
     common::assert_validation_clean(&device);
 }
 

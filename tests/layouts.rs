@@ -89,6 +89,10 @@ fn rust_mirrors_match_spirv_offsets() {
             ("ibl_flags", offset_of!(FrameUniforms, ibl_flags)),
             ("inverse_view_proj", offset_of!(FrameUniforms, inverse_view_proj)),
             ("environment_rotation", offset_of!(FrameUniforms, environment_rotation)),
+            ("debug_view", offset_of!(FrameUniforms, debug_view)),
+            ("_pad0", offset_of!(FrameUniforms, _pad0)),
+            ("_pad1", offset_of!(FrameUniforms, _pad1)),
+            ("_pad2", offset_of!(FrameUniforms, _pad2)),
         ],
     );
     check(

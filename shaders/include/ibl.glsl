@@ -16,7 +16,14 @@ vec3 environment_direction(vec3 d) {
     return vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
 }
 
-vec3 evaluate_ibl(Surface s, vec3 V, float occlusion) {
+// The IBL terms of one surface point (radiance, before exposure).
+struct IblTerms {
+    vec3 diffuse;    // Fresnel-weighted Lambert part
+    vec3 specular;   // single + multiple scattering
+    vec3 lambert;    // irradiance × diffuse colour, unweighted (DEBUG_VIEW_DIFFUSE)
+};
+
+IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
     vec3 n = s.normal;
     float NoV = max(dot(n, V), MIN_N_DOT_V);
     // LUT texel centres: x = N·V, y = roughness (shaders/ibl/brdf_lut.comp).
@@ -34,10 +41,14 @@ vec3 evaluate_ibl(Surface s, vec3 V, float occlusion) {
         vec3 f_avg = f0 + (1.0 - f0) / 21.0;
         multiple = single * f_avg / (1.0 - ems * f_avg) * ems;
     }
+    vec3 diffuse_color = s.base_color * (1.0 - s.metallic);
+    float scale = occlusion * frame.environment_intensity;
+    IblTerms t;
     // Diffuse gets what neither scattering order reflected (dielectric part only).
-    vec3 diffuse_color = s.base_color * (1.0 - s.metallic) * (1.0 - (single + multiple));
-    vec3 radiance = single * specular_light + (multiple + diffuse_color) * irradiance;
-    return radiance * occlusion * frame.environment_intensity;
+    t.diffuse = diffuse_color * (1.0 - (single + multiple)) * irradiance * scale;
+    t.specular = (single * specular_light + multiple * irradiance) * scale;
+    t.lambert = diffuse_color * irradiance * scale;
+    return t;
 }
 
 #endif

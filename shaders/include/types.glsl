@@ -14,6 +14,10 @@ struct FrameUniforms {
     uint ibl_flags;         // IBL_ENABLED | IBL_MULTISCATTER
     mat4 inverse_view_proj; // clip → world, for the skybox's view rays
     vec4 environment_rotation; // x: cos, y: sin of the rotation about +Y; z: skybox LOD
+    uint debug_view;        // DEBUG_VIEW_*
+    uint _pad0;
+    uint _pad1;
+    uint _pad2;
 };
 
 // One KHR_lights_punctual light (std430).

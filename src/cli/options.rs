@@ -45,6 +45,32 @@ impl From<BrdfArg> for BrdfVariant {
     }
 }
 
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DebugViewArg {
+    /// the final image
+    None,
+    /// IBL Lambert term (irradiance × diffuse colour)
+    Diffuse,
+    /// IBL specular term
+    Specular,
+    /// punctual lights only
+    Lights,
+    /// image-based lighting only
+    Ibl,
+}
+
+impl From<DebugViewArg> for glint::DebugView {
+    fn from(d: DebugViewArg) -> Self {
+        match d {
+            DebugViewArg::None => glint::DebugView::None,
+            DebugViewArg::Diffuse => glint::DebugView::Diffuse,
+            DebugViewArg::Specular => glint::DebugView::Specular,
+            DebugViewArg::Lights => glint::DebugView::Lights,
+            DebugViewArg::Ibl => glint::DebugView::Ibl,
+        }
+    }
+}
+
 /// `--background`: transparent, or linear R,G,B radiance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Background {
@@ -139,6 +165,10 @@ pub struct FrameOptions {
     /// R,G,B radiance [default: transparent; the demo scene uses a neutral grey]
     #[arg(long, value_name = "transparent|R,G,B", value_parser = parse_background)]
     pub background: Option<Background>,
+
+    /// Show one shading term instead of the final image
+    #[arg(long, value_enum, default_value_t = DebugViewArg::None)]
+    pub debug_view: DebugViewArg,
 
     /// Print one JSON line of timings to stdout
     #[arg(long)]

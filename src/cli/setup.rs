@@ -76,6 +76,7 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         environment_intensity: options.env_intensity,
         multiscatter: !options.no_multiscatter,
         environment_rotation_deg: options.env_rotation,
+        debug_view: options.debug_view.into(),
         skybox: if options.no_skybox {
             None
         } else if options.skybox || options.skybox_blur.is_some() {

@@ -20,8 +20,12 @@ pub struct FrameUniforms {
     pub ibl_flags: u32,
     pub inverse_view_proj: [[f32; 4]; 4],
     pub environment_rotation: [f32; 4],
+    pub debug_view: u32,
+    pub _pad0: u32,
+    pub _pad1: u32,
+    pub _pad2: u32,
 }
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 176);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 192);
 
 /// std430 `GpuLight`.
 #[repr(C)]

@@ -54,6 +54,8 @@ pub struct FrameSettings {
     /// Draw the environment as the background, blurred to this roughness (0 = sharp); `None`
     /// uses `background`. Ignored without an environment.
     pub skybox: Option<f32>,
+    /// Show one shading term instead of the final image.
+    pub debug_view: crate::settings::DebugView,
 }
 
 impl Default for FrameSettings {
@@ -68,6 +70,7 @@ impl Default for FrameSettings {
             multiscatter: true,
             environment_rotation_deg: 0.0,
             skybox: None,
+            debug_view: crate::settings::DebugView::None,
         }
     }
 }
@@ -244,6 +247,10 @@ impl Renderer {
             },
             inverse_view_proj: view_proj.inverse().to_cols_array_2d(),
             environment_rotation: [rotation.cos(), rotation.sin(), skybox_lod, 0.0],
+            debug_view: settings.debug_view.shader_id(),
+            _pad0: 0,
+            _pad1: 0,
+            _pad2: 0,
         };
         let gpu_lights: Vec<GpuLight> = lights.iter().map(GpuLight::from).collect();
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;

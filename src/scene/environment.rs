@@ -1,4 +1,4 @@
-//! Equirectangular environment images on the CPU (issue #4 groundwork): Radiance `.hdr` (via
+//! Equirectangular environment images on the CPU: Radiance `.hdr` (via
 //! `image`) and OpenEXR (via `exr`: scanline or tiled, any compression the crate reads, largest
 //! mip level, RGB or RGBA), plus the direction ↔ texel convention of DESIGN.md, shared with
 //! three.js / model-viewer: u = 0.5 + atan2(d.z, d.x) / 2π, v = 0.5 + asin(d.y) / π, v = 1 on

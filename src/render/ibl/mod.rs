@@ -1,5 +1,6 @@
-//! Image-based lighting bakes (compute pipelines only). Issue #4 in progress: the split-sum
-//! BRDF LUT and the environment cube are here; irradiance and prefiltering follow.
+//! Image-based lighting bakes, compute pipelines only: equirect → environment cube (with mips)
+//! → diffuse irradiance cube and GGX-prefiltered cube; the split-sum BRDF LUT per variant.
+//! `render::Environment` runs them in order and holds the results.
 
 mod bake_pass;
 pub mod brdf_lut;

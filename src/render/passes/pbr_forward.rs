@@ -167,7 +167,8 @@ impl PbrForwardPass {
             device.raw.cmd_begin_rendering(cmd, &rendering);
             device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
             device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
-            if let Some(pipeline) = skybox_pipeline {
+            // Binds a pipeline with the frame set (set 0) it shares with every other one.
+            let bind = |pipeline: vk::Pipeline| {
                 device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
                 device.raw.cmd_bind_descriptor_sets(
                     cmd,
@@ -177,6 +178,9 @@ impl PbrForwardPass {
                     &[frame_set],
                     &[],
                 );
+            };
+            if let Some(pipeline) = skybox_pipeline {
+                bind(pipeline);
                 device.raw.cmd_draw(cmd, 3, 1, 0, 0);
             }
             let mut bound_pipeline = vk::Pipeline::null();
@@ -186,15 +190,7 @@ impl PbrForwardPass {
                 let draw = &scene.draws[i];
                 let pipeline = if draw.blend { blended } else { opaque };
                 if pipeline != bound_pipeline {
-                    device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
-                    device.raw.cmd_bind_descriptor_sets(
-                        cmd,
-                        vk::PipelineBindPoint::GRAPHICS,
-                        self.layout.raw(),
-                        si::SET_FRAME,
-                        &[frame_set],
-                        &[],
-                    );
+                    bind(pipeline);
                     bound_pipeline = pipeline;
                     bound_material = usize::MAX;
                 }

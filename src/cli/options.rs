@@ -98,6 +98,14 @@ pub struct FrameOptions {
     #[arg(long)]
     pub no_multiscatter: bool,
 
+    /// Directory of the IBL bake cache [default: $XDG_CACHE_HOME/glint, else ~/.cache/glint]
+    #[arg(long, value_name = "DIR")]
+    pub cache_dir: Option<PathBuf>,
+
+    /// Always bake the environment; neither read nor write the cache
+    #[arg(long, conflicts_with = "cache_dir")]
+    pub no_cache: bool,
+
     /// Rotate the environment about +Y, degrees (positive turns +Z towards +X, like --orbit's θ)
     #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = parse_any_f32)]
     pub env_rotation: f32,

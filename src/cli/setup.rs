@@ -53,7 +53,10 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
     let mut renderer = renderer;
     let bake_start = Instant::now();
     if let Some(image) = &environment_image {
-        renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(image)?)));
+        let cache = if options.no_cache { None } else { options.cache_dir.clone().or_else(default_cache_dir) };
+        let (environment, cached) = glint::Environment::load_or_bake(&device, image, cache.as_deref())?;
+        log::info!("IBL set {}", if cached { "read from the cache" } else { "baked" });
+        renderer.set_environment(Some(std::sync::Arc::new(environment)));
     }
     let bake_ms = ms_since(bake_start);
     let upload_start = Instant::now();
@@ -101,6 +104,15 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         bake_ms,
         upload_ms,
     })
+}
+
+/// $XDG_CACHE_HOME/glint, else $HOME/.cache/glint.
+fn default_cache_dir() -> Option<std::path::PathBuf> {
+    let base = std::env::var_os("XDG_CACHE_HOME")
+        .filter(|v| !v.is_empty())
+        .map(std::path::PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|home| std::path::PathBuf::from(home).join(".cache")))?;
+    Some(base.join("glint"))
 }
 
 /// `--env`: `none`, a built-in panorama, or an .hdr/.exr file.

@@ -14,8 +14,28 @@ use super::format::bytes_per_texel;
 use super::image::Image;
 
 enum Copy {
-    Buffer { staging: usize, dst: vk::Buffer, size: u64 },
-    Image { staging: usize, dst: vk::Image, extent: vk::Extent2D, layers: u32, mips: u32, final_access: Access },
+    Buffer {
+        staging: usize,
+        dst: vk::Buffer,
+        size: u64,
+    },
+    /// Every level given (all layers each), one after another in the staging buffer.
+    Levels {
+        staging: usize,
+        dst: vk::Image,
+        extent: vk::Extent2D,
+        layers: u32,
+        sizes: Vec<u64>,
+        final_access: Access,
+    },
+    Image {
+        staging: usize,
+        dst: vk::Image,
+        extent: vk::Extent2D,
+        layers: u32,
+        mips: u32,
+        final_access: Access,
+    },
 }
 
 /// Collects uploads and submits them as one batch.
@@ -62,6 +82,22 @@ impl Uploader {
         self.push_image(image, bytes, 1, level0_access, name)
     }
 
+    /// Fills every mip level from `levels` (level l: all layers' texels, tightly packed) and
+    /// leaves the image in `final_access` — for images baked earlier and read from a cache.
+    pub fn image_levels(&mut self, image: &Image, levels: &[Vec<u8>], final_access: Access, name: &str) -> Result<()> {
+        let bytes: Vec<u8> = levels.concat();
+        let staging = self.stage(&bytes, name)?;
+        self.copies.push(Copy::Levels {
+            staging,
+            dst: image.raw,
+            extent: image.extent(),
+            layers: image.desc.layers(),
+            sizes: levels.iter().map(|l| l.len() as u64).collect(),
+            final_access,
+        });
+        Ok(())
+    }
+
     /// Stages level 0 of every layer; `mips` > 1 also blits the chain down to level mips − 1.
     fn push_image(&mut self, image: &Image, bytes: &[u8], mips: u32, final_access: Access, name: &str) -> Result<()> {
         let staging = self.stage(bytes, name)?;
@@ -88,6 +124,52 @@ impl Uploader {
                         let region = vk::BufferCopy { src_offset: 0, dst_offset: 0, size };
                         // SAFETY: both buffers are alive and large enough; cmd is recording.
                         unsafe { device.raw.cmd_copy_buffer(cmd, self.staging[staging].raw, dst, &[region]) };
+                    }
+                    Copy::Levels { staging, dst, extent, layers, ref sizes, final_access } => {
+                        let count = sizes.len() as u32;
+                        let to_dst = ImageBarrier {
+                            image: dst,
+                            aspect: vk::ImageAspectFlags::COLOR,
+                            from: Access::UNDEFINED,
+                            to: Access::TRANSFER_DST,
+                            mips: (0, count),
+                        };
+                        image_barriers(device, cmd, &[to_dst]);
+                        let mut offset = 0;
+                        let regions: Vec<_> = (0..count)
+                            .map(|level| {
+                                let region = vk::BufferImageCopy::default()
+                                    .buffer_offset(offset)
+                                    .image_subresource(
+                                        vk::ImageSubresourceLayers::default()
+                                            .aspect_mask(vk::ImageAspectFlags::COLOR)
+                                            .mip_level(level)
+                                            .layer_count(layers),
+                                    )
+                                    .image_extent(vk::Extent3D {
+                                        width: (extent.width >> level).max(1),
+                                        height: (extent.height >> level).max(1),
+                                        depth: 1,
+                                    });
+                                offset += sizes[level as usize];
+                                region
+                            })
+                            .collect();
+                        // SAFETY: every level is in TRANSFER_DST_OPTIMAL; staging holds them all.
+                        unsafe {
+                            device.raw.cmd_copy_buffer_to_image(
+                                cmd,
+                                self.staging[staging].raw,
+                                dst,
+                                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                                &regions,
+                            )
+                        };
+                        image_barriers(
+                            device,
+                            cmd,
+                            &[ImageBarrier { from: Access::TRANSFER_DST, to: final_access, ..to_dst }],
+                        );
                     }
                     Copy::Image { staging, dst, extent, layers, mips, final_access } => {
                         record_image_upload(

@@ -5,7 +5,9 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::ibl::{brdf_lut, cubemap, irradiance, prefilter};
+use std::path::Path;
+
+use super::ibl::{brdf_lut, cache, cubemap, irradiance, prefilter};
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Access, Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::scene::environment::EnvironmentImage;
@@ -40,6 +42,49 @@ impl Environment {
         stage("BRDF LUTs");
         let (cube_sampler, lut_sampler) = Self::samplers(device)?;
         Ok(Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: true })
+    }
+
+    /// The baked set from `cache_dir` when a valid entry exists, else baked (and stored there).
+    /// Returns whether it came from the cache.
+    pub fn load_or_bake(
+        device: &Arc<Device>,
+        image: &EnvironmentImage,
+        cache_dir: Option<&Path>,
+    ) -> Result<(Self, bool)> {
+        let Some(dir) = cache_dir else { return Ok((Self::bake(device, image)?, false)) };
+        let key = cache::key(image);
+        let usage =
+            vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::TRANSFER_SRC;
+        let cube = |size: u32| ImageDesc::cube(size, cubemap::CUBE_FORMAT).usage(usage);
+        let lut_desc = ImageDesc::d2(si::BRDF_LUT_SIZE, si::BRDF_LUT_SIZE, brdf_lut::FORMAT).usage(usage);
+        let entries = [
+            ("irradiance", cube(si::IRRADIANCE_SIZE)),
+            ("prefiltered", cube(si::PREFILTER_SIZE).full_mips()),
+            ("lut-khronos", lut_desc),
+            ("lut-seed", lut_desc),
+        ];
+        let mut loaded = Vec::new();
+        for (name, desc) in entries {
+            match cache::load(device, &cache::path(dir, key, name), desc, Access::FRAGMENT_SAMPLED, name)? {
+                Some(image) => loaded.push(image),
+                None => break,
+            }
+        }
+        if loaded.len() == entries.len() {
+            let mut it = loaded.into_iter();
+            let (irradiance, prefiltered) = (it.next().expect("4 entries"), it.next().expect("4 entries"));
+            let luts = [it.next().expect("4 entries"), it.next().expect("4 entries")];
+            let (cube_sampler, lut_sampler) = Self::samplers(device)?;
+            log::info!("IBL set loaded from the cache ({key:016x})");
+            return Ok((Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: true }, true));
+        }
+        let environment = Self::bake(device, image)?;
+        let access = Access::FRAGMENT_SAMPLED;
+        cache::store(device, &environment.irradiance, access, &cache::path(dir, key, "irradiance"))?;
+        cache::store(device, &environment.prefiltered, access, &cache::path(dir, key, "prefiltered"))?;
+        cache::store(device, &environment.luts[0], access, &cache::path(dir, key, "lut-khronos"))?;
+        cache::store(device, &environment.luts[1], access, &cache::path(dir, key, "lut-seed"))?;
+        Ok((environment, false))
     }
 
     /// Black 1×1 cubes and a zero LUT: what set 0 binds when the frame has no IBL.

@@ -6,6 +6,7 @@ pub mod camera;
 pub mod demo;
 pub mod environment;
 pub mod gltf;
+pub mod ktx2;
 pub mod light;
 pub mod material;
 pub mod mesh;

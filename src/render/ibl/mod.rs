@@ -4,6 +4,7 @@
 
 mod bake_pass;
 pub mod brdf_lut;
+pub mod cache;
 pub mod cubemap;
 pub mod irradiance;
 pub mod prefilter;

@@ -240,3 +240,26 @@ fn info_describes_a_model_and_rejects_bad_files() {
         assert!(text.contains(expected), "glint info lacks '{expected}':\n{text}");
     }
 }
+
+#[test]
+fn bake_writes_readable_ktx2_files() {
+    assert_one_sentence_error(&["bake", "no-such-panorama.hdr"], "no-such-panorama.hdr");
+    if !have_gpu() {
+        return;
+    }
+    let dir = common::artefact_dir("cli-bake");
+    let out = glint(&["bake", "sky", "-o", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = String::from_utf8_lossy(&out.stdout);
+    for stage in ["cube", "irradiance", "prefilter", "BRDF LUTs", "bake total"] {
+        assert!(table.contains(stage), "no '{stage}' timing in:\n{table}");
+    }
+    for (name, faces, levels) in
+        [("irradiance", 6, 1), ("prefiltered", 6, 9), ("lut-khronos", 1, 1), ("lut-seed", 1, 1)]
+    {
+        let bytes = std::fs::read(dir.join(format!("{name}.ktx2"))).expect("written");
+        let ktx = glint::scene::ktx2::Ktx2Image::decode(&bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!((ktx.faces, ktx.levels.len()), (faces, levels), "{name}");
+        assert!(ktx.metadata("glint.checksum").is_some(), "{name} has no checksum");
+    }
+}

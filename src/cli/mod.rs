@@ -1,5 +1,6 @@
 //! The `glint` command line: one file per subcommand.
 
+pub mod bake;
 pub mod bench;
 mod frames;
 pub mod info;
@@ -42,11 +43,8 @@ pub enum Command {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
         rest: Vec<String>,
     },
-    /// Bake an environment's IBL maps (not available yet: issue #4)
-    Bake {
-        #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
-        rest: Vec<String>,
-    },
+    /// Bake an environment's IBL maps into KTX2 files
+    Bake(bake::BakeArgs),
     /// Describe a glTF file: contents, textures, extensions and import warnings
     Info(info::InfoArgs),
 }
@@ -58,7 +56,7 @@ pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
         Command::View { .. } => {
             bail!("'glint view' is not supported yet (issue #5); use 'glint render'")
         }
-        Command::Bake { .. } => bail!("'glint bake' is not supported yet (issue #4)"),
+        Command::Bake(args) => bake::run(args),
         Command::Info(args) => info::run(args),
     }
 }

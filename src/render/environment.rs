@@ -27,9 +27,20 @@ pub struct Environment {
 impl Environment {
     /// Bakes the full set from an equirect panorama (compute only; waits for the GPU).
     pub fn bake(device: &Arc<Device>, image: &EnvironmentImage) -> Result<Self> {
+        Self::bake_with_progress(device, image, &mut |_, _| {})
+    }
+
+    /// `bake`, calling `progress(stage, milliseconds)` after each of its four stages.
+    pub fn bake_with_progress(
+        device: &Arc<Device>,
+        image: &EnvironmentImage,
+        progress: &mut dyn FnMut(&str, f64),
+    ) -> Result<Self> {
         let mut clock = std::time::Instant::now();
         let mut stage = |name: &str| {
-            log::info!("IBL bake: {name} {:.1} ms", clock.elapsed().as_secs_f64() * 1e3);
+            let ms = clock.elapsed().as_secs_f64() * 1e3;
+            log::info!("IBL bake: {name} {ms:.1} ms");
+            progress(name, ms);
             clock = std::time::Instant::now();
         };
         let cube = cubemap::bake_environment_cube(device, image, si::ENVIRONMENT_CUBE_SIZE, Access::COMPUTE_SAMPLED)?;
@@ -79,12 +90,18 @@ impl Environment {
             return Ok((Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: true }, true));
         }
         let environment = Self::bake(device, image)?;
-        let access = Access::FRAGMENT_SAMPLED;
-        cache::store(device, &environment.irradiance, access, &cache::path(dir, key, "irradiance"))?;
-        cache::store(device, &environment.prefiltered, access, &cache::path(dir, key, "prefiltered"))?;
-        cache::store(device, &environment.luts[0], access, &cache::path(dir, key, "lut-khronos"))?;
-        cache::store(device, &environment.luts[1], access, &cache::path(dir, key, "lut-seed"))?;
+        environment.store(device, &|name| cache::path(dir, key, name))?;
         Ok((environment, false))
+    }
+
+    /// Writes the four baked images as KTX2 files at `path(name)` (irradiance, prefiltered,
+    /// lut-khronos, lut-seed).
+    pub fn store(&self, device: &Arc<Device>, path: &dyn Fn(&str) -> std::path::PathBuf) -> Result<()> {
+        let access = Access::FRAGMENT_SAMPLED;
+        cache::store(device, &self.irradiance, access, &path("irradiance"))?;
+        cache::store(device, &self.prefiltered, access, &path("prefiltered"))?;
+        cache::store(device, &self.luts[0], access, &path("lut-khronos"))?;
+        cache::store(device, &self.luts[1], access, &path("lut-seed"))
     }
 
     /// Black 1×1 cubes and a zero LUT: what set 0 binds when the frame has no IBL.

@@ -11,6 +11,7 @@ fn glint(args: &[&str]) -> Output {
         .args(args)
         .env("GLINT_VALIDATION", "1")
         .env("XDG_RUNTIME_DIR", common::runtime_dir())
+        .env("XDG_CACHE_HOME", common::artefact_dir("cli-cache-home"))
         .env_remove("RUST_BACKTRACE")
         .output()
         .expect("run the glint binary")

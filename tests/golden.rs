@@ -51,6 +51,7 @@ fn render(model: &Path, out: &Path) {
         .args(["-o", out.to_str().unwrap(), "--size", &format!("{SIZE}x{SIZE}"), "--background", "0.18,0.18,0.18"])
         .env("GLINT_VALIDATION", "1")
         .env("XDG_RUNTIME_DIR", common::runtime_dir())
+        .env("XDG_CACHE_HOME", common::artefact_dir("golden-cache-home"))
         .output()
         .expect("run glint");
     assert!(result.status.success(), "{}: {}", model.display(), String::from_utf8_lossy(&result.stderr));

@@ -85,9 +85,8 @@ pub struct FrameOptions {
     pub size: (u32, u32),
 
     /// Image-based lighting: an equirect .hdr/.exr panorama, the built-in `studio` or `sky`, or
-    /// `none` (punctual lights only) [default: none for now; `studio` once the IBL issue (#4)
-    /// is complete]
-    #[arg(long, value_name = "PATH|studio|sky|none", default_value = "none")]
+    /// `none` (punctual lights only; a scene without lights then gets a default key + fill)
+    #[arg(long, value_name = "PATH|studio|sky|none", default_value = "studio")]
     pub env: String,
 
     /// Scale of the image-based lighting

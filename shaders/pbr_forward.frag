@@ -9,6 +9,7 @@
 #include "ibl.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
+layout(constant_id = SPEC_IBL) const bool IBL = true;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -70,7 +71,7 @@ void main() {
             }
         }
         IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
-        if ((frame.ibl_flags & IBL_ENABLED) != 0u) {
+        if (IBL && (frame.ibl_flags & IBL_ENABLED) != 0u) {
             float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
             ibl = evaluate_ibl(s, V, 1.0 + m.occlusion_strength * (ao - 1.0));
         }

@@ -26,6 +26,9 @@ pub const TONEMAP_AGX: u32 = 3;
 /// Specialization constant ids.
 pub const SPEC_BRDF_VARIANT: u32 = 0;
 pub const SPEC_TONEMAP_OPERATOR: u32 = 0;
+/// Whether the forward pipeline includes image-based lighting: a specialization constant, not a
+/// uniform, because llvmpipe runs both sides of a uniform branch under an execution mask.
+pub const SPEC_IBL: u32 = 1;
 
 /// Descriptor sets and bindings. Set 0: per-frame data; set 1: one material (table + textures).
 pub const SET_FRAME: u32 = 0;
@@ -116,6 +119,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("TONEMAP_AGX", TONEMAP_AGX),
     ("SPEC_BRDF_VARIANT", SPEC_BRDF_VARIANT),
     ("SPEC_TONEMAP_OPERATOR", SPEC_TONEMAP_OPERATOR),
+    ("SPEC_IBL", SPEC_IBL),
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),

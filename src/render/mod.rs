@@ -295,7 +295,16 @@ impl Renderer {
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         slot.time_begin(cmd);
         let clear = clear_value(settings.background, settings.exposure);
-        self.forward.record(&ctx, targets, scene, frame_set, camera.view(), settings.brdf, clear, skybox)?;
+        self.forward.record(
+            &ctx,
+            targets,
+            scene,
+            frame_set,
+            camera.view(),
+            settings.brdf,
+            clear,
+            (skybox, self.environment.enabled),
+        )?;
         self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
         slot.time_end(cmd);
         slot.commands.end()?;

@@ -26,6 +26,7 @@ struct PipelineKey {
     brdf: BrdfVariant,
     blend: bool,
     skybox: bool,
+    ibl: bool,
 }
 
 pub struct PbrForwardPass {
@@ -86,7 +87,10 @@ impl PbrForwardPass {
             dynamic_cull: !key.skybox,
             blend: key.blend,
             depth_test: !key.skybox,
-            fragment_specialization: vec![(si::SPEC_BRDF_VARIANT, key.brdf.shader_id())],
+            fragment_specialization: vec![
+                (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
+                (si::SPEC_IBL, key.ibl as u32),
+            ],
         };
         let name =
             format!("pbr_forward {:?} x{}{}", key.brdf, key.samples.as_raw(), if key.blend { " blend" } else { "" });
@@ -107,15 +111,12 @@ impl PbrForwardPass {
         view: Mat4,
         brdf: BrdfVariant,
         clear: [f32; 4],
-        skybox: bool,
+        (skybox, ibl): (bool, bool),
     ) -> Result<()> {
-        let opaque = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false })?;
-        let blended = self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: true, skybox: false })?;
-        let skybox_pipeline = if skybox {
-            Some(self.pipeline(PipelineKey { samples: targets.samples, brdf, blend: false, skybox: true })?)
-        } else {
-            None
-        };
+        let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl };
+        let opaque = self.pipeline(key)?;
+        let blended = self.pipeline(PipelineKey { blend: true, ..key })?;
+        let skybox_pipeline = if skybox { Some(self.pipeline(PipelineKey { skybox: true, ..key })?) } else { None };
         let device = &self.device;
         let cmd = ctx.cmd;
 

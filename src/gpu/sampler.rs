@@ -31,6 +31,16 @@ impl SamplerDesc {
             max_anisotropy: 0,
         }
     }
+
+    /// Bilinear within the base level, clamped.
+    pub fn linear_clamp() -> Self {
+        Self { mag_filter: vk::Filter::LINEAR, min_filter: vk::Filter::LINEAR, ..Self::nearest_clamp() }
+    }
+
+    /// Trilinear across mip levels, clamped.
+    pub fn trilinear_clamp() -> Self {
+        Self { mipmap_mode: Some(vk::SamplerMipmapMode::LINEAR), ..Self::linear_clamp() }
+    }
 }
 
 pub struct Sampler {

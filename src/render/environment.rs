@@ -138,12 +138,8 @@ impl Environment {
 
     /// (cube sampler, LUT sampler).
     fn samplers(device: &Arc<Device>) -> Result<(Sampler, Sampler)> {
-        let lut = SamplerDesc {
-            mag_filter: vk::Filter::LINEAR,
-            min_filter: vk::Filter::LINEAR,
-            ..SamplerDesc::nearest_clamp()
-        };
-        Ok((irradiance::cube_sampler(device)?, Sampler::new(device, lut, "BRDF LUT sampler")?))
+        let lut = Sampler::new(device, SamplerDesc::linear_clamp(), "BRDF LUT sampler")?;
+        Ok((irradiance::cube_sampler(device)?, lut))
     }
 
     pub fn lut(&self, variant: BrdfVariant) -> &Image {

@@ -51,10 +51,7 @@ impl MipGenerator {
             &layout,
             "mipgen UNORM",
         )?;
-        let mut desc = SamplerDesc::nearest_clamp();
-        desc.mag_filter = vk::Filter::LINEAR;
-        desc.min_filter = vk::Filter::LINEAR;
-        let sampler = Sampler::new(device, desc, "mipgen source sampler")?;
+        let sampler = Sampler::new(device, SamplerDesc::linear_clamp(), "mipgen source sampler")?;
         Ok(Self { set_layout, layout, srgb, unorm, sampler, device: device.clone() })
     }
 

@@ -221,11 +221,8 @@ impl Renderer {
             self.targets = Some(FrameTargets::new(&self.device, target.extent, samples)?);
         }
 
-        let slot_index = self.frame_index % FRAMES_IN_FLIGHT;
-        self.frame_index += 1;
+        let (slot_index, cmd) = self.begin_slot()?;
         let slot = &mut self.slots[slot_index];
-        let cmd = slot.begin(&self.device)?;
-        self.gpu_times_ms.extend(slot.last_gpu_ms.take());
 
         // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
@@ -307,7 +304,24 @@ impl Renderer {
         )?;
         self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
         slot.time_end(cmd);
-        slot.commands.end()?;
+        self.submit_slot(slot_index)?;
+        Ok(())
+    }
+
+    /// Takes the next frame slot (waiting for its previous frame) and starts its command buffer.
+    fn begin_slot(&mut self) -> Result<(usize, vk::CommandBuffer)> {
+        let index = self.frame_index % FRAMES_IN_FLIGHT;
+        self.frame_index += 1;
+        let slot = &mut self.slots[index];
+        let cmd = slot.begin(&self.device)?;
+        self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+        Ok((index, cmd))
+    }
+
+    /// Ends and submits the slot's command buffer.
+    fn submit_slot(&mut self, index: usize) -> Result<()> {
+        let slot = &mut self.slots[index];
+        let cmd = slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], &[], &[])?;
         Ok(())
     }
@@ -351,15 +365,11 @@ impl Renderer {
         uploader.finish()?;
         let output = OffscreenTarget::new(&self.device, width, height)?;
 
-        let slot_index = self.frame_index % FRAMES_IN_FLIGHT;
-        self.frame_index += 1;
+        let (slot_index, cmd) = self.begin_slot()?;
         let slot = &mut self.slots[slot_index];
-        let cmd = slot.begin(&self.device)?;
-        self.gpu_times_ms.extend(slot.last_gpu_ms.take());
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: output.image.extent() };
         self.tonemap.record(&ctx, &source, &output.target(), op)?;
-        slot.commands.end()?;
-        slot.submitted = self.device.submit(&[cmd], &[], &[])?;
+        self.submit_slot(slot_index)?;
         self.finish()?;
         output.read_back(&self.device)
     }

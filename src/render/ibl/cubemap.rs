@@ -36,10 +36,7 @@ pub fn bake_environment_cube(
     uploader.image(&equirect, bytemuck::cast_slice(&texels), Access::COMPUTE_SAMPLED, "environment equirect")?;
     uploader.finish()?;
     // Longitude wraps, latitude clamps at the poles.
-    let mut equirect_sampler = SamplerDesc::nearest_clamp();
-    equirect_sampler.mag_filter = vk::Filter::LINEAR;
-    equirect_sampler.min_filter = vk::Filter::LINEAR;
-    equirect_sampler.address_u = vk::SamplerAddressMode::REPEAT;
+    let equirect_sampler = SamplerDesc { address_u: vk::SamplerAddressMode::REPEAT, ..SamplerDesc::linear_clamp() };
     let equirect_sampler = Sampler::new(device, equirect_sampler, "equirect sampler")?;
     let fetch_sampler = Sampler::new(device, SamplerDesc::nearest_clamp(), "cube texel sampler")?;
 

@@ -16,15 +16,7 @@ use crate::shader_interface as si;
 
 /// Trilinear, clamped: how every bake reads the environment cube.
 pub fn cube_sampler(device: &Arc<Device>) -> Result<Sampler> {
-    let desc = SamplerDesc {
-        mag_filter: vk::Filter::LINEAR,
-        min_filter: vk::Filter::LINEAR,
-        mipmap_mode: Some(vk::SamplerMipmapMode::LINEAR),
-        address_u: vk::SamplerAddressMode::CLAMP_TO_EDGE,
-        address_v: vk::SamplerAddressMode::CLAMP_TO_EDGE,
-        max_anisotropy: 0,
-    };
-    Sampler::new(device, desc, "environment cube sampler")
+    Sampler::new(device, SamplerDesc::trilinear_clamp(), "environment cube sampler")
 }
 
 /// Solid angle of one level-0 texel of a cube with `size`² faces (the mean, 4π / 6size²).

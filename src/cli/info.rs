@@ -1,11 +1,18 @@
 //! `glint info`: what a glTF file contains and what Glint makes of it.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use clap::Args;
 
-use glint::scene::gltf::{load, SUPPORTED_EXTENSIONS};
+use glint::scene::gltf::{load, Import, SUPPORTED_EXTENSIONS};
+
+/// `writeln!` into a String, which cannot fail.
+macro_rules! out_line {
+    ($out:expr, $($arg:tt)*) => {
+        let _ = writeln!($out, $($arg)*);
+    };
+}
 
 #[derive(Args, Debug)]
 pub struct InfoArgs {
@@ -16,21 +23,29 @@ pub struct InfoArgs {
 
 pub fn run(args: InfoArgs) -> Result<()> {
     let import = load(&args.scene)?;
+    print!("{}", describe(&args.scene, &import));
+    Ok(())
+}
+
+/// The report `glint info` prints (also the viewer's scene panel).
+pub fn describe(path: &Path, import: &Import) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
     let r = &import.report;
     let bounds = import.scene.bounds();
-    println!("{}", args.scene.display());
-    println!(
+    out_line!(out, "{}", path.display());
+    out_line!(out, 
         "  scenes {}, nodes {}, meshes {}, primitives {}, triangles {}",
         r.scenes, r.nodes, r.meshes, r.primitives, r.triangles
     );
-    println!("  draws {} (mesh instances after flattening the node tree)", import.scene.instances.len());
-    println!("  materials {}, cameras {}, lights {}, animations {}", r.materials, r.cameras, r.lights, r.animations);
+    out_line!(out, "  draws {} (mesh instances after flattening the node tree)", import.scene.instances.len());
+    out_line!(out, "  materials {}, cameras {}, lights {}, animations {}", r.materials, r.cameras, r.lights, r.animations);
     if !bounds.is_empty() {
-        println!("  bounds min {:.4?} max {:.4?} (metres)", bounds.min.to_array(), bounds.max.to_array());
+        out_line!(out, "  bounds min {:.4?} max {:.4?} (metres)", bounds.min.to_array(), bounds.max.to_array());
     }
-    println!("  textures {}", r.images.len());
+    out_line!(out, "  textures {}", r.images.len());
     for (i, (name, w, h, format)) in r.images.iter().enumerate() {
-        println!("    [{i}] {name}: {w}x{h} {format}");
+        out_line!(out, "    [{i}] {name}: {w}x{h} {format}");
     }
     let support = |e: &String| {
         if SUPPORTED_EXTENSIONS.contains(&e.as_str()) {
@@ -39,17 +54,17 @@ pub fn run(args: InfoArgs) -> Result<()> {
             "NOT supported"
         }
     };
-    println!("  extensions used {}", r.extensions_used.len());
+    out_line!(out, "  extensions used {}", r.extensions_used.len());
     for e in &r.extensions_used {
-        println!("    {e} ({})", support(e));
+        out_line!(out, "    {e} ({})", support(e));
     }
-    println!("  extensions required {}", r.extensions_required.len());
+    out_line!(out, "  extensions required {}", r.extensions_required.len());
     for e in &r.extensions_required {
-        println!("    {e} ({})", support(e));
+        out_line!(out, "    {e} ({})", support(e));
     }
-    println!("  warnings {}", r.warnings.len());
+    out_line!(out, "  warnings {}", r.warnings.len());
     for w in &r.warnings {
-        println!("    {w}");
+        out_line!(out, "    {w}");
     }
-    Ok(())
+    out
 }

@@ -20,6 +20,9 @@ pub struct DeviceDesc {
     pub validation: bool,
     /// Case-insensitive substring of the device name to prefer over the default ranking.
     pub preferred_name: Option<String>,
+    /// The window system to present to (the viewer): enables its surface extensions and
+    /// VK_KHR_swapchain. `None` for headless rendering.
+    pub display: Option<raw_window_handle::RawDisplayHandle>,
 }
 
 impl DeviceDesc {
@@ -28,6 +31,7 @@ impl DeviceDesc {
         Self {
             validation: std::env::var("GLINT_VALIDATION").is_ok_and(|v| v == "1" || v.eq_ignore_ascii_case("true")),
             preferred_name: std::env::var("GLINT_DEVICE").ok().filter(|s| !s.is_empty()),
+            display: None,
         }
     }
 }
@@ -89,7 +93,12 @@ struct Candidate {
 
 impl Device {
     pub fn new(desc: &DeviceDesc) -> Result<Arc<Self>> {
-        let instance = Instance::new(desc.validation)?;
+        let surface_extensions = match desc.display {
+            Some(display) => ash_window::enumerate_required_extensions(display)
+                .map_err(|result| Error::Vulkan { context: "the window system's Vulkan surface extensions", result })?,
+            None => &[],
+        };
+        let instance = Instance::new(desc.validation, surface_extensions)?;
         let candidate = choose_physical_device(&instance, desc.preferred_name.as_deref())?;
         let physical = candidate.physical;
 
@@ -105,8 +114,10 @@ impl Device {
             .dynamic_rendering(true)
             .synchronization2(true)
             .maintenance4(true);
+        let device_extensions = if desc.display.is_some() { vec![ash::khr::swapchain::NAME.as_ptr()] } else { vec![] };
         let create_info = vk::DeviceCreateInfo::default()
             .queue_create_infos(&queue_infos)
+            .enabled_extension_names(&device_extensions)
             .enabled_features(&features)
             .push_next(&mut features12)
             .push_next(&mut features13);

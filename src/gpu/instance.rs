@@ -1,6 +1,6 @@
 //! The Vulkan instance, the optional Khronos validation layer and its message counter.
 
-use std::ffi::{c_void, CStr};
+use std::ffi::{c_char, c_void, CStr};
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::Arc;
 
@@ -40,7 +40,7 @@ pub fn messages_reported() -> u32 {
 
 pub struct Instance {
     /// Keeps the Vulkan loader library loaded for as long as the instance exists.
-    _entry: ash::Entry,
+    pub(crate) entry: ash::Entry,
     pub(crate) raw: ash::Instance,
     debug: Option<(ext::debug_utils::Instance, vk::DebugUtilsMessengerEXT)>,
     pub(crate) debug_utils_enabled: bool,
@@ -49,7 +49,9 @@ pub struct Instance {
 }
 
 impl Instance {
-    pub fn new(validation: bool) -> Result<Self> {
+    /// `surface_extensions`: what presenting to a window needs (`ash_window`'s list for the
+    /// display); empty for headless use.
+    pub fn new(validation: bool, surface_extensions: &[*const c_char]) -> Result<Self> {
         // SAFETY: loading the system Vulkan loader; the Entry outlives every object made from it
         // because Instance keeps it.
         let entry = unsafe { ash::Entry::load() }.map_err(|e| Error::Loader(e.to_string()))?;
@@ -71,9 +73,10 @@ impl Instance {
             .application_name(c"glint")
             .engine_name(c"glint")
             .api_version(vk::API_VERSION_1_3);
-        let layer_names: Vec<*const i8> = if validation { vec![VALIDATION_LAYER.as_ptr()] } else { vec![] };
-        let extension_names: Vec<*const i8> =
+        let layer_names: Vec<*const c_char> = if validation { vec![VALIDATION_LAYER.as_ptr()] } else { vec![] };
+        let mut extension_names: Vec<*const c_char> =
             if debug_utils_enabled { vec![ext::debug_utils::NAME.as_ptr()] } else { vec![] };
+        extension_names.extend_from_slice(surface_extensions);
 
         let counters = Arc::new(ValidationCounters::default());
         let mut messenger_info = vk::DebugUtilsMessengerCreateInfoEXT::default()
@@ -114,7 +117,7 @@ impl Instance {
         } else {
             None
         };
-        Ok(Self { _entry: entry, raw, debug, debug_utils_enabled, validation_enabled: validation, counters })
+        Ok(Self { entry, raw, debug, debug_utils_enabled, validation_enabled: validation, counters })
     }
 
     pub fn validation_counters(&self) -> &Arc<ValidationCounters> {

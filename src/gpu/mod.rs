@@ -15,6 +15,7 @@ pub mod pipeline;
 pub mod query;
 pub mod sampler;
 pub mod shader;
+pub mod swapchain;
 pub mod upload;
 
 pub use ash::vk;

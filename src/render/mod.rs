@@ -31,7 +31,7 @@ use gpu_types::{FrameUniforms, GpuLight};
 use passes::pbr_forward::{clear_value, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
-pub use target::{OffscreenTarget, RenderTarget};
+pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
 use textures::SceneImages;
 
 /// Per-frame choices that are not part of the scene.
@@ -85,11 +85,44 @@ pub struct Renderer {
     /// The IBL set the forward pass binds (the black placeholder when there is none).
     environment: Arc<Environment>,
     placeholder_environment: Arc<Environment>,
-    /// Built on the first upload that has textures.
-    mipgen: std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>,
+    uploader: SceneUploader,
     frame_layout: DescriptorSetLayout,
-    scene_layout: DescriptorSetLayout,
     device: Arc<Device>,
+}
+
+/// Uploads scenes for a `Renderer`; cloneable and `Send`, so a loader thread can upload while
+/// the renderer keeps drawing (submissions share the device's locked queue).
+#[derive(Clone)]
+pub struct SceneUploader {
+    scene_layout: Arc<DescriptorSetLayout>,
+    /// Built on the first upload that has textures.
+    mipgen: Arc<std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>>,
+    device: Arc<Device>,
+}
+
+impl SceneUploader {
+    /// Uploads a scene (vertex/index buffers, textures, the material table); waits for it.
+    pub fn upload(&self, scene: &Scene) -> Result<GpuScene> {
+        self.upload_with(scene, SceneImages::Borrowed(&scene.images))
+    }
+
+    /// Like `upload`, but consumes the scene so each decoded image is freed as soon as it is on
+    /// the GPU (lower peak memory for one-shot renders).
+    pub fn upload_consuming(&self, mut scene: Scene) -> Result<GpuScene> {
+        let mut images = std::mem::take(&mut scene.images);
+        self.upload_with(&scene, SceneImages::Consumed(&mut images))
+    }
+
+    fn upload_with(&self, scene: &Scene, images: SceneImages<'_>) -> Result<GpuScene> {
+        let mipgen = || -> Result<Arc<mipmaps::MipGenerator>> {
+            let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
+            if slot.is_none() {
+                *slot = Some(Arc::new(mipmaps::MipGenerator::new(&self.device)?));
+            }
+            Ok(slot.clone().expect("set above"))
+        };
+        GpuScene::upload(&self.device, scene, images, &self.scene_layout, &mipgen)
+    }
 }
 
 impl Renderer {
@@ -136,9 +169,12 @@ impl Renderer {
             gpu_times_ms: Vec::new(),
             environment: placeholder_environment.clone(),
             placeholder_environment,
-            mipgen: std::sync::Mutex::new(None),
+            uploader: SceneUploader {
+                scene_layout: Arc::new(scene_layout),
+                mipgen: Default::default(),
+                device: device.clone(),
+            },
             frame_layout,
-            scene_layout,
             device: device.clone(),
         })
     }
@@ -173,25 +209,17 @@ impl Renderer {
 
     /// Uploads a scene (vertex/index buffers, textures, the material table); waits for it.
     pub fn upload(&self, scene: &Scene) -> Result<GpuScene> {
-        self.upload_with(scene, SceneImages::Borrowed(&scene.images))
+        self.uploader.upload(scene)
     }
 
-    /// Like `upload`, but consumes the scene so each decoded image is freed as soon as it is on
-    /// the GPU (lower peak memory for one-shot renders).
-    pub fn upload_consuming(&self, mut scene: Scene) -> Result<GpuScene> {
-        let mut images = std::mem::take(&mut scene.images);
-        self.upload_with(&scene, SceneImages::Consumed(&mut images))
+    /// Like `upload`, but frees each decoded image as soon as it is on the GPU.
+    pub fn upload_consuming(&self, scene: Scene) -> Result<GpuScene> {
+        self.uploader.upload_consuming(scene)
     }
 
-    fn upload_with(&self, scene: &Scene, images: SceneImages<'_>) -> Result<GpuScene> {
-        let mipgen = || -> Result<Arc<mipmaps::MipGenerator>> {
-            let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
-            if slot.is_none() {
-                *slot = Some(Arc::new(mipmaps::MipGenerator::new(&self.device)?));
-            }
-            Ok(slot.clone().expect("set above"))
-        };
-        GpuScene::upload(&self.device, scene, images, &self.scene_layout, &mipgen)
+    /// An uploader for another thread.
+    pub fn uploader(&self) -> SceneUploader {
+        self.uploader.clone()
     }
 
     /// Records and submits one frame into `target`. Returns once submitted; the slot's previous
@@ -204,6 +232,20 @@ impl Renderer {
         settings: &FrameSettings,
         target: &RenderTarget,
     ) -> Result<()> {
+        self.render_with(scene, camera, lights, settings, target, FrameHooks::default()).map(|_| ())
+    }
+
+    /// `render` into a target someone else synchronizes (a swapchain image), optionally with
+    /// an overlay on top. Returns the submission's timeline value.
+    pub fn render_with(
+        &mut self,
+        scene: &GpuScene,
+        camera: &Camera,
+        lights: &[Light],
+        settings: &FrameSettings,
+        target: &RenderTarget,
+        mut hooks: FrameHooks<'_>,
+    ) -> Result<u64> {
         let samples = sample_count_flags(settings.msaa)
             .filter(|s| self.device.info.color_sample_counts.contains(*s))
             .ok_or_else(|| {
@@ -302,10 +344,36 @@ impl Renderer {
             clear,
             (skybox, self.environment.enabled),
         )?;
-        self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
+        if let Some(overlay) = hooks.overlay.as_mut() {
+            let drawn = RenderTarget { final_access: Access::COLOR_ATTACHMENT, ..*target };
+            self.tonemap.record(&ctx, &targets.hdr, &drawn, settings.tonemap)?;
+            overlay(cmd, &drawn)?;
+            let to_final = crate::gpu::ImageBarrier {
+                image: target.image,
+                aspect: vk::ImageAspectFlags::COLOR,
+                from: Access::COLOR_ATTACHMENT,
+                to: target.final_access,
+                mips: (0, 1),
+            };
+            crate::gpu::barrier::image_barriers(&self.device, cmd, &[to_final]);
+        } else {
+            self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
+        }
         slot.time_end(cmd);
-        self.submit_slot(slot_index)?;
-        Ok(())
+        // The target is first written by the tone-map pass (colour attachment output).
+        let waits: Vec<_> = hooks
+            .wait
+            .iter()
+            .map(|&s| {
+                vk::SemaphoreSubmitInfo::default().semaphore(s).stage_mask(vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT)
+            })
+            .collect();
+        let signals: Vec<_> = hooks
+            .signal
+            .iter()
+            .map(|&s| vk::SemaphoreSubmitInfo::default().semaphore(s).stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS))
+            .collect();
+        self.submit_slot(slot_index, &waits, &signals)
     }
 
     /// Takes the next frame slot (waiting for its previous frame) and starts its command buffer.
@@ -318,12 +386,17 @@ impl Renderer {
         Ok((index, cmd))
     }
 
-    /// Ends and submits the slot's command buffer.
-    fn submit_slot(&mut self, index: usize) -> Result<()> {
+    /// Ends and submits the slot's command buffer; returns its timeline value.
+    fn submit_slot(
+        &mut self,
+        index: usize,
+        waits: &[vk::SemaphoreSubmitInfo<'_>],
+        signals: &[vk::SemaphoreSubmitInfo<'_>],
+    ) -> Result<u64> {
         let slot = &mut self.slots[index];
         let cmd = slot.commands.end()?;
-        slot.submitted = self.device.submit(&[cmd], &[], &[])?;
-        Ok(())
+        slot.submitted = self.device.submit(&[cmd], waits, signals)?;
+        Ok(slot.submitted)
     }
 
     /// Waits for every frame in flight and returns the GPU time of each completed frame since
@@ -369,8 +442,15 @@ impl Renderer {
         let slot = &mut self.slots[slot_index];
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: output.image.extent() };
         self.tonemap.record(&ctx, &source, &output.target(), op)?;
-        self.submit_slot(slot_index)?;
+        self.submit_slot(slot_index, &[], &[])?;
         self.finish()?;
         output.read_back(&self.device)
     }
 }
+
+// The viewer's loader thread uploads while the render thread draws.
+const _: () = {
+    const fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<SceneUploader>();
+    assert_send_sync::<Environment>();
+};

@@ -19,6 +19,20 @@ pub struct RenderTarget {
     pub final_access: Access,
 }
 
+/// How a frame synchronizes with whoever owns its target (the viewer's swapchain), and what
+/// that owner draws on top. `Default` is a plain headless frame.
+#[derive(Default)]
+pub struct FrameHooks<'a> {
+    /// Binary semaphore the frame waits on before it writes the target (the swapchain acquire).
+    pub wait: Option<vk::Semaphore>,
+    /// Binary semaphore the frame signals when it is done (presentation waits on it).
+    pub signal: Option<vk::Semaphore>,
+    /// Commands recorded after tone mapping while the target is a colour attachment with the
+    /// frame's image in it (a UI); the renderer then moves the target to its final state.
+    #[allow(clippy::type_complexity)]
+    pub overlay: Option<&'a mut dyn FnMut(vk::CommandBuffer, &RenderTarget) -> Result<()>>,
+}
+
 /// An RGBA8 image for headless rendering, read back after the frame.
 pub struct OffscreenTarget {
     pub image: Image,

@@ -10,6 +10,8 @@ pub mod ktx2;
 pub mod light;
 pub mod material;
 pub mod mesh;
+pub mod orbit;
+pub mod pick;
 pub mod tangents;
 pub mod texture;
 

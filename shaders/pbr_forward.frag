@@ -70,12 +70,19 @@ void main() {
                 punctual += evaluate_brdf(BRDF_VARIANT, s, V, L) * incident * NoL;
             }
         }
+        float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
+        float occlusion = 1.0 + m.occlusion_strength * (ao - 1.0);
         IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
         if (IBL && (frame.ibl_flags & IBL_ENABLED) != 0u) {
-            float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
-            ibl = evaluate_ibl(s, V, 1.0 + m.occlusion_strength * (ao - 1.0));
+            ibl = evaluate_ibl(s, V, occlusion);
         }
         switch (frame.debug_view) {
+            case DEBUG_VIEW_BASE_COLOR: radiance = s.base_color; break;
+            case DEBUG_VIEW_NORMAL: radiance = s.normal * 0.5 + 0.5; break;
+            case DEBUG_VIEW_METALLIC: radiance = vec3(s.metallic); break;
+            case DEBUG_VIEW_ROUGHNESS: radiance = vec3(s.roughness); break;
+            case DEBUG_VIEW_OCCLUSION: radiance = vec3(occlusion); break;
+            case DEBUG_VIEW_EMISSIVE: radiance = emitted; break;
             case DEBUG_VIEW_DIFFUSE: radiance = ibl.lambert; break;
             case DEBUG_VIEW_SPECULAR: radiance = ibl.specular; break;
             case DEBUG_VIEW_LIGHTS: radiance = punctual; break;
@@ -83,5 +90,7 @@ void main() {
             default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }
     }
-    out_radiance = vec4(radiance * frame.exposure * alpha, alpha);
+    // Material data views are shown as values, not scaled by exposure.
+    float exposure = frame.debug_view >= DEBUG_VIEW_FIRST_DATA ? 1.0 : frame.exposure;
+    out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

@@ -59,6 +59,13 @@ pub enum DebugView {
     Lights,
     /// Image-based lighting only.
     Ibl,
+    /// Material inputs as data (tone-mapped with `linear`, no exposure).
+    BaseColor,
+    Normal,
+    Metallic,
+    Roughness,
+    Occlusion,
+    Emissive,
 }
 
 impl DebugView {
@@ -69,6 +76,32 @@ impl DebugView {
             DebugView::Specular => si::DEBUG_VIEW_SPECULAR,
             DebugView::Lights => si::DEBUG_VIEW_LIGHTS,
             DebugView::Ibl => si::DEBUG_VIEW_IBL,
+            DebugView::BaseColor => si::DEBUG_VIEW_BASE_COLOR,
+            DebugView::Normal => si::DEBUG_VIEW_NORMAL,
+            DebugView::Metallic => si::DEBUG_VIEW_METALLIC,
+            DebugView::Roughness => si::DEBUG_VIEW_ROUGHNESS,
+            DebugView::Occlusion => si::DEBUG_VIEW_OCCLUSION,
+            DebugView::Emissive => si::DEBUG_VIEW_EMISSIVE,
         }
+    }
+
+    /// Every view, in menu order.
+    pub const ALL: [DebugView; 11] = [
+        DebugView::None,
+        DebugView::BaseColor,
+        DebugView::Normal,
+        DebugView::Metallic,
+        DebugView::Roughness,
+        DebugView::Occlusion,
+        DebugView::Emissive,
+        DebugView::Diffuse,
+        DebugView::Specular,
+        DebugView::Ibl,
+        DebugView::Lights,
+    ];
+
+    /// Views of material data rather than radiance.
+    pub fn is_data(self) -> bool {
+        self.shader_id() >= si::DEBUG_VIEW_FIRST_DATA
     }
 }

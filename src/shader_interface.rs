@@ -80,6 +80,17 @@ pub const DEBUG_VIEW_SPECULAR: u32 = 2;
 pub const DEBUG_VIEW_LIGHTS: u32 = 3;
 /// Image-based lighting only (diffuse + specular, no punctual lights or emission).
 pub const DEBUG_VIEW_IBL: u32 = 4;
+/// Material inputs shown as data (no lighting, no exposure; the renderer tone-maps them with
+/// `linear`, so colours appear as authored): base colour, world normal × 0.5 + 0.5,
+/// metallic, roughness, occlusion, emission.
+pub const DEBUG_VIEW_BASE_COLOR: u32 = 5;
+pub const DEBUG_VIEW_NORMAL: u32 = 6;
+pub const DEBUG_VIEW_METALLIC: u32 = 7;
+pub const DEBUG_VIEW_ROUGHNESS: u32 = 8;
+pub const DEBUG_VIEW_OCCLUSION: u32 = 9;
+pub const DEBUG_VIEW_EMISSIVE: u32 = 10;
+/// Views at or above this id are material data.
+pub const DEBUG_VIEW_FIRST_DATA: u32 = DEBUG_VIEW_BASE_COLOR;
 
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
 pub const BINDING_BAKE_SOURCE: u32 = 0;
@@ -151,6 +162,13 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("DEBUG_VIEW_SPECULAR", DEBUG_VIEW_SPECULAR),
     ("DEBUG_VIEW_LIGHTS", DEBUG_VIEW_LIGHTS),
     ("DEBUG_VIEW_IBL", DEBUG_VIEW_IBL),
+    ("DEBUG_VIEW_BASE_COLOR", DEBUG_VIEW_BASE_COLOR),
+    ("DEBUG_VIEW_NORMAL", DEBUG_VIEW_NORMAL),
+    ("DEBUG_VIEW_METALLIC", DEBUG_VIEW_METALLIC),
+    ("DEBUG_VIEW_ROUGHNESS", DEBUG_VIEW_ROUGHNESS),
+    ("DEBUG_VIEW_OCCLUSION", DEBUG_VIEW_OCCLUSION),
+    ("DEBUG_VIEW_EMISSIVE", DEBUG_VIEW_EMISSIVE),
+    ("DEBUG_VIEW_FIRST_DATA", DEBUG_VIEW_FIRST_DATA),
     ("BINDING_BAKE_SOURCE", BINDING_BAKE_SOURCE),
     ("BINDING_BAKE_DESTINATION", BINDING_BAKE_DESTINATION),
     ("ENVIRONMENT_CUBE_SIZE", ENVIRONMENT_CUBE_SIZE),

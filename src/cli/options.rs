@@ -57,6 +57,18 @@ pub enum DebugViewArg {
     Lights,
     /// image-based lighting only
     Ibl,
+    /// base colour (material data, shown unlit and without tone curve)
+    BaseColor,
+    /// world-space shading normal × 0.5 + 0.5
+    Normal,
+    /// metalness
+    Metallic,
+    /// perceptual roughness (after clamping)
+    Roughness,
+    /// ambient occlusion (with occlusion strength)
+    Occlusion,
+    /// emitted radiance
+    Emissive,
 }
 
 impl From<DebugViewArg> for glint::DebugView {
@@ -67,6 +79,12 @@ impl From<DebugViewArg> for glint::DebugView {
             DebugViewArg::Specular => glint::DebugView::Specular,
             DebugViewArg::Lights => glint::DebugView::Lights,
             DebugViewArg::Ibl => glint::DebugView::Ibl,
+            DebugViewArg::BaseColor => glint::DebugView::BaseColor,
+            DebugViewArg::Normal => glint::DebugView::Normal,
+            DebugViewArg::Metallic => glint::DebugView::Metallic,
+            DebugViewArg::Roughness => glint::DebugView::Roughness,
+            DebugViewArg::Occlusion => glint::DebugView::Occlusion,
+            DebugViewArg::Emissive => glint::DebugView::Emissive,
         }
     }
 }

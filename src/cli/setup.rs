@@ -27,8 +27,22 @@ pub struct Session {
     pub upload_ms: f64,
 }
 
+/// What differs between the commands that start a session.
+pub struct StartOptions<'a> {
+    pub device: DeviceDesc,
+    /// `view` draws the skybox unless --no-skybox; `render` only with --skybox.
+    pub skybox_by_default: bool,
+    /// Sees the CPU scene before the upload consumes it (the viewer keeps its picking data).
+    pub inspect: Option<&'a mut dyn FnMut(&Scene)>,
+}
+
 /// Loads the scene (or builds the demo), creates the device and renderer and uploads.
 pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Session> {
+    let start = StartOptions { device: DeviceDesc::from_env(), skybox_by_default: false, inspect: None };
+    start_with(scene_path, options, start)
+}
+
+pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: StartOptions<'_>) -> Result<Session> {
     let load_start = Instant::now();
     let environment_image = load_environment(&options.env)?;
     let (scene, scene_name) = load_scene(scene_path)?;
@@ -48,17 +62,19 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         None => scene.background,
     };
 
-    let device = Device::new(&DeviceDesc::from_env())?;
+    let device = Device::new(&start.device)?;
     let renderer = Renderer::new(&device)?;
     let mut renderer = renderer;
     let bake_start = Instant::now();
     if let Some(image) = &environment_image {
-        let cache = if options.no_cache { None } else { options.cache_dir.clone().or_else(default_cache_dir) };
-        let (environment, cached) = glint::Environment::load_or_bake(&device, image, cache.as_deref())?;
+        let (environment, cached) = glint::Environment::load_or_bake(&device, image, cache_dir(options).as_deref())?;
         log::info!("IBL set {}", if cached { "read from the cache" } else { "baked" });
         renderer.set_environment(Some(std::sync::Arc::new(environment)));
     }
     let bake_ms = ms_since(bake_start);
+    if let Some(inspect) = start.inspect {
+        inspect(&scene);
+    }
     let upload_start = Instant::now();
     let gpu_scene = renderer.upload_consuming(scene)?;
     let upload_ms = ms_since(upload_start);
@@ -82,13 +98,13 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
         debug_view: options.debug_view.into(),
         skybox: if options.no_skybox {
             None
-        } else if options.skybox || options.skybox_blur.is_some() {
+        } else if options.skybox || options.skybox_blur.is_some() || start.skybox_by_default {
             Some(options.skybox_blur.unwrap_or(0.0))
         } else {
             None
         },
     };
-    if settings.skybox.is_some() && environment_image.is_none() {
+    if settings.skybox.is_some() && environment_image.is_none() && !start.skybox_by_default {
         log::warn!("--skybox needs an environment (--env); using the background instead");
     }
     Ok(Session {
@@ -106,6 +122,15 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
     })
 }
 
+/// The IBL cache directory the options ask for (`None` with --no-cache).
+pub fn cache_dir(options: &FrameOptions) -> Option<std::path::PathBuf> {
+    if options.no_cache {
+        None
+    } else {
+        options.cache_dir.clone().or_else(default_cache_dir)
+    }
+}
+
 /// $XDG_CACHE_HOME/glint, else $HOME/.cache/glint.
 fn default_cache_dir() -> Option<std::path::PathBuf> {
     let base = std::env::var_os("XDG_CACHE_HOME")
@@ -116,7 +141,7 @@ fn default_cache_dir() -> Option<std::path::PathBuf> {
 }
 
 /// `--env`: `none`, a built-in panorama, or an .hdr/.exr file.
-fn load_environment(env: &str) -> Result<Option<EnvironmentImage>> {
+pub fn load_environment(env: &str) -> Result<Option<EnvironmentImage>> {
     Ok(match env.to_ascii_lowercase().as_str() {
         "none" => None,
         "studio" => Some(EnvironmentImage::studio(1024)),
@@ -125,7 +150,7 @@ fn load_environment(env: &str) -> Result<Option<EnvironmentImage>> {
     })
 }
 
-fn load_scene(path: Option<&Path>) -> Result<(Scene, String)> {
+pub fn load_scene(path: Option<&Path>) -> Result<(Scene, String)> {
     let Some(path) = path else {
         return Ok((demo_scene(), "demo".into()));
     };
@@ -139,7 +164,7 @@ fn load_scene(path: Option<&Path>) -> Result<(Scene, String)> {
 
 /// The camera from --camera, --eye/--orbit/--target/--fov, the scene's first camera, or the
 /// auto-framing of the scene bounds — in that order of precedence.
-fn camera_for(scene: &Scene, options: &FrameOptions) -> Result<Camera> {
+pub fn camera_for(scene: &Scene, options: &FrameOptions) -> Result<Camera> {
     let bounds = scene.bounds();
     let center = if bounds.is_empty() { glam::Vec3::ZERO } else { bounds.center() };
     let target = options.target.unwrap_or(center);
@@ -176,7 +201,7 @@ fn camera_for(scene: &Scene, options: &FrameOptions) -> Result<Camera> {
 /// Without image-based lighting (issue #4) a scene without lights would render black, so one
 /// gets a neutral two-light rig tied to the camera: a key from the upper left and a dimmer fill
 /// from the right, both white directional lights.
-fn default_lights(camera: &Camera) -> Vec<Light> {
+pub fn default_lights(camera: &Camera) -> Vec<Light> {
     let forward = (camera.target - camera.eye).normalize_or(glam::Vec3::NEG_Z);
     let right = forward.cross(camera.up).normalize_or(glam::Vec3::X);
     let up = right.cross(forward);

@@ -56,6 +56,12 @@ impl CommandPool {
         Ok(self.buffer)
     }
 
+    /// The raw pool, for third-party Vulkan code (the viewer's egui painter allocates its
+    /// one-time upload command buffers from it).
+    pub fn raw(&self) -> vk::CommandPool {
+        self.raw
+    }
+
     pub fn end(&self) -> Result<vk::CommandBuffer> {
         // SAFETY: the buffer is in the recording state (begin was called).
         unsafe { self.device.raw.end_command_buffer(self.buffer) }.context("vkEndCommandBuffer")?;

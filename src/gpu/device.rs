@@ -311,6 +311,16 @@ impl Device {
         }
     }
 
+    /// The ash device and instance, for third-party Vulkan crates that record into our command
+    /// buffers (egui-ash-renderer in the viewer). Objects they create are theirs to destroy.
+    pub fn ash_device(&self) -> &ash::Device {
+        &self.raw
+    }
+
+    pub fn ash_instance(&self) -> &ash::Instance {
+        &self.instance.raw
+    }
+
     /// The physical device (for surface and format queries).
     pub fn physical_device(&self) -> vk::PhysicalDevice {
         self.physical

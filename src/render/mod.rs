@@ -344,9 +344,11 @@ impl Renderer {
             clear,
             (skybox, self.environment.enabled),
         )?;
+        // Material data views show values as authored: no tone curve.
+        let tonemap = if settings.debug_view.is_data() { Tonemap::Linear } else { settings.tonemap };
         if let Some(overlay) = hooks.overlay.as_mut() {
             let drawn = RenderTarget { final_access: Access::COLOR_ATTACHMENT, ..*target };
-            self.tonemap.record(&ctx, &targets.hdr, &drawn, settings.tonemap)?;
+            self.tonemap.record(&ctx, &targets.hdr, &drawn, tonemap)?;
             overlay(cmd, &drawn)?;
             let to_final = crate::gpu::ImageBarrier {
                 image: target.image,
@@ -357,7 +359,7 @@ impl Renderer {
             };
             crate::gpu::barrier::image_barriers(&self.device, cmd, &[to_final]);
         } else {
-            self.tonemap.record(&ctx, &targets.hdr, target, settings.tonemap)?;
+            self.tonemap.record(&ctx, &targets.hdr, target, tonemap)?;
         }
         slot.time_end(cmd);
         // The target is first written by the tone-map pass (colour attachment output).

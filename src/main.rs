@@ -1,6 +1,7 @@
 //! The `glint` binary: parses the command line and dispatches; nothing else.
 
 mod cli;
+mod viewer;
 
 use std::process::ExitCode;
 use std::time::Instant;

@@ -34,12 +34,24 @@ pub fn describe(path: &Path, import: &Import) -> String {
     let r = &import.report;
     let bounds = import.scene.bounds();
     out_line!(out, "{}", path.display());
-    out_line!(out, 
+    out_line!(
+        out,
         "  scenes {}, nodes {}, meshes {}, primitives {}, triangles {}",
-        r.scenes, r.nodes, r.meshes, r.primitives, r.triangles
+        r.scenes,
+        r.nodes,
+        r.meshes,
+        r.primitives,
+        r.triangles
     );
     out_line!(out, "  draws {} (mesh instances after flattening the node tree)", import.scene.instances.len());
-    out_line!(out, "  materials {}, cameras {}, lights {}, animations {}", r.materials, r.cameras, r.lights, r.animations);
+    out_line!(
+        out,
+        "  materials {}, cameras {}, lights {}, animations {}",
+        r.materials,
+        r.cameras,
+        r.lights,
+        r.animations
+    );
     if !bounds.is_empty() {
         out_line!(out, "  bounds min {:.4?} max {:.4?} (metres)", bounds.min.to_array(), bounds.max.to_array());
     }

@@ -7,10 +7,10 @@ pub mod info;
 pub mod options;
 pub mod output;
 pub mod render;
-mod setup;
+pub mod setup;
 pub mod stats;
 
-use anyhow::{bail, Result};
+use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 use stats::ProcessClock;
@@ -38,11 +38,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Render a scene repeatedly and print frame timings
     Bench(bench::BenchArgs),
-    /// Open a scene in a window (not available yet: issue #5)
-    View {
-        #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
-        rest: Vec<String>,
-    },
+    /// Open a scene in a window: orbit camera, drag-and-drop, a UI panel (H hides it)
+    View(crate::viewer::ViewArgs),
     /// Bake an environment's IBL maps into KTX2 files
     Bake(bake::BakeArgs),
     /// Describe a glTF file: contents, textures, extensions and import warnings
@@ -53,9 +50,7 @@ pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
     match cli.command {
         Command::Render(args) => render::run(args, clock),
         Command::Bench(args) => bench::run(args, clock),
-        Command::View { .. } => {
-            bail!("'glint view' is not supported yet (issue #5); use 'glint render'")
-        }
+        Command::View(args) => crate::viewer::run(args, clock),
         Command::Bake(args) => bake::run(args),
         Command::Info(args) => info::run(args),
     }

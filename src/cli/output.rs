@@ -37,6 +37,10 @@ impl OutputFile {
         Ok(Self { path: path.to_path_buf(), temp, format })
     }
 
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
     /// Straight-alpha RGBA8 rows, top to bottom.
     pub fn write_png(self, width: u32, height: u32, rgba: &[u8]) -> Result<()> {
         let file = File::create(&self.temp).with_context(|| format!("cannot write '{}'", self.path.display()))?;

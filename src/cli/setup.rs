@@ -18,6 +18,8 @@ pub struct Session {
     pub renderer: Renderer,
     pub scene: GpuScene,
     pub scene_name: String,
+    /// `glint info`'s report of the scene (or a line about the demo).
+    pub scene_info: String,
     pub camera: Camera,
     pub lights: Vec<Light>,
     pub settings: FrameSettings,
@@ -45,7 +47,7 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
 pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: StartOptions<'_>) -> Result<Session> {
     let load_start = Instant::now();
     let environment_image = load_environment(&options.env)?;
-    let (scene, scene_name) = load_scene(scene_path)?;
+    let (scene, scene_name, scene_info) = load_scene(scene_path)?;
     let load_ms = ms_since(load_start);
 
     // Everything that needs the CPU scene is decided before the upload consumes it.
@@ -112,6 +114,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         renderer,
         scene: gpu_scene,
         scene_name,
+        scene_info,
         camera,
         lights,
         settings,
@@ -150,16 +153,19 @@ pub fn load_environment(env: &str) -> Result<Option<EnvironmentImage>> {
     })
 }
 
-pub fn load_scene(path: Option<&Path>) -> Result<(Scene, String)> {
+/// The scene, its name and its `glint info` report.
+pub fn load_scene(path: Option<&Path>) -> Result<(Scene, String, String)> {
     let Some(path) = path else {
-        return Ok((demo_scene(), "demo".into()));
+        let info = "the built-in demo: a 7×7 metalness × roughness sphere grid under three lights\n".into();
+        return Ok((demo_scene(), "demo".into(), info));
     };
     let import = glint::scene::gltf::load(path)?;
     for warning in &import.report.warnings {
         log::warn!("{}: {warning}", path.display());
     }
+    let info = super::info::describe(path, &import);
     let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
-    Ok((import.scene, name))
+    Ok((import.scene, name, info))
 }
 
 /// The camera from --camera, --eye/--orbit/--target/--fov, the scene's first camera, or the
@@ -186,16 +192,24 @@ pub fn camera_for(scene: &Scene, options: &FrameOptions) -> Result<Camera> {
     } else if bounds.is_empty() {
         Camera::orbit(target, 0.0, 90.0, 3.0, fov)
     } else {
-        // Front view (θ = 0, φ = 90°), except for flat horizontal models, which it would see
-        // edge-on: those are framed from 45° above.
-        let size = bounds.size();
-        let phi = if size.y < 0.05 * size.x.max(size.z) { 45.0 } else { 90.0 };
-        let mut camera = Camera::framing(&bounds, 0.0, phi, fov, aspect);
+        let camera = framing_camera(&bounds, fov, aspect);
         if options.target.is_some() {
-            camera = Camera::look_at(camera.eye, target, fov);
+            Camera::look_at(camera.eye, target, fov)
+        } else {
+            camera
         }
-        camera
     })
+}
+
+/// The automatic framing: a front view (θ = 0, φ = 90°), except for flat horizontal models,
+/// which it would see edge-on: those are framed from 45° above.
+pub fn framing_camera(bounds: &glint::scene::bounds::Aabb, fov: f32, aspect: f32) -> Camera {
+    if bounds.is_empty() {
+        return Camera::orbit(glam::Vec3::ZERO, 0.0, 90.0, 3.0, fov);
+    }
+    let size = bounds.size();
+    let phi = if size.y < 0.05 * size.x.max(size.z) { 45.0 } else { 90.0 };
+    Camera::framing(bounds, 0.0, phi, fov, aspect)
 }
 
 /// Without image-based lighting (issue #4) a scene without lights would render black, so one

@@ -20,8 +20,11 @@ use super::error::{Error, Result, VkContext};
 use super::frame::FRAMES_IN_FLIGHT;
 
 /// The state a swapchain image must be in when it is presented.
-pub const PRESENT: Access =
-    Access { stage: vk::PipelineStageFlags2::NONE, access: vk::AccessFlags2::empty(), layout: vk::ImageLayout::PRESENT_SRC_KHR };
+pub const PRESENT: Access = Access {
+    stage: vk::PipelineStageFlags2::NONE,
+    access: vk::AccessFlags2::empty(),
+    layout: vk::ImageLayout::PRESENT_SRC_KHR,
+};
 
 /// Formats the tone-map pass can write: UNORM, because it encodes sRGB itself (exact OETF).
 const PREFERRED_FORMATS: [vk::Format; 2] = [vk::Format::B8G8R8A8_UNORM, vk::Format::R8G8B8A8_UNORM];
@@ -43,10 +46,9 @@ impl Surface {
             .context("vkCreate*SurfaceKHR")?;
         let loader = khr::surface::Instance::new(&instance.entry, &instance.raw);
         // SAFETY: valid physical device, queue family and surface.
-        let supported = unsafe {
-            loader.get_physical_device_surface_support(device.physical_device(), device.queue_family, raw)
-        }
-        .context("vkGetPhysicalDeviceSurfaceSupportKHR")?;
+        let supported =
+            unsafe { loader.get_physical_device_surface_support(device.physical_device(), device.queue_family, raw) }
+                .context("vkGetPhysicalDeviceSurfaceSupportKHR")?;
         if !supported {
             // SAFETY: the surface was just created and is unused.
             unsafe { loader.destroy_surface(raw, None) };
@@ -128,7 +130,9 @@ impl Swapchain {
             vsync,
             surface,
         };
-        swapchain.build(extent)?;
+        if !swapchain.build(extent)? {
+            return Err(Error::Unsupported("the window has no area to present to".into()));
+        }
         Ok(swapchain)
     }
 
@@ -137,8 +141,9 @@ impl Swapchain {
     }
 
     /// Rebuilds for a new window size (or after OUT_OF_DATE). Waits for the device to go idle:
-    /// the old images may still be in use by frames in flight.
-    pub fn recreate(&mut self, extent: vk::Extent2D) -> Result<()> {
+    /// the old images may still be in use by frames in flight. Returns false, keeping the old
+    /// swapchain, while the surface has no area (a minimised window).
+    pub fn recreate(&mut self, extent: vk::Extent2D) -> Result<bool> {
         self.wait_idle()?;
         self.build(extent)
     }
@@ -152,7 +157,7 @@ impl Swapchain {
         device.with_queue(|queue| unsafe { device.raw.queue_wait_idle(queue) }).context("vkQueueWaitIdle")
     }
 
-    fn build(&mut self, requested: vk::Extent2D) -> Result<()> {
+    fn build(&mut self, requested: vk::Extent2D) -> Result<bool> {
         let device = self.device().clone();
         let surface = &self.surface;
         let physical = device.physical_device();
@@ -165,9 +170,7 @@ impl Swapchain {
             .context("vkGetPhysicalDeviceSurfacePresentModesKHR")?;
         let format = PREFERRED_FORMATS
             .iter()
-            .find_map(|f| {
-                formats.iter().find(|s| s.format == *f && s.color_space == vk::ColorSpaceKHR::SRGB_NONLINEAR)
-            })
+            .find_map(|f| formats.iter().find(|s| s.format == *f && s.color_space == vk::ColorSpaceKHR::SRGB_NONLINEAR))
             .copied()
             .ok_or_else(|| Error::Unsupported("the window offers no 8-bit UNORM swapchain format".into()))?;
         self.present_mode = if self.vsync {
@@ -187,7 +190,7 @@ impl Swapchain {
             }
         };
         if extent.width == 0 || extent.height == 0 {
-            return Err(Error::Unsupported("the window has no area to present to".into()));
+            return Ok(false);
         }
         let mut image_count = caps.min_image_count + 1;
         if caps.max_image_count != 0 {
@@ -248,7 +251,7 @@ impl Swapchain {
             self.present_mode,
             self.images.len()
         );
-        Ok(())
+        Ok(true)
     }
 
     fn destroy_images(&mut self) {

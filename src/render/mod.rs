@@ -189,6 +189,11 @@ impl Renderer {
         self.environment = environment.unwrap_or_else(|| self.placeholder_environment.clone());
     }
 
+    /// The environment subsequent frames are lit by (`None`: punctual lights only).
+    pub fn environment(&self) -> Option<Arc<Environment>> {
+        self.environment.enabled.then(|| self.environment.clone())
+    }
+
     /// Bakes an environment panorama into the IBL set (compute; waits for the GPU).
     pub fn bake_environment(&self, image: &crate::scene::environment::EnvironmentImage) -> Result<Environment> {
         Environment::bake(&self.device, image)
@@ -367,7 +372,9 @@ impl Renderer {
             .wait
             .iter()
             .map(|&s| {
-                vk::SemaphoreSubmitInfo::default().semaphore(s).stage_mask(vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT)
+                vk::SemaphoreSubmitInfo::default()
+                    .semaphore(s)
+                    .stage_mask(vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT)
             })
             .collect();
         let signals: Vec<_> = hooks
@@ -399,6 +406,11 @@ impl Renderer {
         let cmd = slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], waits, signals)?;
         Ok(slot.submitted)
+    }
+
+    /// GPU times (ms) of the frames that completed since the last call, without waiting.
+    pub fn take_gpu_times(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.gpu_times_ms)
     }
 
     /// Waits for every frame in flight and returns the GPU time of each completed frame since

@@ -17,7 +17,7 @@ use glint::RenderTarget;
 pub struct Overlay {
     pub ctx: egui::Context,
     state: egui_winit::State,
-    painter: egui_ash_renderer::Renderer,
+    painter: egui_ash_renderer::Renderer<egui_ash_renderer::allocator::DefaultAllocator>,
     /// Texture uploads (font atlas, …) allocate one-time command buffers here.
     upload_pool: CommandPool,
     /// Textures egui released, freed once the frame that last drew them has completed.
@@ -63,11 +63,11 @@ impl Overlay {
     }
 
     pub fn wants_pointer(&self) -> bool {
-        self.ctx.wants_pointer_input() || self.ctx.is_pointer_over_area()
+        self.ctx.egui_wants_pointer_input() || self.ctx.is_pointer_over_egui()
     }
 
     pub fn wants_keyboard(&self) -> bool {
-        self.ctx.wants_keyboard_input()
+        self.ctx.egui_wants_keyboard_input()
     }
 
     /// The swapchain format changed (recreation): rebuild the pipeline for it.
@@ -77,19 +77,29 @@ impl Overlay {
 
     /// Runs the UI code and uploads changed textures. Waits for the queue only when egui
     /// changes a texture (the font atlas at start, new glyphs later).
-    pub fn run(&mut self, window: &Window, ui: impl FnMut(&egui::Context)) -> Result<UiFrame> {
+    pub fn run(&mut self, window: &Window, ui: impl FnMut(&mut egui::Ui)) -> Result<UiFrame> {
         let input = self.state.take_egui_input(window);
-        let output = self.ctx.run(input, ui);
+        let mut output = self.ctx.run_ui(input, ui);
+        // Both halves of the delta are handled here (egui asserts that none is dropped).
+        let set = std::mem::take(&mut output.textures_delta.set);
+        let free: Vec<_> = std::mem::take(&mut output.textures_delta.free).into_iter().collect();
         self.state.handle_platform_output(window, output.platform_output);
         let primitives = self.ctx.tessellate(output.shapes, output.pixels_per_point);
-        if !output.textures_delta.set.is_empty() {
+        if !set.is_empty() {
             let pool = self.upload_pool.raw();
             let painter = &mut self.painter;
             self.device
-                .with_queue(|queue| painter.set_textures(queue, pool, &output.textures_delta.set))
+                .with_queue(|queue| {
+                    for (id, deltas) in &set {
+                        for delta in deltas {
+                            painter.set_texture(queue, pool, *id, delta)?;
+                        }
+                    }
+                    Ok::<_, egui_ash_renderer::RendererError>(())
+                })
                 .context("uploading egui textures")?;
         }
-        Ok(UiFrame { primitives, pixels_per_point: output.pixels_per_point, free: output.textures_delta.free })
+        Ok(UiFrame { primitives, pixels_per_point: output.pixels_per_point, free })
     }
 
     /// Records the UI over `target` (a colour attachment holding the rendered frame).
@@ -121,7 +131,9 @@ impl Overlay {
         let completed = self.device.completed_value()?;
         while self.to_free.front().is_some_and(|(value, _)| *value <= completed) {
             let (_, ids) = self.to_free.pop_front().expect("checked above");
-            self.painter.free_textures(&ids).context("freeing egui textures")?;
+            for id in ids {
+                self.painter.free_texture(id).context("freeing egui textures")?;
+            }
         }
         Ok(())
     }

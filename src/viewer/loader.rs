@@ -1,0 +1,169 @@
+//! Loading off the render thread: a worker imports glTF files (and uploads them through a
+//! `SceneUploader`) and loads and bakes environments, while the window keeps drawing the old
+//! scene. A failure comes back as one sentence for the UI; the old scene stays.
+
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+
+use crate::cli::info::describe;
+use crate::cli::setup::load_environment;
+use glint::gpu::Device;
+use glint::render::SceneUploader;
+use glint::scene::bounds::Aabb;
+use glint::scene::pick::Picker;
+use glint::{Camera, Environment, GpuScene, Light, Scene};
+
+/// What a dropped file is, by extension.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Request {
+    Scene(PathBuf),
+    /// A file path or a built-in name (`studio`, `sky`).
+    Environment(String),
+}
+
+impl Request {
+    pub fn for_path(path: &Path) -> Option<Self> {
+        let extension = path.extension()?.to_str()?.to_ascii_lowercase();
+        match extension.as_str() {
+            "gltf" | "glb" => Some(Self::Scene(path.to_path_buf())),
+            "hdr" | "exr" => Some(Self::Environment(path.display().to_string())),
+            _ => None,
+        }
+    }
+
+    pub fn describe(&self) -> String {
+        match self {
+            Self::Scene(path) => format!("loading {}", path.display()),
+            Self::Environment(name) => format!("loading and baking {name}"),
+        }
+    }
+}
+
+/// A scene on the GPU plus what the viewer needs of its CPU side.
+pub struct LoadedScene {
+    pub name: String,
+    pub path: Option<PathBuf>,
+    pub gpu: GpuScene,
+    pub info: String,
+    pub picker: Picker,
+    pub bounds: Aabb,
+    pub cameras: Vec<Camera>,
+    pub lights: Vec<Light>,
+}
+
+impl LoadedScene {
+    /// The CPU-side data of `scene` (before its upload).
+    pub fn inspect(scene: &Scene) -> (Picker, Aabb, Vec<Camera>, Vec<Light>) {
+        (Picker::new(scene), scene.bounds(), scene.cameras.clone(), scene.lights.clone())
+    }
+}
+
+pub struct LoadedEnvironment {
+    pub name: String,
+    pub environment: Arc<Environment>,
+    pub cached: bool,
+}
+
+pub enum Loaded {
+    Scene(Box<LoadedScene>),
+    Environment(LoadedEnvironment),
+}
+
+pub struct Loader {
+    requests: Option<Sender<Request>>,
+    results: Receiver<(Request, Result<Loaded, String>, f64)>,
+    worker: Option<JoinHandle<()>>,
+    /// The request in progress and when it started (for the progress indicator).
+    pub busy: Option<(Request, Instant)>,
+}
+
+impl Loader {
+    pub fn new(device: Arc<Device>, uploader: SceneUploader, cache_dir: Option<PathBuf>) -> Self {
+        let (requests, inbox) = channel::<Request>();
+        let (outbox, results) = channel();
+        let worker = std::thread::Builder::new()
+            .name("glint loader".into())
+            .spawn(move || {
+                for request in inbox {
+                    let start = Instant::now();
+                    let result = load(&device, &uploader, cache_dir.as_deref(), &request).map_err(|e| format!("{e:#}"));
+                    if outbox.send((request, result, start.elapsed().as_secs_f64() * 1e3)).is_err() {
+                        break;
+                    }
+                }
+            })
+            .expect("spawning the loader thread");
+        Self { requests: Some(requests), results, worker: Some(worker), busy: None }
+    }
+
+    /// Queues a load (one at a time; a request while busy waits its turn).
+    pub fn request(&mut self, request: Request) {
+        if self.busy.is_none() {
+            self.busy = Some((request.clone(), Instant::now()));
+        }
+        if let Some(requests) = &self.requests {
+            let _ = requests.send(request);
+        }
+    }
+
+    /// A finished load, if any: (what, result, milliseconds).
+    pub fn poll(&mut self) -> Option<(Request, Result<Loaded, String>, f64)> {
+        let finished = self.results.try_recv().ok()?;
+        self.busy = None;
+        Some(finished)
+    }
+}
+
+impl Drop for Loader {
+    fn drop(&mut self) {
+        // Closing the channel ends the worker after its current load; its GPU objects must be
+        // gone before the device is.
+        self.requests = None;
+        if let Some(worker) = self.worker.take() {
+            let _ = worker.join();
+        }
+    }
+}
+
+fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>, request: &Request) -> Result<Loaded> {
+    match request {
+        Request::Scene(path) => {
+            let import = glint::scene::gltf::load(path)?;
+            for warning in &import.report.warnings {
+                log::warn!("{}: {warning}", path.display());
+            }
+            let info = describe(path, &import);
+            let (picker, bounds, cameras, lights) = LoadedScene::inspect(&import.scene);
+            let gpu = uploader
+                .upload_consuming(import.scene)
+                .with_context(|| format!("'{}': uploading it failed", path.display()))?;
+            let name =
+                path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
+            Ok(Loaded::Scene(Box::new(LoadedScene {
+                name,
+                path: Some(path.clone()),
+                gpu,
+                info,
+                picker,
+                bounds,
+                cameras,
+                lights,
+            })))
+        }
+        Request::Environment(name) => {
+            let image = load_environment(name)?.context("'none' is not an environment to load")?;
+            let (environment, cached) = Environment::load_or_bake(device, &image, cache_dir)
+                .with_context(|| format!("'{name}': baking it failed"))?;
+            Ok(Loaded::Environment(LoadedEnvironment {
+                name: name.clone(),
+                environment: Arc::new(environment),
+                cached,
+            }))
+        }
+    }
+}

@@ -1,0 +1,137 @@
+//! Scripted runs: `--frames N [--screenshot PATH]`, `--drop FILE`, and the resize storm test
+//! aid. Frames are counted once the window is settled: after the storm and while no load is in
+//! progress, so the screenshot shows the final state.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use winit::dpi::PhysicalSize;
+
+use super::view::View;
+use super::ViewArgs;
+use crate::cli::output::OutputFile;
+use crate::cli::stats::{current_rss_mb, median, peak_rss_mb};
+
+pub struct Script {
+    frames: Option<u32>,
+    counted: u32,
+    screenshot: Option<OutputFile>,
+    drops: Vec<PathBuf>,
+    dropped: bool,
+    storm: Option<Storm>,
+    stats: bool,
+    rss_before_mb: Option<f64>,
+}
+
+struct Storm {
+    total: u32,
+    done: u32,
+    restore: PhysicalSize<u32>,
+    rng: u64,
+}
+
+impl Storm {
+    /// Step i's size: every fifth is 0×0 (minimised), the next 1×1, the rest pseudo-random up
+    /// to 640×480 (xorshift64, fixed seed: the same storm every run).
+    fn size(&mut self) -> PhysicalSize<u32> {
+        self.rng ^= self.rng << 13;
+        self.rng ^= self.rng >> 7;
+        self.rng ^= self.rng << 17;
+        match self.done % 5 {
+            0 => PhysicalSize::new(0, 0),
+            1 => PhysicalSize::new(1, 1),
+            _ => PhysicalSize::new(2 + (self.rng % 639) as u32, 2 + ((self.rng >> 20) % 479) as u32),
+        }
+    }
+}
+
+impl Script {
+    pub fn new(args: &ViewArgs, screenshot: Option<OutputFile>) -> Self {
+        let frames = args.frames.or(screenshot.as_ref().map(|_| 1));
+        let storm = args.resize_storm.map(|total| Storm {
+            total,
+            done: 0,
+            restore: PhysicalSize::new(args.frame.size.0, args.frame.size.1),
+            rng: 0x9E37_79B9_7F4A_7C15,
+        });
+        Self {
+            frames,
+            counted: 0,
+            screenshot,
+            drops: args.drops.clone(),
+            dropped: false,
+            storm,
+            stats: args.frame.stats,
+            rss_before_mb: None,
+        }
+    }
+
+    /// Whether the window must keep drawing without input.
+    pub fn is_running(&self) -> bool {
+        self.frames.is_some() || self.storm.as_ref().is_some_and(|s| s.done < s.total)
+    }
+
+    pub fn before_frame(&mut self, view: &mut View) -> Result<()> {
+        let Some(storm) = self.storm.as_mut().filter(|s| s.done < s.total) else { return Ok(()) };
+        if view.frames_presented == 0 {
+            return Ok(()); // the first frame is drawn at the starting size
+        }
+        if self.rss_before_mb.is_none() {
+            self.rss_before_mb = Some(current_rss_mb());
+        }
+        let size = storm.size();
+        storm.done += 1;
+        let size = if storm.done == storm.total { storm.restore } else { size };
+        if size.width > 0 && size.height > 0 {
+            let _ = view.window.request_inner_size(size);
+        }
+        // Applied at once, as a Resized event would; the window's own event follows later and
+        // recreates again if the server settled on another size.
+        view.resized(size);
+        Ok(())
+    }
+
+    /// After each draw; true when the scripted run is over.
+    pub fn after_frame(&mut self, view: &mut View, presented: bool) -> Result<bool> {
+        if !self.dropped && presented {
+            self.dropped = true;
+            for path in &self.drops {
+                view.open(path);
+            }
+        }
+        let Some(frames) = self.frames else { return Ok(false) };
+        if self.storm.as_ref().is_some_and(|s| s.done < s.total) || view.is_loading() {
+            return Ok(false);
+        }
+        if presented {
+            self.counted += 1;
+        }
+        if self.counted < frames {
+            return Ok(false);
+        }
+        if let Some(output) = self.screenshot.take() {
+            let path = output.path().to_path_buf();
+            view.write_screenshot(output)?;
+            println!("{}", view.command_line(&path));
+        }
+        if let Some(status) = view.state.status.as_ref().filter(|s| s.error) {
+            eprintln!("glint view: {}", status.text);
+        }
+        if self.stats {
+            let json = format!(
+                "{{\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_wall_ms\":{:.3},\"frames\":{},\"recreations\":{},\"resizes\":{},\"rss_before_mb\":{:.1},\"rss_after_mb\":{:.1},\"peak_rss_mb\":{:.1}}}",
+                view.first_frame_ms,
+                median(&view.frame_gpu_ms),
+                median(&view.frame_wall_ms),
+                view.frames_presented,
+                view.recreations,
+                self.storm.as_ref().map_or(0, |s| s.done),
+                self.rss_before_mb.unwrap_or(0.0),
+                current_rss_mb(),
+                peak_rss_mb()
+            );
+            println!("{json}");
+        }
+        Ok(true)
+    }
+}

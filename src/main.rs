@@ -102,3 +102,13 @@ fn limit_mmap_threshold() {
         libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
     }
 }
+
+/// Returns freed heap pages to the OS (glibc keeps them otherwise). The viewer calls it after
+/// swapchain recreation, which frees a window-size worth of driver allocations each time.
+pub fn release_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only releases unused pages of the allocator's own arenas.
+    unsafe {
+        libc::malloc_trim(0);
+    }
+}

@@ -45,6 +45,13 @@ impl Storm {
     }
 }
 
+/// Resident memory after returning freed heap pages to the OS: what is live, not what glibc
+/// happens to keep cached (the storm's before/after comparison uses both ends this way).
+fn live_rss_mb() -> f64 {
+    crate::release_freed_memory();
+    current_rss_mb()
+}
+
 impl Script {
     pub fn new(args: &ViewArgs, screenshot: Option<OutputFile>) -> Self {
         let frames = args.frames.or(screenshot.as_ref().map(|_| 1));
@@ -77,7 +84,7 @@ impl Script {
             return Ok(()); // the first frame is drawn at the starting size
         }
         if self.rss_before_mb.is_none() {
-            self.rss_before_mb = Some(current_rss_mb());
+            self.rss_before_mb = Some(live_rss_mb());
         }
         let size = storm.size();
         storm.done += 1;
@@ -127,7 +134,7 @@ impl Script {
                 view.recreations,
                 self.storm.as_ref().map_or(0, |s| s.done),
                 self.rss_before_mb.unwrap_or(0.0),
-                current_rss_mb(),
+                live_rss_mb(),
                 peak_rss_mb()
             );
             println!("{json}");

@@ -277,6 +277,7 @@ impl View {
         if self.swapchain.recreate(extent(self.size))? {
             self.needs_recreate = false;
             self.recreations += 1;
+            crate::release_freed_memory();
             if self.swapchain.format != format {
                 self.overlay.set_format(self.swapchain.format)?;
             }

@@ -9,7 +9,7 @@ use glint::gpu::{Device, DeviceDesc};
 /// device exists — except under `CI=true`, where a missing device fails the test.
 pub fn gpu() -> Option<Arc<Device>> {
     std::env::set_var("XDG_RUNTIME_DIR", runtime_dir());
-    let desc = DeviceDesc { validation: true, preferred_name: std::env::var("GLINT_DEVICE").ok() };
+    let desc = DeviceDesc { validation: true, preferred_name: std::env::var("GLINT_DEVICE").ok(), display: None };
     match Device::new(&desc) {
         Ok(device) => Some(device),
         Err(e) if std::env::var("CI").is_ok_and(|v| v == "true") => {

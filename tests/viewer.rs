@@ -205,7 +205,10 @@ fn resize_storm_keeps_memory_flat_and_validation_clean() {
         rest[..rest.find([',', '}']).unwrap()].parse().unwrap()
     };
     println!("{json}");
+    // Baseline: the high-water mark of the storm's first 20 resizes, which bring in the driver's
+    // resize working set once (about 31 MiB on lavapipe; src/viewer/script.rs).
     let (before, after) = (field("rss_before_mb"), field("rss_after_mb"));
+    println!("RSS after the first frame {} MiB, baseline {before} MiB, after {after} MiB", field("rss_first_frame_mb"));
     assert_eq!(field("resizes"), 200.0);
     assert!(field("frames") >= 1000.0, "{json}");
     assert!(field("recreations") >= 100.0, "the storm recreated the swapchain only {} times", field("recreations"));

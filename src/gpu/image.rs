@@ -104,6 +104,15 @@ impl Image {
         let raw = unsafe { device.raw.create_image(&info, None) }.context("vkCreateImage")?;
         // SAFETY: raw was just created on this device.
         let requirements = unsafe { device.raw.get_image_memory_requirements(raw) };
+        // Render targets are large and come and go with the window size: a dedicated allocation
+        // returns its memory when the target is dropped, where a sub-allocated block would stay
+        // allocated (on CPU devices, resident) until the allocator happens to free the block.
+        let attachment = vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT;
+        let allocation_scheme = if desc.usage.intersects(attachment) {
+            AllocationScheme::DedicatedImage(raw)
+        } else {
+            AllocationScheme::GpuAllocatorManaged
+        };
         let allocation = device
             .allocator()
             .allocate(&AllocationCreateDesc {
@@ -111,7 +120,7 @@ impl Image {
                 requirements,
                 location: MemoryLocation::GpuOnly,
                 linear: false,
-                allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+                allocation_scheme,
             })
             .map_err(|source| {
                 // SAFETY: raw is unused and unbound.

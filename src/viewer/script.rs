@@ -20,6 +20,12 @@ pub struct Script {
     dropped: bool,
     storm: Option<Storm>,
     stats: bool,
+    /// Resident memory after the first frame, and the highest during the storm's first tenth
+    /// (the comparison's baseline). Recreating swapchains brings in a one-time working set of the
+    /// driver and WSI (~31 MiB on lavapipe under Xvfb, with or without the validation layer) that
+    /// then oscillates within ±12 MiB however long the storm runs (10 to 600 resizes measured);
+    /// the baseline excludes that warm-up so the comparison catches what grows per resize.
+    rss_first_frame_mb: Option<f64>,
     rss_before_mb: Option<f64>,
 }
 
@@ -49,6 +55,12 @@ impl Storm {
 /// happens to keep cached (the storm's before/after comparison uses both ends this way).
 fn live_rss_mb() -> f64 {
     crate::release_freed_memory();
+    if std::env::var_os("GLINT_DEBUG_RSS").is_some() {
+        let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+        for l in status.lines().filter(|l| l.starts_with("Rss") || l.starts_with("Threads")) {
+            eprintln!("{l}");
+        }
+    }
     current_rss_mb()
 }
 
@@ -69,6 +81,7 @@ impl Script {
             dropped: false,
             storm,
             stats: args.frame.stats,
+            rss_first_frame_mb: None,
             rss_before_mb: None,
         }
     }
@@ -83,8 +96,12 @@ impl Script {
         if view.frames_presented == 0 {
             return Ok(()); // the first frame is drawn at the starting size
         }
-        if self.rss_before_mb.is_none() {
-            self.rss_before_mb = Some(live_rss_mb());
+        if self.rss_first_frame_mb.is_none() {
+            self.rss_first_frame_mb = Some(live_rss_mb());
+        }
+        if storm.done <= (storm.total / 10).max(2) {
+            // The warm-up's high-water mark (the working set oscillates; see rss_first_frame_mb).
+            self.rss_before_mb = Some(self.rss_before_mb.unwrap_or(0.0).max(live_rss_mb()));
         }
         let size = storm.size();
         storm.done += 1;
@@ -126,13 +143,14 @@ impl Script {
         }
         if self.stats {
             let json = format!(
-                "{{\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_wall_ms\":{:.3},\"frames\":{},\"recreations\":{},\"resizes\":{},\"rss_before_mb\":{:.1},\"rss_after_mb\":{:.1},\"peak_rss_mb\":{:.1}}}",
+                "{{\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_wall_ms\":{:.3},\"frames\":{},\"recreations\":{},\"resizes\":{},\"rss_first_frame_mb\":{:.1},\"rss_before_mb\":{:.1},\"rss_after_mb\":{:.1},\"peak_rss_mb\":{:.1}}}",
                 view.first_frame_ms,
                 median(&view.frame_gpu_ms),
                 median(&view.frame_wall_ms),
                 view.frames_presented,
                 view.recreations,
                 self.storm.as_ref().map_or(0, |s| s.done),
+                self.rss_first_frame_mb.unwrap_or(0.0),
                 self.rss_before_mb.unwrap_or(0.0),
                 live_rss_mb(),
                 peak_rss_mb()

@@ -195,6 +195,14 @@ pub struct FrameOptions {
     #[arg(long, value_enum, default_value_t = DebugViewArg::None)]
     pub debug_view: DebugViewArg,
 
+    /// Pose the scene's animation at this time, seconds (clamped to its keys)
+    #[arg(long, value_name = "SECONDS", value_parser = parse_non_negative)]
+    pub time: Option<f32>,
+
+    /// Which animation --time poses (or the viewer plays): index or name [default: 0]
+    #[arg(long, value_name = "N|NAME")]
+    pub animation: Option<String>,
+
     /// Print one JSON line of timings to stdout
     #[arg(long)]
     pub stats: bool,

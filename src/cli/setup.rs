@@ -14,6 +14,8 @@ use glint::scene::environment::EnvironmentImage;
 use glint::{Camera, FrameSettings, GpuScene, Light, Renderer, Scene};
 
 pub struct Session {
+    /// The animation --animation picked (0 by default when the scene has any).
+    pub animation: Option<usize>,
     pub device: Arc<Device>,
     pub renderer: Renderer,
     pub scene: GpuScene,
@@ -77,8 +79,12 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     if let Some(inspect) = start.inspect {
         inspect(&scene);
     }
+    let animation = select_animation(&scene, options)?;
     let upload_start = Instant::now();
-    let gpu_scene = renderer.upload_consuming(scene)?;
+    let mut gpu_scene = renderer.upload_consuming(scene)?;
+    if let (Some(index), Some(time)) = (animation, options.time) {
+        gpu_scene.pose(Some((index, time)));
+    }
     let upload_ms = ms_since(upload_start);
     for warning in &gpu_scene.warnings {
         log::warn!("{scene_name}: {warning}");
@@ -110,6 +116,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         log::warn!("--skybox needs an environment (--env); using the background instead");
     }
     Ok(Session {
+        animation,
         device,
         renderer,
         scene: gpu_scene,
@@ -123,6 +130,26 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         bake_ms,
         upload_ms,
     })
+}
+
+/// `--animation N|NAME` (default 0), or `None` when the scene has no animations.
+fn select_animation(scene: &Scene, options: &FrameOptions) -> Result<Option<usize>> {
+    let names = || scene.animations.iter().map(|a| format!("'{}'", a.name)).collect::<Vec<_>>().join(", ");
+    let Some(wanted) = &options.animation else {
+        if options.time.is_some() && scene.animations.is_empty() {
+            log::warn!("--time: the scene has no animations; showing its rest pose");
+        }
+        return Ok((!scene.animations.is_empty()).then_some(0));
+    };
+    let found = match wanted.parse::<usize>() {
+        Ok(i) => (i < scene.animations.len()).then_some(i),
+        Err(_) => scene.animations.iter().position(|a| &a.name == wanted),
+    };
+    match found {
+        Some(i) => Ok(Some(i)),
+        None if scene.animations.is_empty() => anyhow::bail!("--animation {wanted}: the scene has no animations"),
+        None => anyhow::bail!("--animation {wanted}: the scene's animations are {}", names()),
+    }
 }
 
 /// The IBL cache directory the options ask for (`None` with --no-cache).

@@ -31,6 +31,9 @@ pub(crate) struct Draw {
     pub blend: bool,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
+    /// The `Scene::instances` entry it draws, and its mesh's local bounds (for posing).
+    pub instance: usize,
+    pub local_bounds: Aabb,
 }
 
 pub struct GpuScene {
@@ -45,6 +48,9 @@ pub struct GpuScene {
     pub triangle_count: usize,
     /// Problems found while uploading (downscaled textures, skipped instances).
     pub warnings: Vec<String>,
+    /// The node hierarchy and animations that pose the draws (`pose`).
+    pub rig: crate::scene::animation::Rig,
+    pub animations: Vec<crate::scene::animation::Animation>,
     _textures: GpuTextures,
     _materials: Buffer,
     _pool: DescriptorPool,
@@ -78,7 +84,7 @@ impl GpuScene {
         let mut warnings = textures.warnings.clone();
 
         let mut draws = Vec::with_capacity(scene.instances.len());
-        for instance in &scene.instances {
+        for (instance_index, instance) in scene.instances.iter().enumerate() {
             let in_range = instance.mesh < meshes.len() && instance.material < materials.len();
             if !in_range || meshes[instance.mesh].index_count == 0 {
                 warnings
@@ -94,6 +100,8 @@ impl GpuScene {
                 mirrored: instance.transform.determinant() < 0.0,
                 blend: material.alpha_mode == AlphaMode::Blend,
                 center: scene.meshes[instance.mesh].bounds().transformed(&instance.transform).center(),
+                instance: instance_index,
+                local_bounds: scene.meshes[instance.mesh].bounds(),
             });
         }
 
@@ -137,10 +145,30 @@ impl GpuScene {
             background: scene.background,
             triangle_count: scene.triangle_count(),
             warnings,
+            rig: scene.rig.clone(),
+            animations: scene.animations.clone(),
             _textures: textures,
             _materials: material_buffer,
             _pool: pool,
         })
+    }
+}
+
+impl GpuScene {
+    /// Poses the draws: animation `index` at `time` seconds, or the rest pose with `None`.
+    /// Only CPU-side draw constants change (they are pushed per draw), so this is cheap.
+    pub fn pose(&mut self, animation: Option<(usize, f32)>) {
+        if self.rig.instance_nodes.is_empty() {
+            return; // built in code: no hierarchy
+        }
+        let animation = animation.and_then(|(i, t)| self.animations.get(i).map(|a| (a, t)));
+        let transforms = self.rig.instance_transforms(animation);
+        for draw in &mut self.draws {
+            let Some(transform) = transforms.get(draw.instance) else { continue };
+            draw.constants = DrawConstants::new(*transform, draw.constants.material_index);
+            draw.mirrored = transform.determinant() < 0.0;
+            draw.center = draw.local_bounds.transformed(transform).center();
+        }
     }
 }
 

@@ -1,6 +1,7 @@
 //! The CPU scene: meshes, materials, instances, lights and cameras. Never imports `ash`, so a
 //! scene can be built and inspected in tests without a GPU.
 
+pub mod animation;
 pub mod bounds;
 pub mod camera;
 pub mod demo;
@@ -47,6 +48,9 @@ pub struct Scene {
     pub cameras: Vec<Camera>,
     /// A background the scene asks for when the user gives none (linear radiance).
     pub background: Option<Vec3>,
+    /// The node hierarchy behind `instances` (glTF scenes), which animations pose.
+    pub rig: animation::Rig,
+    pub animations: Vec<animation::Animation>,
 }
 
 impl Scene {

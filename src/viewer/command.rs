@@ -79,6 +79,9 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
     if s.debug_view != DebugView::None {
         args.push(format!("--debug-view {}", kebab(&format!("{:?}", s.debug_view))));
     }
+    if let Some((index, time)) = state.animation.pose() {
+        args.push(format!("--animation {index} --time {time}"));
+    }
     push_if(&mut args, !state.scene_lights_on, "--no-lights".into());
     for (light, on) in &state.added_lights {
         if let (true, Some(arg)) = (*on, light_arg(light)) {

@@ -35,6 +35,38 @@ pub struct ViewState {
     pub frame_ms: VecDeque<f32>,
     pub gpu_ms: VecDeque<f32>,
     pub supported_msaa: Vec<u32>,
+    pub animation: AnimationState,
+}
+
+/// Playback of the scene's animations.
+#[derive(Clone, Debug, Default)]
+pub struct AnimationState {
+    /// (name, duration in seconds) of each animation.
+    pub clips: Vec<(String, f32)>,
+    pub current: Option<usize>,
+    pub time: f32,
+    pub playing: bool,
+    pub speed: f32,
+}
+
+impl AnimationState {
+    pub fn new(clips: Vec<(String, f32)>, current: Option<usize>, time: f32, playing: bool) -> Self {
+        let current = current.filter(|&i| i < clips.len());
+        Self { playing: playing && current.is_some(), clips, current, time, speed: 1.0 }
+    }
+
+    /// Advances by `dt` seconds of wall time, looping over the clip.
+    pub fn advance(&mut self, dt: f32) {
+        let Some(duration) = self.current.and_then(|i| self.clips.get(i)).map(|c| c.1) else { return };
+        if self.playing && duration > 0.0 {
+            self.time = (self.time + dt * self.speed).rem_euclid(duration);
+        }
+    }
+
+    /// What `GpuScene::pose` takes.
+    pub fn pose(&self) -> Option<(usize, f32)> {
+        self.current.map(|i| (i, self.time))
+    }
 }
 
 /// What the panel asks the view to do.
@@ -72,6 +104,7 @@ impl ViewState {
             frame_ms: VecDeque::new(),
             gpu_ms: VecDeque::new(),
             supported_msaa: vec![1, 4],
+            animation: AnimationState::default(),
         }
     }
 
@@ -118,6 +151,11 @@ pub fn panel(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary<'_>)
             status_line(ui, state, scene);
             ui.collapsing("Scene", |ui| scene_section(ui, scene, &mut actions));
             ui.collapsing("Environment", |ui| environment_section(ui, state, &mut actions));
+            if !state.animation.clips.is_empty() {
+                egui::CollapsingHeader::new("Animation")
+                    .default_open(true)
+                    .show(ui, |ui| animation_section(ui, &mut state.animation));
+            }
             ui.collapsing("Lights", |ui| lights_section(ui, state, scene));
             egui::CollapsingHeader::new("Image").default_open(true).show(ui, |ui| image_section(ui, state));
             egui::CollapsingHeader::new("Frame time").default_open(true).show(ui, |ui| frame_graph(ui, state));
@@ -216,6 +254,28 @@ fn lights_section(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary
     if ui.button("Add a directional light").clicked() {
         state.added_lights.push((Light::directional(Vec3::new(-0.5, -1.0, -0.5), Vec3::ONE, 3.0), true));
     }
+}
+
+fn animation_section(ui: &mut egui::Ui, a: &mut AnimationState) {
+    let name = a.current.and_then(|i| a.clips.get(i)).map_or("none".to_string(), |c| c.0.clone());
+    let mut chosen = a.current;
+    ComboBox::from_label("Clip").selected_text(name).show_ui(ui, |ui| {
+        for (i, (clip, duration)) in a.clips.iter().enumerate() {
+            ui.selectable_value(&mut chosen, Some(i), format!("{clip} ({duration:.2} s)"));
+        }
+    });
+    if chosen != a.current {
+        a.current = chosen;
+        a.time = 0.0;
+    }
+    let duration = a.current.and_then(|i| a.clips.get(i)).map_or(0.0, |c| c.1);
+    ui.horizontal(|ui| {
+        if ui.button(if a.playing { "Pause" } else { "Play" }).clicked() {
+            a.playing = !a.playing;
+        }
+        ui.add(Slider::new(&mut a.time, 0.0..=duration.max(1e-3)).text("s"));
+    });
+    ui.add(Slider::new(&mut a.speed, 0.1..=4.0).logarithmic(true).text("speed"));
 }
 
 fn image_section(ui: &mut egui::Ui, state: &mut ViewState) {

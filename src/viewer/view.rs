@@ -18,7 +18,7 @@ use super::command::{render_command, ViewDescription};
 use super::controls::{Command, Controls};
 use super::loader::{Loaded, LoadedScene, Loader, Request};
 use super::overlay::Overlay;
-use super::ui::{self, SceneSummary, UiAction, ViewState};
+use super::ui::{self, AnimationState, SceneSummary, UiAction, ViewState};
 use super::ViewArgs;
 use crate::cli::options::FrameOptions;
 use crate::cli::output::{OutputFile, OutputFormat};
@@ -43,6 +43,8 @@ pub struct View {
     pub state: ViewState,
     pub controls: Controls,
     options: FrameOptions,
+    /// `--frames`/`--screenshot`: animations hold still for deterministic images.
+    scripted: bool,
     size: PhysicalSize<u32>,
     occluded: bool,
     needs_recreate: bool,
@@ -96,6 +98,10 @@ impl View {
         let scene_lights = if options.no_lights { Vec::new() } else { cpu_lights };
         let added = session.lights[scene_lights.len().min(session.lights.len())..].to_vec();
         let mut state = ViewState::new(session.settings, options.env.clone(), added);
+        // Scripted runs hold the pose at --time (deterministic screenshots); otherwise play.
+        let scripted = args.frames.is_some() || args.screenshot.is_some();
+        state.animation =
+            AnimationState::new(clips(&session.scene), session.animation, options.time.unwrap_or(0.0), !scripted);
         state.show_ui = !args.hide_ui;
         state.supported_msaa = [1, 2, 4, 8].into_iter().filter(|&m| renderer.supported_sample_count(m) == m).collect();
         let scene = LoadedScene {
@@ -119,6 +125,7 @@ impl View {
             state,
             controls: Controls::new(session.camera),
             options,
+            scripted,
             size,
             occluded: false,
             needs_recreate: false,
@@ -141,7 +148,7 @@ impl View {
     }
 
     pub fn is_animating(&self) -> bool {
-        self.controls.is_animating()
+        self.controls.is_animating() || self.state.animation.playing
     }
 
     pub fn is_loading(&self) -> bool {
@@ -227,6 +234,8 @@ impl View {
                     log::warn!("{}: {warning}", scene.name);
                 }
                 self.state.set_status(format!("loaded {} in {ms:.0} ms", scene.name), false);
+                let first = (!scene.gpu.animations.is_empty()).then_some(0);
+                self.state.animation = AnimationState::new(clips(&scene.gpu), first, 0.0, !self.scripted);
                 // The old scene's GPU objects are freed once the frames using them are done.
                 self.scene = *scene;
                 self.update_title(None);
@@ -320,6 +329,8 @@ impl View {
             None
         };
         self.renderer.set_environment(self.environment_for_frame());
+        self.state.animation.advance(dt);
+        self.scene.gpu.pose(self.state.animation.pose());
 
         let Some(image) = self.swapchain.acquire()? else {
             self.needs_recreate = true;
@@ -431,6 +442,11 @@ impl View {
             }
         }
     }
+}
+
+/// (name, duration) of each of the scene's animations.
+fn clips(scene: &glint::GpuScene) -> Vec<(String, f32)> {
+    scene.animations.iter().map(|a| (a.name.clone(), a.duration())).collect()
 }
 
 fn is_input(event: &WindowEvent) -> bool {

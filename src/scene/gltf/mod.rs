@@ -4,6 +4,7 @@
 //! render can survive (a broken texture, a skipped primitive) are warnings in the report.
 
 mod accessor;
+mod animations;
 mod container;
 pub mod guard;
 mod images;
@@ -121,6 +122,8 @@ fn build(container: &container::Container) -> Result<Import, String> {
     if let Some(gltf_scene) = gltf_scene {
         let placed = nodes::place(&gltf_scene, &mesh_primitives, &mut warnings)?;
         scene.instances = placed.instances;
+        scene.rig = placed.rig;
+        scene.animations = animations::import(document, &container.buffers, &scene.rig, &mut warnings);
         scene.lights = placed.lights;
         cameras = placed.cameras;
     } else {
@@ -137,9 +140,6 @@ fn build(container: &container::Container) -> Result<Import, String> {
     report.cameras = document.cameras().count();
     report.lights = document.lights().map_or(0, |l| l.count());
     report.animations = document.animations().count();
-    if report.animations > 0 {
-        warnings.push(format!("{} animation(s) are not played yet (issue #6)", report.animations));
-    }
     report.extensions_used = document.extensions_used().map(str::to_string).collect();
     report.extensions_required = container.extensions_required.clone();
     report.warnings = warnings;

@@ -2,6 +2,7 @@
 
 use glam::{Mat4, Quat, Vec3};
 
+use crate::scene::animation::{LocalTransform, Node, Rig};
 use crate::scene::{Camera, Instance, Light, LightKind};
 
 /// Per glTF mesh, the scene (mesh, material) pairs of its primitives.
@@ -9,6 +10,7 @@ pub type MeshPrimitives = Vec<Vec<(usize, usize)>>;
 
 pub struct Placed {
     pub instances: Vec<Instance>,
+    pub rig: Rig,
     pub cameras: Vec<(usize, Camera)>,
     pub lights: Vec<Light>,
 }
@@ -26,7 +28,7 @@ fn local_transform(node: &gltf::Node<'_>) -> Mat4 {
 
 /// Walks the scene's node trees (parent × child, glTF 2.0 §3.5.3), depth-first.
 pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Vec<String>) -> Result<Placed, String> {
-    let mut placed = Placed { instances: Vec::new(), cameras: Vec::new(), lights: Vec::new() };
+    let mut placed = Placed { instances: Vec::new(), rig: rig(scene), cameras: Vec::new(), lights: Vec::new() };
     let mut stack: Vec<(gltf::Node<'_>, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
     let mut visited = 0usize;
     while let Some((node, parent, depth)) = stack.pop() {
@@ -35,12 +37,14 @@ pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Ve
             return Err("the node hierarchy is too deep or cyclic".into());
         }
         let world = parent * local_transform(&node);
+        placed.rig.order.push(node.index());
         if !world.is_finite() {
             return Err(format!("node {} has a non-finite transform", node.index()));
         }
         if let Some(mesh) = node.mesh() {
             for &(mesh_index, material) in &meshes[mesh.index()] {
                 placed.instances.push(Instance { mesh: mesh_index, material, transform: world });
+                placed.rig.instance_nodes.push(node.index());
             }
         }
         if let Some(camera) = node.camera() {
@@ -58,6 +62,42 @@ pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Ve
         }
     }
     Ok(placed)
+}
+
+/// Every node of the document with its parent (from the children lists) and rest transform;
+/// `order` and `instance_nodes` are filled by the walk in `place`.
+fn rig(scene: &gltf::Scene<'_>) -> Rig {
+    let document_nodes: Vec<gltf::Node<'_>> = match scene.nodes().next() {
+        Some(_) => {
+            let mut all = Vec::new();
+            let mut stack: Vec<gltf::Node<'_>> = scene.nodes().collect();
+            let mut seen = std::collections::HashSet::new();
+            while let Some(n) = stack.pop() {
+                if seen.insert(n.index()) {
+                    stack.extend(n.children());
+                    all.push(n);
+                }
+            }
+            all
+        }
+        None => Vec::new(),
+    };
+    let count = document_nodes.iter().map(|n| n.index() + 1).max().unwrap_or(0);
+    let mut nodes = vec![Node { parent: None, local: LocalTransform::Matrix(Mat4::IDENTITY) }; count];
+    for node in &document_nodes {
+        nodes[node.index()].local = match node.transform() {
+            gltf::scene::Transform::Matrix { matrix } => LocalTransform::Matrix(Mat4::from_cols_array_2d(&matrix)),
+            gltf::scene::Transform::Decomposed { translation, rotation, scale } => LocalTransform::Trs {
+                translation: Vec3::from(translation),
+                rotation: Quat::from_array(rotation).normalize(),
+                scale: Vec3::from(scale),
+            },
+        };
+        for child in node.children() {
+            nodes[child.index()].parent = Some(node.index());
+        }
+    }
+    Rig { nodes, order: Vec::new(), instance_nodes: Vec::new() }
 }
 
 fn camera_from(camera: &gltf::Camera<'_>, world: Mat4) -> Camera {

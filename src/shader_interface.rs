@@ -59,6 +59,18 @@ pub const BINDING_TONEMAP_SOURCE: u32 = 0;
 
 /// Mip generation (compute): the previous level, sampled, and the level written.
 pub const BINDING_MIP_SOURCE: u32 = 0;
+/// The deformation pre-pass (`shaders/deform.comp`): skinning and morph targets of one draw's
+/// vertices into its own output vertex buffer.
+pub const BINDING_DEFORM_REST: u32 = 0;
+pub const BINDING_DEFORM_SKIN: u32 = 1;
+pub const BINDING_DEFORM_MORPH: u32 = 2;
+pub const BINDING_DEFORM_WEIGHTS: u32 = 3;
+pub const BINDING_DEFORM_JOINTS: u32 = 4;
+pub const BINDING_DEFORM_OUTPUT: u32 = 5;
+pub const DEFORM_GROUP_SIZE: u32 = 64;
+/// Floats per vertex in `gpu_types::Vertex` (position 3, normal 3, tangent 4, uv0 2, uv1 2,
+/// colour 4).
+pub const VERTEX_FLOATS: u32 = 18;
 pub const BINDING_MIP_DESTINATION: u32 = 1;
 pub const SPEC_MIP_ENCODE_SRGB: u32 = 0;
 /// Workgroup edge of the 2D compute passes.
@@ -151,6 +163,14 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("MATERIAL_ALPHA_BLEND", MATERIAL_ALPHA_BLEND),
     ("BINDING_TONEMAP_SOURCE", BINDING_TONEMAP_SOURCE),
     ("BINDING_MIP_SOURCE", BINDING_MIP_SOURCE),
+    ("BINDING_DEFORM_REST", BINDING_DEFORM_REST),
+    ("BINDING_DEFORM_SKIN", BINDING_DEFORM_SKIN),
+    ("BINDING_DEFORM_MORPH", BINDING_DEFORM_MORPH),
+    ("BINDING_DEFORM_WEIGHTS", BINDING_DEFORM_WEIGHTS),
+    ("BINDING_DEFORM_JOINTS", BINDING_DEFORM_JOINTS),
+    ("BINDING_DEFORM_OUTPUT", BINDING_DEFORM_OUTPUT),
+    ("DEFORM_GROUP_SIZE", DEFORM_GROUP_SIZE),
+    ("VERTEX_FLOATS", VERTEX_FLOATS),
     ("BINDING_MIP_DESTINATION", BINDING_MIP_DESTINATION),
     ("SPEC_MIP_ENCODE_SRGB", SPEC_MIP_ENCODE_SRGB),
     ("COMPUTE_TILE", COMPUTE_TILE),

@@ -37,10 +37,11 @@ impl FrameSlot {
             commands: CommandPool::new(device, &name)?,
             descriptors: DescriptorPool::new(
                 device,
-                64,
+                // Frame and tonemap sets, plus one per skinned or morphed draw (6 buffers each).
+                256,
                 &[
                     (vk::DescriptorType::UNIFORM_BUFFER, 64),
-                    (vk::DescriptorType::STORAGE_BUFFER, 64),
+                    (vk::DescriptorType::STORAGE_BUFFER, 1536),
                     (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 64),
                 ],
                 &format!("{name} descriptors"),

@@ -332,3 +332,19 @@ pub fn read_back_subresource(
     })?;
     Ok(buffer.mapped().expect("read-back buffers are host visible")[..size as usize].to_vec())
 }
+
+/// Copies a whole (TRANSFER_SRC-capable) buffer into host memory. Waits for the device first
+/// (every submission that wrote it has completed in queue order once this one has).
+pub fn read_back_buffer(device: &Arc<Device>, source: &Buffer) -> Result<Vec<u8>> {
+    let size = source.desc.size;
+    let buffer = Buffer::new(device, BufferDesc::readback(size), "buffer read-back")?;
+    submit_and_wait(device, "buffer read-back", |cmd| {
+        let region = vk::BufferCopy::default().size(size);
+        // SAFETY: both buffers hold `size` bytes; earlier writes are ordered by the barrier that
+        // follows each writer (the deformation pass ends with one covering COPY reads).
+        unsafe { device.raw.cmd_copy_buffer(cmd, source.raw, buffer.raw, &[region]) };
+        transfer_to_host_barrier(device, cmd);
+        Ok(())
+    })?;
+    Ok(buffer.mapped().expect("read-back buffers are host visible")[..size as usize].to_vec())
+}

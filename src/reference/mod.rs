@@ -7,4 +7,5 @@ pub mod dfg;
 pub mod lights;
 pub mod quadrature;
 pub mod raycast;
+pub mod skinning;
 pub mod tonemap;

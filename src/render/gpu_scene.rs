@@ -6,6 +6,7 @@ use std::sync::Arc;
 use ash::vk;
 use glam::Vec3;
 
+use super::deform::{DeformBuffers, DeformJob};
 use super::gpu_types::{DrawConstants, GpuMaterial, Vertex};
 use super::mipmaps::MipGenerator;
 use super::textures::{Fallback, GpuTextures, SceneImages};
@@ -34,6 +35,10 @@ pub(crate) struct Draw {
     /// The `Scene::instances` entry it draws, and its mesh's local bounds (for posing).
     pub instance: usize,
     pub local_bounds: Aabb,
+    /// Skinned or morphed: the posed vertex buffer and the current pose's inputs.
+    pub deform: Option<DeformBuffers>,
+    pub skin: Option<usize>,
+    pub weights: Vec<f32>,
 }
 
 pub struct GpuScene {
@@ -51,6 +56,8 @@ pub struct GpuScene {
     /// The node hierarchy and animations that pose the draws (`pose`).
     pub rig: crate::scene::animation::Rig,
     pub animations: Vec<crate::scene::animation::Animation>,
+    /// Per skin, the current pose's joint matrices.
+    joint_matrices: Vec<Vec<glam::Mat4>>,
     _textures: GpuTextures,
     _materials: Buffer,
     _pool: DescriptorPool,
@@ -80,7 +87,6 @@ impl GpuScene {
             "material table",
         )?;
         let textures = GpuTextures::upload(device, scene, &mut images, &mut uploader, mipgen)?;
-        uploader.finish()?;
         let mut warnings = textures.warnings.clone();
 
         let mut draws = Vec::with_capacity(scene.instances.len());
@@ -102,8 +108,18 @@ impl GpuScene {
                 center: scene.meshes[instance.mesh].bounds().transformed(&instance.transform).center(),
                 instance: instance_index,
                 local_bounds: scene.meshes[instance.mesh].bounds(),
+                deform: None,
+                skin: scene.rig.instance_skins.get(instance_index).copied().flatten(),
+                weights: Vec::new(),
             });
+            let mesh = &scene.meshes[instance.mesh];
+            if mesh.is_deformable() {
+                let name = format!("draw {} (mesh {})", draws.len() - 1, instance.mesh);
+                let buffers = DeformBuffers::new(&mut uploader, device, mesh, &name)?;
+                draws.last_mut().expect("pushed above").deform = Some(buffers);
+            }
         }
+        uploader.finish()?;
 
         let count = materials.len() as u32;
         let pool = DescriptorPool::new(
@@ -135,7 +151,7 @@ impl GpuScene {
             write_descriptors(device, set, &writes);
             material_sets.push(set);
         }
-        Ok(Self {
+        let mut gpu_scene = Self {
             meshes,
             draws,
             material_sets,
@@ -147,10 +163,13 @@ impl GpuScene {
             warnings,
             rig: scene.rig.clone(),
             animations: scene.animations.clone(),
+            joint_matrices: Vec::new(),
             _textures: textures,
             _materials: material_buffer,
             _pool: pool,
-        })
+        };
+        gpu_scene.pose(None);
+        Ok(gpu_scene)
     }
 }
 
@@ -162,13 +181,51 @@ impl GpuScene {
             return; // built in code: no hierarchy
         }
         let animation = animation.and_then(|(i, t)| self.animations.get(i).map(|a| (a, t)));
-        let transforms = self.rig.instance_transforms(animation);
+        let pose = self.rig.pose(animation);
         for draw in &mut self.draws {
-            let Some(transform) = transforms.get(draw.instance) else { continue };
+            let Some(transform) = pose.transforms.get(draw.instance) else { continue };
             draw.constants = DrawConstants::new(*transform, draw.constants.material_index);
             draw.mirrored = transform.determinant() < 0.0;
             draw.center = draw.local_bounds.transformed(transform).center();
+            if let Some(deform) = &draw.deform {
+                let mut weights = pose.weights.get(draw.instance).cloned().unwrap_or_default();
+                weights.resize(deform.target_count as usize, 0.0);
+                draw.weights = weights;
+            }
         }
+        self.joint_matrices = pose.joint_matrices;
+    }
+
+    /// This frame's deformation work: one job per skinned or morphed draw.
+    pub(crate) fn deform_jobs(&self) -> Vec<DeformJob<'_>> {
+        self.draws
+            .iter()
+            .filter_map(|draw| {
+                let buffers = draw.deform.as_ref()?;
+                Some(DeformJob {
+                    rest: &self.meshes[draw.mesh].vertices,
+                    buffers,
+                    joints: draw.skin.and_then(|s| self.joint_matrices.get(s)).map(Vec::as_slice),
+                    weights: &draw.weights,
+                })
+            })
+            .collect()
+    }
+
+    /// The `Scene::instances` index of every deformed draw, in draw order.
+    pub fn deformed_instances(&self) -> Vec<usize> {
+        self.draws.iter().filter(|d| d.deform.is_some()).map(|d| d.instance).collect()
+    }
+
+    /// Reads back the posed vertex positions of the `k`-th deformed draw (what the last
+    /// rendered frame rasterized). For tests; waits for the GPU.
+    pub fn read_back_deformed_positions(&self, device: &Arc<Device>, k: usize) -> Result<Vec<Vec3>> {
+        let Some(deform) = self.draws.iter().filter_map(|d| d.deform.as_ref()).nth(k) else {
+            return Ok(Vec::new());
+        };
+        let bytes = crate::gpu::upload::read_back_buffer(device, &deform.output)?;
+        let floats: &[f32] = bytemuck::cast_slice(&bytes);
+        Ok(floats.chunks_exact(si::VERTEX_FLOATS as usize).map(|v| Vec3::new(v[0], v[1], v[2])).collect())
     }
 }
 
@@ -184,7 +241,8 @@ fn upload_mesh(uploader: &mut Uploader, mesh: &Mesh, index: usize) -> Result<Gpu
         })
         .collect();
     let vertex_buffer = uploader.buffer(
-        vk::BufferUsageFlags::VERTEX_BUFFER,
+        // STORAGE: the deformation pre-pass reads skinned and morphed meshes' rest vertices.
+        vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
         bytemuck::cast_slice(&vertices),
         &format!("mesh {index} vertices"),
     )?;

@@ -1,6 +1,7 @@
 //! `Renderer`: owns the passes and the frame slots, and draws a `GpuScene` into a
 //! `RenderTarget` the caller owns: pbr_forward → tonemap, in that fixed order.
 
+pub mod deform;
 pub mod environment;
 pub mod frame_targets;
 pub mod gpu_scene;
@@ -76,6 +77,7 @@ impl Default for FrameSettings {
 }
 
 pub struct Renderer {
+    deform: deform::DeformPass,
     forward: PbrForwardPass,
     tonemap: TonemapPass,
     targets: Option<FrameTargets>,
@@ -161,6 +163,7 @@ impl Renderer {
         let slots = (0..FRAMES_IN_FLIGHT).map(|i| FrameSlot::new(device, i)).collect::<Result<Vec<_>>>()?;
         let placeholder_environment = Arc::new(Environment::placeholder(device)?);
         Ok(Self {
+            deform: deform::DeformPass::new(device)?,
             forward,
             tonemap,
             targets: None,
@@ -335,9 +338,10 @@ impl Renderer {
             ],
         );
 
+        slot.time_begin(cmd);
+        self.deform.record(cmd, slot, &scene.deform_jobs())?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
-        slot.time_begin(cmd);
         let clear = clear_value(settings.background, settings.exposure);
         self.forward.record(
             &ctx,

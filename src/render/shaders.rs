@@ -25,6 +25,8 @@ pub const IRRADIANCE_COMP: ShaderSource =
 
 pub const PREFILTER_COMP: ShaderSource = ShaderSource { name: "ibl/prefilter.comp", spirv: spirv::IBL__PREFILTER_COMP };
 
+pub const DEFORM_COMP: ShaderSource = ShaderSource { name: "deform.comp", spirv: spirv::DEFORM_COMP };
+
 pub const SKYBOX_VERT: ShaderSource = ShaderSource { name: "skybox.vert", spirv: spirv::SKYBOX_VERT };
 pub const SKYBOX_FRAG: ShaderSource = ShaderSource { name: "skybox.frag", spirv: spirv::SKYBOX_FRAG };
 
@@ -42,4 +44,5 @@ pub const ALL: &[ShaderSource] = &[
     PREFILTER_COMP,
     SKYBOX_VERT,
     SKYBOX_FRAG,
+    DEFORM_COMP,
 ];

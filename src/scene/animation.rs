@@ -19,15 +19,8 @@ pub enum Property {
     Translation,
     Rotation,
     Scale,
-}
-
-impl Property {
-    fn width(self) -> usize {
-        match self {
-            Property::Rotation => 4,
-            _ => 3,
-        }
-    }
+    /// Morph target weights of the node's mesh (one value per target).
+    Weights,
 }
 
 /// Key times (seconds, strictly increasing) and values: `width` floats per key, or per
@@ -80,13 +73,30 @@ impl Sampler {
         Ok(())
     }
 
-    /// The value at time `t` (the first `width` components are meaningful).
+    /// Floats per key value (the weight count for Weights channels).
+    pub fn width(&self) -> usize {
+        let per_key = self.values.len() / self.times.len().max(1);
+        if self.interpolation == Interpolation::CubicSpline {
+            per_key / 3
+        } else {
+            per_key
+        }
+    }
+
+    /// A translation, rotation (xyzw) or scale at time `t`.
     pub fn sample(&self, t: f32, property: Property) -> Vec4 {
-        let width = property.width();
+        let v = self.sample_n(t, property == Property::Rotation);
+        Vec4::new(v[0], v[1], v[2], v.get(3).copied().unwrap_or(0.0))
+    }
+
+    /// The `width()` values at time `t`; `rotation` selects slerp and normalisation.
+    pub fn sample_n(&self, t: f32, rotation: bool) -> Vec<f32> {
+        let width = self.width();
         let cubic = self.interpolation == Interpolation::CubicSpline;
         let stride = if cubic { 3 * width } else { width };
         // Key values; for CUBICSPLINE the value sits between the in- and out-tangent.
-        let value = |k: usize| vec4(&self.values[k * stride + if cubic { width } else { 0 }..], width);
+        let part = |k: usize, offset: usize| &self.values[k * stride + offset..k * stride + offset + width];
+        let value = |k: usize| part(k, if cubic { width } else { 0 }).to_vec();
         let last = self.times.len() - 1;
         if t <= self.times[0] {
             return value(0);
@@ -100,35 +110,33 @@ impl Sampler {
         let s = (t - t0) / dt;
         match self.interpolation {
             Interpolation::Step => value(k),
-            Interpolation::Linear if property == Property::Rotation => {
-                let (a, b) = (Quat::from_vec4(value(k)), Quat::from_vec4(value(k + 1)));
-                Vec4::from(a.slerp(b, s))
+            Interpolation::Linear if rotation => {
+                let (a, b) = (Quat::from_slice(part(k, 0)), Quat::from_slice(part(k + 1, 0)));
+                a.slerp(b, s).to_array().to_vec()
             }
-            Interpolation::Linear => value(k).lerp(value(k + 1), s),
+            Interpolation::Linear => part(k, 0).iter().zip(part(k + 1, 0)).map(|(a, b)| a + (b - a) * s).collect(),
             Interpolation::CubicSpline => {
-                let out_tangent = vec4(&self.values[k * stride + 2 * width..], width);
-                let in_tangent = vec4(&self.values[(k + 1) * stride..], width);
+                let (p0, m0) = (part(k, width), part(k, 2 * width));
+                let (p1, m1) = (part(k + 1, width), part(k + 1, 0));
                 let (s2, s3) = (s * s, s * s * s);
-                let p = (2.0 * s3 - 3.0 * s2 + 1.0) * value(k)
-                    + (s3 - 2.0 * s2 + s) * dt * out_tangent
-                    + (-2.0 * s3 + 3.0 * s2) * value(k + 1)
-                    + (s3 - s2) * dt * in_tangent;
-                if property == Property::Rotation {
-                    p.normalize_or(Vec4::W)
-                } else {
-                    p
+                let mut p: Vec<f32> = (0..width)
+                    .map(|i| {
+                        (2.0 * s3 - 3.0 * s2 + 1.0) * p0[i]
+                            + (s3 - 2.0 * s2 + s) * dt * m0[i]
+                            + (-2.0 * s3 + 3.0 * s2) * p1[i]
+                            + (s3 - s2) * dt * m1[i]
+                    })
+                    .collect();
+                if rotation {
+                    let len = p.iter().map(|x| x * x).sum::<f32>().sqrt();
+                    if len > 0.0 {
+                        p.iter_mut().for_each(|x| *x /= len);
+                    }
                 }
+                p
             }
         }
     }
-}
-
-fn vec4(values: &[f32], width: usize) -> Vec4 {
-    let mut v = Vec4::ZERO;
-    for (i, x) in values.iter().take(width).enumerate() {
-        v[i] = *x;
-    }
-    v
 }
 
 /// A node's rest transform: TRS (animatable) or a fixed matrix.
@@ -155,14 +163,37 @@ pub struct Node {
     pub local: LocalTransform,
 }
 
+/// A glTF skin: joint nodes and their inverse bind matrices.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Skin {
+    pub joints: Vec<usize>,
+    pub inverse_bind: Vec<Mat4>,
+}
+
 /// The scene's node hierarchy (glTF node indices) and, per `Scene::instances` entry, the node
-/// that places it. Empty for scenes built in code.
+/// that places it, its skin and its default morph weights. Empty for scenes built in code.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Rig {
     pub nodes: Vec<Node>,
     /// Parents before children: the order in which world transforms are computed.
     pub order: Vec<usize>,
     pub instance_nodes: Vec<usize>,
+    pub instance_skins: Vec<Option<usize>>,
+    /// node.weights, else mesh.weights, else zeros (glTF 2.0 §3.7.2.2).
+    pub instance_weights: Vec<Vec<f32>>,
+    pub skins: Vec<Skin>,
+}
+
+/// Everything a pose changes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Pose {
+    /// Per instance: its world transform (identity for skinned instances, whose node
+    /// transform glTF ignores: the joints place them).
+    pub transforms: Vec<Mat4>,
+    /// Per skin: joint matrices, world(joint) × inverse bind.
+    pub joint_matrices: Vec<Vec<Mat4>>,
+    /// Per instance: morph weights.
+    pub weights: Vec<Vec<f32>>,
 }
 
 impl Rig {
@@ -179,6 +210,7 @@ impl Rig {
                     Property::Translation => *translation = v.truncate(),
                     Property::Rotation => *rotation = Quat::from_vec4(v).normalize(),
                     Property::Scale => *scale = v.truncate(),
+                    Property::Weights => {}
                 }
             }
         }
@@ -192,8 +224,47 @@ impl Rig {
 
     /// Instance transforms (in `Scene::instances` order) at `time`.
     pub fn instance_transforms(&self, animation: Option<(&Animation, f32)>) -> Vec<Mat4> {
+        self.pose(animation).transforms
+    }
+
+    /// The full pose: instance transforms, joint matrices and morph weights.
+    pub fn pose(&self, animation: Option<(&Animation, f32)>) -> Pose {
         let world = self.world_transforms(animation);
-        self.instance_nodes.iter().map(|&n| world[n]).collect()
+        let skinned = |i: usize| self.instance_skins.get(i).copied().flatten().is_some();
+        let transforms = self
+            .instance_nodes
+            .iter()
+            .enumerate()
+            .map(|(i, &n)| if skinned(i) { Mat4::IDENTITY } else { world[n] })
+            .collect();
+        let joint_matrices = self
+            .skins
+            .iter()
+            .map(|skin| {
+                skin.joints
+                    .iter()
+                    .enumerate()
+                    .map(|(j, &node)| {
+                        world.get(node).copied().unwrap_or(Mat4::IDENTITY)
+                            * skin.inverse_bind.get(j).copied().unwrap_or(Mat4::IDENTITY)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut weights = self.instance_weights.clone();
+        if let Some((animation, time)) = animation {
+            for channel in animation.channels.iter().filter(|c| c.property == Property::Weights) {
+                let values = channel.sampler.sample_n(time, false);
+                for (i, &node) in self.instance_nodes.iter().enumerate() {
+                    if node == channel.node {
+                        for (w, v) in weights[i].iter_mut().zip(&values) {
+                            *w = *v;
+                        }
+                    }
+                }
+            }
+        }
+        Pose { transforms, joint_matrices, weights }
     }
 }
 
@@ -228,6 +299,7 @@ mod tests {
             nodes: vec![Node { parent: None, local: trs }, Node { parent: Some(0), local: trs }],
             order: vec![0, 1],
             instance_nodes: vec![1],
+            ..Default::default()
         };
         let animation = Animation {
             name: "move".into(),

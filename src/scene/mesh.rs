@@ -16,7 +16,27 @@ pub struct Mesh {
     pub uv1: Vec<Vec2>,
     /// Linear RGBA vertex colour (COLOR_0).
     pub colors: Vec<Vec4>,
+    /// Skinning: joint indices into the instance's skin and their weights, JOINTS_0/WEIGHTS_0
+    /// then JOINTS_1/WEIGHTS_1 (eight influences; unused ones have weight 0).
+    pub joints: Vec<[u32; 8]>,
+    pub weights: Vec<[f32; 8]>,
+    /// Morph targets (glTF 2.0 §3.7.2.2): per-vertex deltas, each list empty or full length.
+    pub targets: Vec<MorphTarget>,
     pub indices: Vec<u32>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MorphTarget {
+    pub positions: Vec<Vec3>,
+    pub normals: Vec<Vec3>,
+    pub tangents: Vec<Vec3>,
+}
+
+impl Mesh {
+    /// Whether drawing it needs the deformation pre-pass (skin or morph targets).
+    pub fn is_deformable(&self) -> bool {
+        !self.joints.is_empty() || !self.targets.is_empty()
+    }
 }
 
 impl Mesh {
@@ -75,6 +95,17 @@ impl Mesh {
             uv0: expand(&self.uv0, &self.indices),
             uv1: expand(&self.uv1, &self.indices),
             colors: expand(&self.colors, &self.indices),
+            joints: expand(&self.joints, &self.indices),
+            weights: expand(&self.weights, &self.indices),
+            targets: self
+                .targets
+                .iter()
+                .map(|t| MorphTarget {
+                    positions: expand(&t.positions, &self.indices),
+                    normals: expand(&t.normals, &self.indices),
+                    tangents: expand(&t.tangents, &self.indices),
+                })
+                .collect(),
             indices: (0..self.indices.len() as u32).collect(),
         }
     }

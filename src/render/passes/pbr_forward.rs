@@ -207,7 +207,12 @@ impl PbrForwardPass {
                     bound_material = draw.material;
                 }
                 let mesh = &scene.meshes[draw.mesh];
-                if draw.mesh != bound_mesh {
+                if let Some(deform) = &draw.deform {
+                    // Posed vertices from the deformation pre-pass, private to this draw.
+                    device.raw.cmd_bind_vertex_buffers(cmd, 0, &[deform.output.raw()], &[0]);
+                    device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
+                    bound_mesh = usize::MAX;
+                } else if draw.mesh != bound_mesh {
                     device.raw.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw()], &[0]);
                     device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
                     bound_mesh = draw.mesh;

@@ -54,7 +54,7 @@ fn import_channel(
         gltf::animation::Property::Translation => Property::Translation,
         gltf::animation::Property::Rotation => Property::Rotation,
         gltf::animation::Property::Scale => Property::Scale,
-        gltf::animation::Property::MorphTargetWeights => return Ok(None),
+        gltf::animation::Property::MorphTargetWeights => Property::Weights,
     };
     let node = channel.target().node().index();
     match rig.nodes.get(node).map(|n| n.local) {
@@ -73,11 +73,18 @@ fn import_channel(
     };
     let (times, _) = read_f32(&sampler.input(), buffers)?;
     let (values, width) = read_f32(&sampler.output(), buffers)?;
-    let expected_width = if property == Property::Rotation { 4 } else { 3 };
-    if width != expected_width {
-        return Err(format!("{property:?} needs {expected_width} components per key, the output has {width}"));
-    }
     let sampler = Sampler { interpolation, times, values };
+    let width = match property {
+        Property::Rotation | Property::Translation | Property::Scale => {
+            let expected = if property == Property::Rotation { 4 } else { 3 };
+            if width != expected {
+                return Err(format!("{property:?} needs {expected} components per key, the output has {width}"));
+            }
+            width
+        }
+        // SCALAR outputs: one weight per morph target per key.
+        Property::Weights => sampler.width(),
+    };
     sampler.validate(width)?;
     Ok(Some(Channel { node, property, sampler }))
 }

@@ -113,6 +113,8 @@ pub fn primitive(
     if let Some(c) = attribute::<4>(primitive, gltf::Semantic::Colors(0), buffers, vertex_count)? {
         mesh.colors = c.into_iter().map(Vec4::from).collect();
     }
+    read_skin_attributes(primitive, buffers, vertex_count, &mut mesh)?;
+    read_morph_targets(primitive, buffers, vertex_count, &mut mesh)?;
     if mesh.normals.is_empty() {
         // glTF 2.0 §3.7.2.1: without normals, flat normals are used.
         mesh = mesh.unindexed();
@@ -129,6 +131,66 @@ pub fn primitive(
         }
     }
     Ok(Some(mesh))
+}
+
+/// JOINTS_n / WEIGHTS_n for n = 0, 1 (glTF 2.0 §3.7.3.3).
+fn read_skin_attributes(
+    primitive: &gltf::Primitive<'_>,
+    buffers: &[Vec<u8>],
+    vertex_count: usize,
+    mesh: &mut Mesh,
+) -> Result<(), String> {
+    for set in 0..2u32 {
+        let joints = attribute::<4>(primitive, gltf::Semantic::Joints(set), buffers, vertex_count)?;
+        let weights = attribute::<4>(primitive, gltf::Semantic::Weights(set), buffers, vertex_count)?;
+        let (Some(joints), Some(weights)) = (joints, weights) else { continue };
+        if mesh.joints.is_empty() {
+            mesh.joints = vec![[0; 8]; vertex_count];
+            mesh.weights = vec![[0.0; 8]; vertex_count];
+        }
+        let base = 4 * set as usize;
+        for (v, (j, w)) in joints.iter().zip(&weights).enumerate() {
+            for c in 0..4 {
+                if !(j[c] >= 0.0 && j[c] < 65536.0 && w[c].is_finite()) {
+                    return Err(format!("JOINTS_{set}/WEIGHTS_{set} of vertex {v} are not valid"));
+                }
+                mesh.joints[v][base + c] = j[c] as u32;
+                mesh.weights[v][base + c] = w[c];
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Morph target deltas (POSITION, NORMAL, TANGENT; sparse accessors included).
+fn read_morph_targets(
+    primitive: &gltf::Primitive<'_>,
+    buffers: &[Vec<u8>],
+    vertex_count: usize,
+    mesh: &mut Mesh,
+) -> Result<(), String> {
+    for (t, target) in primitive.morph_targets().enumerate() {
+        let read = |accessor: Option<gltf::Accessor<'_>>| -> Result<Vec<Vec3>, String> {
+            let Some(accessor) = accessor else { return Ok(Vec::new()) };
+            let (values, n) = read_f32(&accessor, buffers)?;
+            if accessor.count() != vertex_count || n != 3 {
+                return Err(format!(
+                    "morph target {t} has {} × {n} values for {vertex_count} vertices",
+                    accessor.count()
+                ));
+            }
+            if values.iter().any(|v| !v.is_finite()) {
+                return Err(format!("morph target {t} has non-finite deltas"));
+            }
+            Ok(values.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect())
+        };
+        mesh.targets.push(crate::scene::mesh::MorphTarget {
+            positions: read(target.positions())?,
+            normals: read(target.normals())?,
+            tangents: read(target.tangents())?,
+        });
+    }
+    Ok(())
 }
 
 #[cfg(test)]

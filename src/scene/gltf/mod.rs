@@ -65,6 +65,50 @@ pub fn load_slice(bytes: &[u8], base_dir: Option<&Path>, name: &Path) -> Result<
     build(&container).map_err(error)
 }
 
+/// glTF skins: joint node indices and inverse bind matrices (identity when absent).
+fn skins(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<Vec<crate::scene::animation::Skin>, String> {
+    document
+        .skins()
+        .map(|skin| {
+            let joints: Vec<usize> = skin.joints().map(|j| j.index()).collect();
+            let inverse_bind = match skin.inverse_bind_matrices() {
+                Some(accessor) => {
+                    let (values, n) = accessor::read_f32(&accessor, buffers)?;
+                    if n != 16 || values.len() / 16 < joints.len() {
+                        return Err(format!(
+                            "skin {}: {} inverse bind matrices for {} joints",
+                            skin.index(),
+                            values.len() / n.max(1),
+                            joints.len()
+                        ));
+                    }
+                    values.chunks_exact(16).map(|m| glam::Mat4::from_cols_slice(m)).collect()
+                }
+                None => vec![glam::Mat4::IDENTITY; joints.len()],
+            };
+            Ok(crate::scene::animation::Skin { joints, inverse_bind })
+        })
+        .collect()
+}
+
+/// Every joint index of a skinned instance's vertices names a joint of its skin.
+fn check_skinned_instances(scene: &Scene) -> Result<(), String> {
+    for (i, instance) in scene.instances.iter().enumerate() {
+        let Some(skin) = scene.rig.instance_skins.get(i).copied().flatten() else { continue };
+        let joints = scene.rig.skins.get(skin).map_or(0, |s| s.joints.len());
+        let mesh = &scene.meshes[instance.mesh];
+        for (v, (j, w)) in mesh.joints.iter().zip(&mesh.weights).enumerate() {
+            if let Some(k) = (0..8).find(|&k| w[k] != 0.0 && j[k] as usize >= joints) {
+                return Err(format!(
+                    "vertex {v} of a mesh on node {} uses joint {} but skin {skin} has {joints} joints",
+                    scene.rig.instance_nodes[i], j[k]
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn build(container: &container::Container) -> Result<Import, String> {
     let document = &container.document;
     let mut warnings = Vec::new();
@@ -120,9 +164,11 @@ fn build(container: &container::Container) -> Result<Import, String> {
     let gltf_scene = document.default_scene().or_else(|| document.scenes().next());
     let mut cameras = Vec::new();
     if let Some(gltf_scene) = gltf_scene {
-        let placed = nodes::place(&gltf_scene, &mesh_primitives, &mut warnings)?;
+        let placed = nodes::place(&gltf_scene, &mesh_primitives)?;
         scene.instances = placed.instances;
         scene.rig = placed.rig;
+        scene.rig.skins = skins(document, &container.buffers)?;
+        check_skinned_instances(&scene)?;
         scene.animations = animations::import(document, &container.buffers, &scene.rig, &mut warnings);
         scene.lights = placed.lights;
         cameras = placed.cameras;

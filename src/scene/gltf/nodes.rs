@@ -27,7 +27,7 @@ fn local_transform(node: &gltf::Node<'_>) -> Mat4 {
 }
 
 /// Walks the scene's node trees (parent × child, glTF 2.0 §3.5.3), depth-first.
-pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Vec<String>) -> Result<Placed, String> {
+pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives) -> Result<Placed, String> {
     let mut placed = Placed { instances: Vec::new(), rig: rig(scene), cameras: Vec::new(), lights: Vec::new() };
     let mut stack: Vec<(gltf::Node<'_>, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
     let mut visited = 0usize;
@@ -45,6 +45,9 @@ pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Ve
             for &(mesh_index, material) in &meshes[mesh.index()] {
                 placed.instances.push(Instance { mesh: mesh_index, material, transform: world });
                 placed.rig.instance_nodes.push(node.index());
+                placed.rig.instance_skins.push(node.skin().map(|s| s.index()));
+                let weights = node.weights().or_else(|| mesh.weights()).map(<[f32]>::to_vec).unwrap_or_default();
+                placed.rig.instance_weights.push(weights);
             }
         }
         if let Some(camera) = node.camera() {
@@ -52,10 +55,6 @@ pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, warnings: &mut Ve
         }
         if let Some(light) = node.light() {
             placed.lights.push(light_from(&light, world));
-        }
-        if node.skin().is_some() {
-            warnings
-                .push(format!("node {}: skinning is not supported yet (issue #6); drawn in bind pose", node.index()));
         }
         for child in node.children() {
             stack.push((child, world, depth + 1));
@@ -97,7 +96,7 @@ fn rig(scene: &gltf::Scene<'_>) -> Rig {
             nodes[child.index()].parent = Some(node.index());
         }
     }
-    Rig { nodes, order: Vec::new(), instance_nodes: Vec::new() }
+    Rig { nodes, ..Default::default() }
 }
 
 fn camera_from(camera: &gltf::Camera<'_>, world: Mat4) -> Camera {

@@ -17,37 +17,63 @@ struct Case {
     file: &'static str,
     /// Largest accepted mean FLIP error.
     max_mean_flip: f32,
+    /// Extra `glint render` options (animation poses).
+    args: &'static [&'static str],
 }
 
 const CASES: &[Case] = &[
-    Case { name: "texture_settings", file: "TextureSettingsTest/glTF/TextureSettingsTest.gltf", max_mean_flip: 0.01 },
+    Case { name: "texture_settings", file: "TextureSettingsTest/glTF/TextureSettingsTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case {
         name: "texture_transform",
         file: "TextureTransformTest/glTF/TextureTransformTest.gltf",
         max_mean_flip: 0.01,
+        args: &[],
     },
     Case {
         name: "texture_coordinate",
         file: "TextureCoordinateTest/glTF/TextureCoordinateTest.gltf",
         max_mean_flip: 0.01,
+        args: &[],
     },
-    Case { name: "alpha_blend_mode", file: "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", max_mean_flip: 0.01 },
-    Case { name: "vertex_color", file: "VertexColorTest/glTF/VertexColorTest.gltf", max_mean_flip: 0.01 },
-    Case { name: "orientation", file: "OrientationTest/glTF/OrientationTest.gltf", max_mean_flip: 0.01 },
+    Case { name: "alpha_blend_mode", file: "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", max_mean_flip: 0.01, args: &[] },
+    Case { name: "vertex_color", file: "VertexColorTest/glTF/VertexColorTest.gltf", max_mean_flip: 0.01, args: &[] },
+    Case { name: "orientation", file: "OrientationTest/glTF/OrientationTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case {
         name: "normal_tangent_mirror",
         file: "NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf",
         max_mean_flip: 0.01,
+        args: &[],
     },
-    Case { name: "multi_uv", file: "MultiUVTest/glTF/MultiUVTest.gltf", max_mean_flip: 0.01 },
-    Case { name: "box_textured_glb", file: "BoxTextured/glTF-Binary/BoxTextured.glb", max_mean_flip: 0.01 },
-    Case { name: "duck", file: "Duck/glTF/Duck.gltf", max_mean_flip: 0.01 },
+    Case { name: "multi_uv", file: "MultiUVTest/glTF/MultiUVTest.gltf", max_mean_flip: 0.01, args: &[] },
+    Case { name: "box_textured_glb", file: "BoxTextured/glTF-Binary/BoxTextured.glb", max_mean_flip: 0.01, args: &[] },
+    Case { name: "duck", file: "Duck/glTF/Duck.gltf", max_mean_flip: 0.01, args: &[] },
+    // Animated: poses at fixed times (node rotation; skinning; morph targets at their default
+    // weights), each compared by eye with the model's Khronos screenshot before committing.
+    Case {
+        name: "animated_cube_t0.25",
+        file: "AnimatedCube/glTF/AnimatedCube.gltf",
+        max_mean_flip: 0.01,
+        args: &["--time", "0.25", "--orbit", "30,60,6"],
+    },
+    Case {
+        name: "fox_walk_t0.4",
+        file: "Fox/glTF-Binary/Fox.glb",
+        max_mean_flip: 0.01,
+        args: &["--animation", "Walk", "--time", "0.4", "--orbit", "60,80,220"],
+    },
+    Case {
+        name: "morph_primitives",
+        file: "MorphPrimitivesTest/glTF-Binary/MorphPrimitivesTest.glb",
+        max_mean_flip: 0.01,
+        args: &["--orbit", "20,70,1.8"],
+    },
 ];
 
-fn render(model: &Path, out: &Path) {
+fn render(model: &Path, out: &Path, args: &[&str]) {
     let result = Command::new(env!("CARGO_BIN_EXE_glint"))
         .arg("render")
         .arg(model)
+        .args(args)
         .args(["-o", out.to_str().unwrap(), "--size", &format!("{SIZE}x{SIZE}"), "--background", "0.18,0.18,0.18"])
         .env("GLINT_VALIDATION", "1")
         .env("XDG_RUNTIME_DIR", common::runtime_dir())
@@ -74,7 +100,7 @@ fn sample_models_match_goldens() {
     let mut failures = Vec::new();
     for case in CASES {
         let actual = out.join(format!("{}-actual.png", case.name));
-        render(&assets.join("models").join(case.file), &actual);
+        render(&assets.join("models").join(case.file), &actual, case.args);
         let golden = goldens.join(format!("{}.png", case.name));
         if bless {
             std::fs::copy(&actual, &golden).expect("write golden");

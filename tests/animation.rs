@@ -287,3 +287,45 @@ fn bad_animation_data_warns_or_errors_without_panicking() {
         "a channel on a missing node must be named: error '{message}', warnings '{warned}'"
     );
 }
+
+/// A one-triangle skinned mesh whose vertex 2 names joint `joint` of a one-joint skin.
+fn skinned_gltf(joint: u8) -> Vec<u8> {
+    use base64::Engine as _;
+    let mut bin = Vec::new();
+    for v in [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
+        v.iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
+    }
+    bin.extend_from_slice(&[0, 0, 0, 0, 0, 0, 0, 0, joint, 0, 0, 0]); // JOINTS_0, u8 VEC4
+    for _ in 0..3 {
+        [1.0f32, 0.0, 0.0, 0.0].iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
+    }
+    let uri =
+        format!("data:application/octet-stream;base64,{}", base64::engine::general_purpose::STANDARD.encode(&bin));
+    format!(
+        r#"{{"asset": {{"version": "2.0"}},
+  "buffers": [{{"byteLength": {len}, "uri": "{uri}"}}],
+  "bufferViews": [{{"buffer": 0, "byteLength": 36}}, {{"buffer": 0, "byteOffset": 36, "byteLength": 12}},
+                  {{"buffer": 0, "byteOffset": 48, "byteLength": 48}}],
+  "accessors": [
+    {{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]}},
+    {{"bufferView": 1, "componentType": 5121, "count": 3, "type": "VEC4"}},
+    {{"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC4"}}],
+  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2}}}}]}}],
+  "skins": [{{"joints": [1]}}],
+  "nodes": [{{"mesh": 0, "skin": 0}}, {{"name": "bone"}}],
+  "scenes": [{{"nodes": [0, 1]}}], "scene": 0}}"#,
+        len = bin.len()
+    )
+    .into_bytes()
+}
+
+#[test]
+fn joint_index_out_of_range_is_a_clear_error() {
+    let ok = load_slice(&skinned_gltf(0), None, Path::new("skinned.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(ok.scene.rig.skins.len(), 1);
+    assert_eq!(ok.scene.meshes[0].joints.len(), 3);
+    let error =
+        load_slice(&skinned_gltf(3), None, Path::new("bad-joint.gltf")).err().expect("joint 3 of 1 is an error");
+    let message = error.to_string();
+    assert!(message.contains("bad-joint.gltf") && message.contains("joint 3"), "{message}");
+}

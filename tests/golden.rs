@@ -22,7 +22,12 @@ struct Case {
 }
 
 const CASES: &[Case] = &[
-    Case { name: "texture_settings", file: "TextureSettingsTest/glTF/TextureSettingsTest.gltf", max_mean_flip: 0.01, args: &[] },
+    Case {
+        name: "texture_settings",
+        file: "TextureSettingsTest/glTF/TextureSettingsTest.gltf",
+        max_mean_flip: 0.01,
+        args: &[],
+    },
     Case {
         name: "texture_transform",
         file: "TextureTransformTest/glTF/TextureTransformTest.gltf",
@@ -35,7 +40,12 @@ const CASES: &[Case] = &[
         max_mean_flip: 0.01,
         args: &[],
     },
-    Case { name: "alpha_blend_mode", file: "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", max_mean_flip: 0.01, args: &[] },
+    Case {
+        name: "alpha_blend_mode",
+        file: "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf",
+        max_mean_flip: 0.01,
+        args: &[],
+    },
     Case { name: "vertex_color", file: "VertexColorTest/glTF/VertexColorTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case { name: "orientation", file: "OrientationTest/glTF/OrientationTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case {

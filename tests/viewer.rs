@@ -249,3 +249,29 @@ fn dropped_files_replace_the_scene_or_keep_it_with_an_error() {
     run_ok(&xvfb.display, &["render", boxed, "--env", park, "--skybox", "--size", size, "-o", &expected]);
     assert_same_image(Path::new(&relit), Path::new(&expected), "a dropped panorama relights the scene");
 }
+
+#[test]
+fn playing_fox_for_300_frames_is_validation_clean() {
+    let Some((xvfb, assets, _dir)) = setup() else { return };
+    let fox = model(&assets, "Fox");
+    let out = run_ok(
+        &xvfb.display,
+        &[
+            "view",
+            fox.to_str().unwrap(),
+            "--size",
+            "160x120",
+            "--msaa",
+            "1",
+            "--no-vsync",
+            "--play",
+            "--frames",
+            "300",
+            "--stats",
+        ],
+    );
+    let stdout = text(&out.stdout);
+    let json = stdout.lines().find(|l| l.starts_with('{')).expect("--stats prints a JSON line");
+    println!("{json}");
+    assert!(json.contains("\"frames\":300"), "{json}");
+}

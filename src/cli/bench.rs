@@ -18,15 +18,32 @@ pub struct BenchArgs {
     #[arg(long, value_name = "N", default_value_t = 30, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub frames: u32,
 
+    /// Advance the animation by 1/60 s before each frame (measures posing + deformation)
+    #[arg(long)]
+    pub animate: bool,
+
+    /// Instead of SCENE, a generated 8,385-vertex sphere with this many morph targets,
+    /// all weights animated
+    #[arg(long, value_name = "TARGETS", value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub morph_stress: Option<u32>,
+
     #[command(flatten)]
     pub frame: FrameOptions,
 }
 
 pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
-    let mut session = setup::start(args.scene.scene.as_deref(), &args.frame)?;
+    let start = setup::StartOptions {
+        device: glint::gpu::DeviceDesc::from_env(),
+        skybox_by_default: false,
+        inspect: None,
+        scene: args
+            .morph_stress
+            .map(|n| (glint::scene::demo::morph_stress(n as usize), format!("morph stress ({n} targets)"))),
+    };
+    let mut session = setup::start_with(args.scene.scene.as_deref(), &args.frame, start)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
-    let (stats, gpu_ms) = render_frames(&mut session, &target, args.frames, clock)?;
+    let (stats, gpu_ms) = render_frames(&mut session, &target, args.frames, clock, args.animate)?;
     let min = gpu_ms.iter().copied().fold(f64::INFINITY, f64::min);
     let max = gpu_ms.iter().copied().fold(0.0, f64::max);
     println!(
@@ -49,6 +66,9 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         gpu_ms.len()
     );
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
+    if args.animate {
+        println!("  {:<22}{:>10.3} ms  (median, CPU)", "animation update", stats.pose_ms);
+    }
     println!("  {:<22}{:>10.1} MiB", "peak RSS", stats.peak_rss_mb);
     if args.frame.stats {
         println!("{}", stats.to_json());

@@ -7,17 +7,25 @@ use super::setup::{ms_since, Session};
 use super::stats::{median, peak_rss_mb, ProcessClock, Stats};
 use glint::OffscreenTarget;
 
-/// Renders `frames` frames into `target`, each waited for, and returns the timings.
+/// Renders `frames` frames into `target`, each waited for, and returns the timings. With
+/// `animate`, each frame first poses the session's animation 1/60 s further on.
 pub fn render_frames(
     session: &mut Session,
     target: &OffscreenTarget,
     frames: u32,
     clock: &ProcessClock,
+    animate: bool,
 ) -> Result<(Stats, Vec<f64>)> {
     let mut cpu_ms = Vec::new();
     let mut gpu_ms = Vec::new();
+    let mut pose_ms = Vec::new();
     let mut first_frame_ms = 0.0;
     for i in 0..frames.max(1) {
+        if let (true, Some(animation)) = (animate, session.animation) {
+            let start = Instant::now();
+            session.scene.pose(Some((animation, i as f32 / 60.0)));
+            pose_ms.push(ms_since(start));
+        }
         let start = Instant::now();
         session.renderer.render(
             &session.scene,
@@ -41,6 +49,7 @@ pub fn render_frames(
         frame_cpu_ms: median(&cpu_ms),
         frames: cpu_ms.len(),
         peak_rss_mb: peak_rss_mb(),
+        pose_ms: median(&pose_ms),
     };
     Ok((stats, gpu_ms))
 }

@@ -38,18 +38,23 @@ pub struct StartOptions<'a> {
     pub skybox_by_default: bool,
     /// Sees the CPU scene before the upload consumes it (the viewer keeps its picking data).
     pub inspect: Option<&'a mut dyn FnMut(&Scene)>,
+    /// A scene built in code instead of SCENE (benchmarks' stress scenes).
+    pub scene: Option<(Scene, String)>,
 }
 
 /// Loads the scene (or builds the demo), creates the device and renderer and uploads.
 pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Session> {
-    let start = StartOptions { device: DeviceDesc::from_env(), skybox_by_default: false, inspect: None };
+    let start = StartOptions { device: DeviceDesc::from_env(), skybox_by_default: false, inspect: None, scene: None };
     start_with(scene_path, options, start)
 }
 
 pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: StartOptions<'_>) -> Result<Session> {
     let load_start = Instant::now();
     let environment_image = load_environment(&options.env)?;
-    let (scene, scene_name, scene_info) = load_scene(scene_path)?;
+    let (scene, scene_name, scene_info) = match start.scene {
+        Some((scene, name)) => (scene, name.clone(), format!("{name} (generated)\n")),
+        None => load_scene(scene_path)?,
+    };
     let load_ms = ms_since(load_start);
 
     // Everything that needs the CPU scene is decided before the upload consumes it.

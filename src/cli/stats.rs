@@ -17,13 +17,15 @@ pub struct Stats {
     pub frame_cpu_ms: f64,
     pub frames: usize,
     pub peak_rss_mb: f64,
+    /// Median CPU time of posing the animation per frame (`bench --animate`), else 0.
+    pub pose_ms: f64,
 }
 
 impl Stats {
     pub fn to_json(&self) -> String {
         format!(
-            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1}}}",
-            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb
+            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4}}}",
+            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms
         )
     }
 }

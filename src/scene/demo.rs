@@ -72,3 +72,44 @@ pub fn single_sphere(material: Material, lights: Vec<Light>, segments: u32) -> S
         ..Default::default()
     }
 }
+
+/// A benchmark scene: a 128 × 64 UV sphere (8,385 vertices) with `targets` morph targets
+/// (each pushes a band of latitude outwards) and one looping animation of all their weights.
+pub fn morph_stress(targets: usize) -> Scene {
+    use super::animation::{Animation, Channel, Interpolation, LocalTransform, Node, Property, Rig, Sampler};
+    use super::mesh::MorphTarget;
+    let mut mesh = Mesh::uv_sphere(1.0, 128, 64);
+    for t in 0..targets {
+        let centre = -1.0 + 2.0 * (t as f32 + 0.5) / targets as f32;
+        let deltas =
+            mesh.positions.iter().map(|p| *p * (0.3 * (-(p.y - centre).powi(2) * 40.0).exp())).collect::<Vec<_>>();
+        mesh.targets.push(MorphTarget { positions: deltas, ..Default::default() });
+    }
+    let keys = 16;
+    let times: Vec<f32> = (0..keys).map(|k| k as f32 * 0.25).collect();
+    let values: Vec<f32> =
+        (0..keys).flat_map(|k| (0..targets).map(move |t| if (k + t) % 4 == 0 { 1.0 } else { 0.0 })).collect();
+    let trs = LocalTransform::Trs { translation: Vec3::ZERO, rotation: glam::Quat::IDENTITY, scale: Vec3::ONE };
+    Scene {
+        meshes: vec![mesh],
+        materials: vec![Material::new("stress", Vec3::new(0.8, 0.5, 0.3), 0.0, 0.5)],
+        instances: vec![Instance { mesh: 0, material: 0, transform: Mat4::IDENTITY }],
+        rig: Rig {
+            nodes: vec![Node { parent: None, local: trs }],
+            order: vec![0],
+            instance_nodes: vec![0],
+            instance_skins: vec![None],
+            instance_weights: vec![vec![0.0; targets]],
+            skins: Vec::new(),
+        },
+        animations: vec![Animation {
+            name: "weights".into(),
+            channels: vec![Channel {
+                node: 0,
+                property: Property::Weights,
+                sampler: Sampler { interpolation: Interpolation::Linear, times, values },
+            }],
+        }],
+        ..Default::default()
+    }
+}

@@ -44,6 +44,14 @@ pub struct ViewArgs {
     #[arg(long)]
     pub no_vsync: bool,
 
+    /// Play animations during a scripted run too (they otherwise hold still at --time)
+    #[arg(long)]
+    pub play: bool,
+
+    /// Start with the skeleton overlay on (skinned scenes; drawn with the UI panel)
+    #[arg(long)]
+    pub skeleton: bool,
+
     /// Start with the UI panel hidden (H toggles it)
     #[arg(long)]
     pub hide_ui: bool,

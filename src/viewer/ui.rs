@@ -47,12 +47,14 @@ pub struct AnimationState {
     pub time: f32,
     pub playing: bool,
     pub speed: f32,
+    /// Draw the skins' bones over the view.
+    pub skeleton: bool,
 }
 
 impl AnimationState {
     pub fn new(clips: Vec<(String, f32)>, current: Option<usize>, time: f32, playing: bool) -> Self {
         let current = current.filter(|&i| i < clips.len());
-        Self { playing: playing && current.is_some(), clips, current, time, speed: 1.0 }
+        Self { playing: playing && current.is_some(), clips, current, time, speed: 1.0, skeleton: false }
     }
 
     /// Advances by `dt` seconds of wall time, looping over the clip.
@@ -87,6 +89,10 @@ pub struct SceneSummary<'a> {
     pub scene_lights: usize,
     /// The load in progress and when it started.
     pub loading: Option<(String, Instant)>,
+    /// Bones to draw (skeleton overlay), in physical pixels.
+    pub bones: &'a [(glam::Vec2, glam::Vec2)],
+    /// Whether the scene has skins (offers the skeleton toggle).
+    pub has_skins: bool,
 }
 
 impl ViewState {
@@ -151,10 +157,13 @@ pub fn panel(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary<'_>)
             status_line(ui, state, scene);
             ui.collapsing("Scene", |ui| scene_section(ui, scene, &mut actions));
             ui.collapsing("Environment", |ui| environment_section(ui, state, &mut actions));
-            if !state.animation.clips.is_empty() {
-                egui::CollapsingHeader::new("Animation")
-                    .default_open(true)
-                    .show(ui, |ui| animation_section(ui, &mut state.animation));
+            if !state.animation.clips.is_empty() || scene.has_skins {
+                egui::CollapsingHeader::new("Animation").default_open(true).show(ui, |ui| {
+                    animation_section(ui, &mut state.animation);
+                    if scene.has_skins {
+                        ui.checkbox(&mut state.animation.skeleton, "Skeleton overlay");
+                    }
+                });
             }
             ui.collapsing("Lights", |ui| lights_section(ui, state, scene));
             egui::CollapsingHeader::new("Image").default_open(true).show(ui, |ui| image_section(ui, state));
@@ -170,6 +179,19 @@ pub fn panel(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary<'_>)
             ui.small("Drag: orbit · right/middle or shift-drag: pan · wheel: zoom · double-click: focus · F: frame · 1–9: cameras · H: hide panel");
         });
     });
+    if !scene.bones.is_empty() {
+        // Clipped to what the panel leaves of the window: the 3D view.
+        let painter = ui
+            .ctx()
+            .layer_painter(egui::LayerId::new(egui::Order::Background, egui::Id::new("skeleton")))
+            .with_clip_rect(ui.available_rect_before_wrap());
+        let ppp = ui.ctx().pixels_per_point();
+        for (a, b) in scene.bones {
+            let (a, b) = (egui::pos2(a.x / ppp, a.y / ppp), egui::pos2(b.x / ppp, b.y / ppp));
+            painter.line_segment([a, b], Stroke::new(2.0, Color32::from_rgb(80, 220, 255)));
+            painter.circle_filled(b, 3.0, Color32::from_rgb(255, 220, 80));
+        }
+    }
     actions
 }
 

@@ -82,6 +82,7 @@ impl View {
             device: DeviceDesc { display: Some(display), ..DeviceDesc::from_env() },
             skybox_by_default: true,
             inspect: Some(&mut inspect),
+            scene: None,
         };
         let session = setup::start_with(args.scene.scene.as_deref(), &options, start)?;
         let (picker, bounds, cameras, cpu_lights) = inspected.expect("start_with inspects the scene");
@@ -99,9 +100,10 @@ impl View {
         let added = session.lights[scene_lights.len().min(session.lights.len())..].to_vec();
         let mut state = ViewState::new(session.settings, options.env.clone(), added);
         // Scripted runs hold the pose at --time (deterministic screenshots); otherwise play.
-        let scripted = args.frames.is_some() || args.screenshot.is_some();
+        let scripted = (args.frames.is_some() || args.screenshot.is_some()) && !args.play;
         state.animation =
             AnimationState::new(clips(&session.scene), session.animation, options.time.unwrap_or(0.0), !scripted);
+        state.animation.skeleton = args.skeleton;
         state.show_ui = !args.hide_ui;
         state.supported_msaa = [1, 2, 4, 8].into_iter().filter(|&m| renderer.supported_sample_count(m) == m).collect();
         let scene = LoadedScene {
@@ -312,7 +314,10 @@ impl View {
 
         let ui_frame = if self.state.show_ui {
             let mut actions = Vec::new();
+            let bones = if self.state.animation.skeleton { self.bones() } else { Vec::new() };
             let summary = SceneSummary {
+                bones: &bones,
+                has_skins: !self.scene.gpu.rig.skins.is_empty(),
                 name: &self.scene.name,
                 info: &self.scene.info,
                 cameras: self.scene.cameras.len(),
@@ -366,6 +371,34 @@ impl View {
             self.update_title(Some(wall));
         }
         Ok(true)
+    }
+
+    /// The skins' bones (joint to parent joint) projected to window pixels, current pose.
+    fn bones(&self) -> Vec<(Vec2, Vec2)> {
+        let rig = &self.scene.gpu.rig;
+        let animation = self.state.animation.pose().and_then(|(i, t)| self.scene.gpu.animations.get(i).map(|a| (a, t)));
+        let world = rig.world_transforms(animation);
+        let camera = self.controls.camera();
+        let viewport = self.viewport();
+        let clip_from_world = camera.projection(viewport.x / viewport.y.max(1.0)) * camera.view();
+        let project = |p: glam::Vec3| {
+            let c = clip_from_world * p.extend(1.0);
+            (c.w > 0.0).then(|| Vec2::new((c.x / c.w + 1.0) * 0.5 * viewport.x, (1.0 - c.y / c.w) * 0.5 * viewport.y))
+        };
+        let mut bones = Vec::new();
+        for skin in &rig.skins {
+            for &joint in &skin.joints {
+                let Some(parent) = rig.nodes.get(joint).and_then(|n| n.parent).filter(|p| skin.joints.contains(p))
+                else {
+                    continue;
+                };
+                let (a, b) = (world[parent].w_axis.truncate(), world[joint].w_axis.truncate());
+                if let (Some(a), Some(b)) = (project(a), project(b)) {
+                    bones.push((a, b));
+                }
+            }
+        }
+        bones
     }
 
     /// The environment the renderer binds this frame (none while IBL is off in the UI).

@@ -277,15 +277,11 @@ fn bad_animation_data_warns_or_errors_without_panicking() {
         .expect("a bad sampler only drops its channel");
     assert!(short.report.warnings.join("\n").contains("output values"), "{:?}", short.report.warnings);
 
-    let missing = load_slice(&animated_gltf(&[0.0, 1.0], &[0.0; 6], 7), None, Path::new("missing-node.gltf"));
-    let message = missing.err().map(|e| e.to_string()).unwrap_or_default();
-    let warned = load_slice(&animated_gltf(&[0.0, 1.0], &[0.0; 6], 7), None, Path::new("missing-node.gltf"))
-        .map(|i| i.report.warnings.join("\n"))
-        .unwrap_or_default();
-    assert!(
-        message.contains("missing-node.gltf") || warned.contains("node 7"),
-        "a channel on a missing node must be named: error '{message}', warnings '{warned}'"
-    );
+    // The gltf crate's own accessors would panic on this index; glint checks it first.
+    let missing = load_slice(&animated_gltf(&[0.0, 1.0], &[0.0; 6], 7), None, Path::new("missing-node.gltf"))
+        .expect("a channel on a missing node only drops the channel");
+    let warnings = missing.report.warnings.join("\n");
+    assert!(warnings.contains("node 7 does not exist"), "{warnings}");
 }
 
 /// A one-triangle skinned mesh whose vertex 2 names joint `joint` of a one-joint skin.

@@ -58,6 +58,10 @@ pub struct GpuScene {
     pub animations: Vec<crate::scene::animation::Animation>,
     /// Per skin, the current pose's joint matrices.
     joint_matrices: Vec<Vec<glam::Mat4>>,
+    /// The pose last applied, and whether the deformed vertex buffers still have to be
+    /// brought up to it (the pre-pass then runs once, not every frame).
+    posed: Option<Option<(usize, f32)>>,
+    deform_pending: std::cell::Cell<bool>,
     _textures: GpuTextures,
     _materials: Buffer,
     _pool: DescriptorPool,
@@ -164,6 +168,8 @@ impl GpuScene {
             rig: scene.rig.clone(),
             animations: scene.animations.clone(),
             joint_matrices: Vec::new(),
+            posed: None,
+            deform_pending: std::cell::Cell::new(true),
             _textures: textures,
             _materials: material_buffer,
             _pool: pool,
@@ -177,9 +183,11 @@ impl GpuScene {
     /// Poses the draws: animation `index` at `time` seconds, or the rest pose with `None`.
     /// Only CPU-side draw constants change (they are pushed per draw), so this is cheap.
     pub fn pose(&mut self, animation: Option<(usize, f32)>) {
-        if self.rig.instance_nodes.is_empty() {
-            return; // built in code: no hierarchy
+        if self.rig.instance_nodes.is_empty() || self.posed == Some(animation) {
+            return; // built in code (no hierarchy), or already in this pose
         }
+        self.posed = Some(animation);
+        self.deform_pending.set(true);
         let animation = animation.and_then(|(i, t)| self.animations.get(i).map(|a| (a, t)));
         let pose = self.rig.pose(animation);
         for draw in &mut self.draws {
@@ -196,8 +204,12 @@ impl GpuScene {
         self.joint_matrices = pose.joint_matrices;
     }
 
-    /// This frame's deformation work: one job per skinned or morphed draw.
-    pub(crate) fn deform_jobs(&self) -> Vec<DeformJob<'_>> {
+    /// This frame's deformation work: one job per skinned or morphed draw, or none when the
+    /// posed vertex buffers already hold the current pose. Taking the jobs marks them done.
+    pub(crate) fn take_deform_jobs(&self) -> Vec<DeformJob<'_>> {
+        if !self.deform_pending.replace(false) {
+            return Vec::new();
+        }
         self.draws
             .iter()
             .filter_map(|draw| {

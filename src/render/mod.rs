@@ -339,7 +339,7 @@ impl Renderer {
         );
 
         slot.time_begin(cmd);
-        self.deform.record(cmd, slot, &scene.deform_jobs())?;
+        self.deform.record(cmd, slot, &scene.take_deform_jobs())?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         let clear = clear_value(settings.background, settings.exposure);

@@ -164,7 +164,7 @@ fn build(container: &container::Container) -> Result<Import, String> {
     let gltf_scene = document.default_scene().or_else(|| document.scenes().next());
     let mut cameras = Vec::new();
     if let Some(gltf_scene) = gltf_scene {
-        let placed = nodes::place(&gltf_scene, &mesh_primitives)?;
+        let placed = nodes::place(&gltf_scene, &mesh_primitives, document.nodes().len())?;
         scene.instances = placed.instances;
         scene.rig = placed.rig;
         scene.rig.skins = skins(document, &container.buffers)?;

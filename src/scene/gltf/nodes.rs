@@ -15,32 +15,42 @@ pub struct Placed {
     pub lights: Vec<Light>,
 }
 
-fn local_transform(node: &gltf::Node<'_>) -> Mat4 {
+/// A node's rest transform as glTF gives it (TRS rotations normalised).
+fn local_transform(node: &gltf::Node<'_>) -> LocalTransform {
     match node.transform() {
-        gltf::scene::Transform::Matrix { matrix } => Mat4::from_cols_array_2d(&matrix),
-        gltf::scene::Transform::Decomposed { translation, rotation, scale } => Mat4::from_scale_rotation_translation(
-            Vec3::from(scale),
-            Quat::from_array(rotation).normalize(),
-            Vec3::from(translation),
-        ),
+        gltf::scene::Transform::Matrix { matrix } => LocalTransform::Matrix(Mat4::from_cols_array_2d(&matrix)),
+        gltf::scene::Transform::Decomposed { translation, rotation, scale } => LocalTransform::Trs {
+            translation: Vec3::from(translation),
+            rotation: Quat::from_array(rotation).normalize(),
+            scale: Vec3::from(scale),
+        },
     }
 }
 
-/// Walks the scene's node trees (parent × child, glTF 2.0 §3.5.3), depth-first.
-pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives) -> Result<Placed, String> {
-    let mut placed = Placed { instances: Vec::new(), rig: rig(scene), cameras: Vec::new(), lights: Vec::new() };
-    let mut stack: Vec<(gltf::Node<'_>, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
+/// Walks the scene's node trees (parent × child, glTF 2.0 §3.5.3), depth-first, placing
+/// instances, cameras and lights and recording the hierarchy in the rig (`node_count`: the
+/// document's nodes; those outside the scene keep an identity matrix and no parent).
+pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, node_count: usize) -> Result<Placed, String> {
+    let rig = Rig {
+        nodes: vec![Node { parent: None, local: LocalTransform::Matrix(Mat4::IDENTITY) }; node_count],
+        ..Default::default()
+    };
+    let mut placed = Placed { instances: Vec::new(), rig, cameras: Vec::new(), lights: Vec::new() };
+    let mut stack: Vec<(gltf::Node<'_>, Mat4, Option<usize>, usize)> =
+        scene.nodes().map(|n| (n, Mat4::IDENTITY, None, 0)).collect();
     let mut visited = 0usize;
-    while let Some((node, parent, depth)) = stack.pop() {
+    while let Some((node, parent_world, parent, depth)) = stack.pop() {
         visited += 1;
         if depth > 1024 || visited > 1_000_000 {
             return Err("the node hierarchy is too deep or cyclic".into());
         }
-        let world = parent * local_transform(&node);
-        placed.rig.order.push(node.index());
+        let local = local_transform(&node);
+        let world = parent_world * local.matrix();
         if !world.is_finite() {
             return Err(format!("node {} has a non-finite transform", node.index()));
         }
+        placed.rig.nodes[node.index()] = Node { parent, local };
+        placed.rig.order.push(node.index());
         if let Some(mesh) = node.mesh() {
             for &(mesh_index, material) in &meshes[mesh.index()] {
                 placed.instances.push(Instance { mesh: mesh_index, material, transform: world });
@@ -57,46 +67,10 @@ pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives) -> Result<Placed,
             placed.lights.push(light_from(&light, world));
         }
         for child in node.children() {
-            stack.push((child, world, depth + 1));
+            stack.push((child, world, Some(node.index()), depth + 1));
         }
     }
     Ok(placed)
-}
-
-/// Every node of the document with its parent (from the children lists) and rest transform;
-/// `order` and `instance_nodes` are filled by the walk in `place`.
-fn rig(scene: &gltf::Scene<'_>) -> Rig {
-    let document_nodes: Vec<gltf::Node<'_>> = match scene.nodes().next() {
-        Some(_) => {
-            let mut all = Vec::new();
-            let mut stack: Vec<gltf::Node<'_>> = scene.nodes().collect();
-            let mut seen = std::collections::HashSet::new();
-            while let Some(n) = stack.pop() {
-                if seen.insert(n.index()) {
-                    stack.extend(n.children());
-                    all.push(n);
-                }
-            }
-            all
-        }
-        None => Vec::new(),
-    };
-    let count = document_nodes.iter().map(|n| n.index() + 1).max().unwrap_or(0);
-    let mut nodes = vec![Node { parent: None, local: LocalTransform::Matrix(Mat4::IDENTITY) }; count];
-    for node in &document_nodes {
-        nodes[node.index()].local = match node.transform() {
-            gltf::scene::Transform::Matrix { matrix } => LocalTransform::Matrix(Mat4::from_cols_array_2d(&matrix)),
-            gltf::scene::Transform::Decomposed { translation, rotation, scale } => LocalTransform::Trs {
-                translation: Vec3::from(translation),
-                rotation: Quat::from_array(rotation).normalize(),
-                scale: Vec3::from(scale),
-            },
-        };
-        for child in node.children() {
-            nodes[child.index()].parent = Some(node.index());
-        }
-    }
-    Rig { nodes, ..Default::default() }
 }
 
 fn camera_from(camera: &gltf::Camera<'_>, world: Mat4) -> Camera {

@@ -113,16 +113,31 @@ pub fn image_barriers(device: &Device, cmd: vk::CommandBuffer, barriers: &[Image
     unsafe { device.raw.cmd_pipeline_barrier2(cmd, &info) };
 }
 
-/// Makes host writes to buffers visible to shaders (after a CPU write before a submit this is
-/// implicit in vkQueueSubmit; transfers to host reads need this explicit barrier).
-pub fn transfer_to_host_barrier(device: &Device, cmd: vk::CommandBuffer) {
+/// A global memory dependency from (stage, access) to (stage, access), for buffers.
+pub fn memory_barrier(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    (src_stage, src_access): (vk::PipelineStageFlags2, vk::AccessFlags2),
+    (dst_stage, dst_access): (vk::PipelineStageFlags2, vk::AccessFlags2),
+) {
     let barrier = vk::MemoryBarrier2::default()
-        .src_stage_mask(vk::PipelineStageFlags2::COPY)
-        .src_access_mask(vk::AccessFlags2::TRANSFER_WRITE)
-        .dst_stage_mask(vk::PipelineStageFlags2::HOST)
-        .dst_access_mask(vk::AccessFlags2::HOST_READ);
+        .src_stage_mask(src_stage)
+        .src_access_mask(src_access)
+        .dst_stage_mask(dst_stage)
+        .dst_access_mask(dst_access);
     let barriers = [barrier];
     let info = vk::DependencyInfo::default().memory_barriers(&barriers);
     // SAFETY: cmd is recording.
     unsafe { device.raw.cmd_pipeline_barrier2(cmd, &info) };
+}
+
+/// Makes transfer writes visible to host reads (host writes before a submit need no barrier:
+/// vkQueueSubmit makes them visible).
+pub fn transfer_to_host_barrier(device: &Device, cmd: vk::CommandBuffer) {
+    memory_barrier(
+        device,
+        cmd,
+        (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE),
+        (vk::PipelineStageFlags2::HOST, vk::AccessFlags2::HOST_READ),
+    );
 }

@@ -7,6 +7,7 @@ use std::sync::Arc;
 use ash::vk;
 use glam::Mat4;
 
+use crate::gpu::barrier::memory_barrier;
 use crate::gpu::buffer::BufferDesc;
 use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::frame::FrameSlot;
@@ -147,9 +148,6 @@ impl DeformPass {
             let joints: &[u8] = job.joints.map_or(&[0u8; 64], |j| bytemuck::cast_slice(j));
             let (joints_offset, joints_size) = slot.ring.push(joints)?;
             let set = slot.descriptors.allocate(&self.set_layout, "deform set")?;
-            fn whole(binding: u32, buffer: &Buffer) -> DescriptorWrite<'_> {
-                DescriptorWrite::StorageBuffer { binding, buffer, offset: 0, range: vk::WHOLE_SIZE }
-            }
             let b = job.buffers;
             write_descriptors(
                 device,
@@ -213,18 +211,7 @@ impl DeformPass {
     }
 }
 
-fn memory_barrier(
-    device: &Device,
-    cmd: vk::CommandBuffer,
-    (src_stage, src_access): (vk::PipelineStageFlags2, vk::AccessFlags2),
-    (dst_stage, dst_access): (vk::PipelineStageFlags2, vk::AccessFlags2),
-) {
-    let barrier = vk::MemoryBarrier2::default()
-        .src_stage_mask(src_stage)
-        .src_access_mask(src_access)
-        .dst_stage_mask(dst_stage)
-        .dst_access_mask(dst_access);
-    let barriers = [barrier];
-    // SAFETY: cmd is recording.
-    unsafe { device.raw.cmd_pipeline_barrier2(cmd, &vk::DependencyInfo::default().memory_barriers(&barriers)) };
+/// A whole buffer as a storage-buffer descriptor.
+fn whole(binding: u32, buffer: &Buffer) -> DescriptorWrite<'_> {
+    DescriptorWrite::StorageBuffer { binding, buffer, offset: 0, range: vk::WHOLE_SIZE }
 }

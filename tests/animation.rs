@@ -9,7 +9,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
 use glam::DQuat;
 use glint::scene::animation::Property;
@@ -160,17 +159,11 @@ fn interpolation_test_channels_match_appendix_c() {
 }
 
 fn glint(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_glint"))
-        .args(args)
-        .env("GLINT_VALIDATION", "1")
-        .env("XDG_RUNTIME_DIR", common::runtime_dir())
-        .env("XDG_CACHE_HOME", common::artefact_dir("animation-cache-home"))
-        .output()
-        .expect("run glint")
+    common::glint_command("animation-cache-home").args(args).output().expect("run glint")
 }
 
 fn rgb(path: &Path) -> Vec<u8> {
-    image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8().into_raw()
+    common::rgb(path).2
 }
 
 #[test]

@@ -7,14 +7,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 fn glint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_glint"))
-        .args(args)
-        .env("GLINT_VALIDATION", "1")
-        .env("XDG_RUNTIME_DIR", common::runtime_dir())
-        .env("XDG_CACHE_HOME", common::artefact_dir("cli-cache-home"))
-        .env_remove("RUST_BACKTRACE")
-        .output()
-        .expect("run the glint binary")
+    common::glint_command("cli-cache-home").args(args).output().expect("run the glint binary")
 }
 
 fn stderr(o: &Output) -> String {

@@ -7,7 +7,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
 const SIZE: u32 = 256;
 
@@ -80,22 +79,14 @@ const CASES: &[Case] = &[
 ];
 
 fn render(model: &Path, out: &Path, args: &[&str]) {
-    let result = Command::new(env!("CARGO_BIN_EXE_glint"))
+    let result = common::glint_command("golden-cache-home")
         .arg("render")
         .arg(model)
         .args(args)
         .args(["-o", out.to_str().unwrap(), "--size", &format!("{SIZE}x{SIZE}"), "--background", "0.18,0.18,0.18"])
-        .env("GLINT_VALIDATION", "1")
-        .env("XDG_RUNTIME_DIR", common::runtime_dir())
-        .env("XDG_CACHE_HOME", common::artefact_dir("golden-cache-home"))
         .output()
         .expect("run glint");
     assert!(result.status.success(), "{}: {}", model.display(), String::from_utf8_lossy(&result.stderr));
-}
-
-fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
-    let image = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8();
-    (image.width(), image.height(), image.into_raw())
 }
 
 #[test]
@@ -121,8 +112,8 @@ fn sample_models_match_goldens() {
             failures.push(format!("{}: no golden at {} (GLINT_BLESS=1 writes it)", case.name, golden.display()));
             continue;
         }
-        let (w, h, test) = rgb(&actual);
-        let (gw, gh, reference) = rgb(&golden);
+        let (w, h, test) = common::rgb(&actual);
+        let (gw, gh, reference) = common::rgb(&golden);
         assert_eq!((w, h), (gw, gh), "{}: size differs from the golden", case.name);
         let error = nv_flip::flip(
             nv_flip::FlipImageRgb8::with_data(gw, gh, &reference),

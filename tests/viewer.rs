@@ -49,15 +49,8 @@ impl Drop for Xvfb {
 }
 
 fn glint_command(display: &str, args: &[&str]) -> Command {
-    let mut command = Command::new(env!("CARGO_BIN_EXE_glint"));
-    command
-        .args(args)
-        .env("DISPLAY", display)
-        .env("GLINT_VALIDATION", "1")
-        .env("XDG_RUNTIME_DIR", common::runtime_dir())
-        .env("XDG_CACHE_HOME", common::artefact_dir("viewer-cache-home"))
-        .env_remove("WAYLAND_DISPLAY")
-        .env_remove("RUST_BACKTRACE");
+    let mut command = common::glint_command("viewer-cache-home");
+    command.args(args).env("DISPLAY", display).env_remove("WAYLAND_DISPLAY");
     command
 }
 
@@ -75,14 +68,9 @@ fn run_ok(display: &str, args: &[&str]) -> Output {
     out
 }
 
-fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
-    let image = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8();
-    (image.width(), image.height(), image.into_raw())
-}
-
 /// Mean FLIP between two PNGs of the same size, and whether they are bit-identical.
 fn compare(a: &Path, b: &Path) -> (f32, bool) {
-    let ((w, h, x), (w2, h2, y)) = (rgb(a), rgb(b));
+    let ((w, h, x), (w2, h2, y)) = (common::rgb(a), common::rgb(b));
     assert_eq!((w, h), (w2, h2), "{} and {} differ in size", a.display(), b.display());
     let error = nv_flip::flip(
         nv_flip::FlipImageRgb8::with_data(w, h, &x),

@@ -81,3 +81,21 @@ pub fn shared_assets() -> Option<std::path::PathBuf> {
     eprintln!("SKIPPED: no shared assets at {} (set GLINT_ASSETS)", dir.display());
     None
 }
+
+/// The `glint` binary with the validation layer on (any message exits 3), a private runtime
+/// directory, and an IBL cache under target/ named `cache`.
+pub fn glint_command(cache: &str) -> std::process::Command {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_glint"));
+    command
+        .env("GLINT_VALIDATION", "1")
+        .env("XDG_RUNTIME_DIR", runtime_dir())
+        .env("XDG_CACHE_HOME", artefact_dir(cache))
+        .env_remove("RUST_BACKTRACE");
+    command
+}
+
+/// A PNG's RGB8 pixels: (width, height, rows top to bottom).
+pub fn rgb(path: &std::path::Path) -> (u32, u32, Vec<u8>) {
+    let image = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8();
+    (image.width(), image.height(), image.into_raw())
+}

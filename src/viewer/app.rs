@@ -107,10 +107,7 @@ impl ApplicationHandler for App {
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
         let Some(view) = self.view.as_mut() else { return };
-        if let Err(e) = view.poll_loader() {
-            self.fail(event_loop, e);
-            return;
-        }
+        view.poll_loader();
         if self.script.is_running() {
             event_loop.set_control_flow(ControlFlow::Poll);
             view.window.request_redraw();

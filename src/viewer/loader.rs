@@ -76,7 +76,7 @@ pub enum Loaded {
 
 pub struct Loader {
     requests: Option<Sender<Request>>,
-    results: Receiver<(Request, Result<Loaded, String>, f64)>,
+    results: Receiver<(Result<Loaded, String>, f64)>,
     worker: Option<JoinHandle<()>>,
     /// The request in progress and when it started (for the progress indicator).
     pub busy: Option<(Request, Instant)>,
@@ -92,7 +92,7 @@ impl Loader {
                 for request in inbox {
                     let start = Instant::now();
                     let result = load(&device, &uploader, cache_dir.as_deref(), &request).map_err(|e| format!("{e:#}"));
-                    if outbox.send((request, result, start.elapsed().as_secs_f64() * 1e3)).is_err() {
+                    if outbox.send((result, start.elapsed().as_secs_f64() * 1e3)).is_err() {
                         break;
                     }
                 }
@@ -111,8 +111,8 @@ impl Loader {
         }
     }
 
-    /// A finished load, if any: (what, result, milliseconds).
-    pub fn poll(&mut self) -> Option<(Request, Result<Loaded, String>, f64)> {
+    /// A finished load, if any: (result, milliseconds).
+    pub fn poll(&mut self) -> Option<(Result<Loaded, String>, f64)> {
         let finished = self.results.try_recv().ok()?;
         self.busy = None;
         Some(finished)

@@ -214,15 +214,14 @@ impl View {
     }
 
     /// Applies finished loads. A failed load only sets the status; the old scene stays.
-    pub fn poll_loader(&mut self) -> Result<()> {
-        while let Some((request, result, ms)) = self.loader.poll() {
-            self.apply_load(request, result, ms);
+    pub fn poll_loader(&mut self) {
+        while let Some((result, ms)) = self.loader.poll() {
+            self.apply_load(result, ms);
             self.window.request_redraw();
         }
-        Ok(())
     }
 
-    fn apply_load(&mut self, request: Request, result: Result<Loaded, String>, ms: f64) {
+    fn apply_load(&mut self, result: Result<Loaded, String>, ms: f64) {
         match result {
             Ok(Loaded::Scene(scene)) => {
                 let aspect = self.viewport().x / self.viewport().y.max(1.0);
@@ -249,10 +248,7 @@ impl View {
                 self.state.ibl_on = true;
                 self.environment = Some(loaded.environment);
             }
-            Err(message) => {
-                let _ = request;
-                self.state.set_status(message, true);
-            }
+            Err(message) => self.state.set_status(message, true),
         }
     }
 

@@ -222,11 +222,6 @@ impl Rig {
         world
     }
 
-    /// Instance transforms (in `Scene::instances` order) at `time`.
-    pub fn instance_transforms(&self, animation: Option<(&Animation, f32)>) -> Vec<Mat4> {
-        self.pose(animation).transforms
-    }
-
     /// The full pose: instance transforms, joint matrices and morph weights.
     pub fn pose(&self, animation: Option<(&Animation, f32)>) -> Pose {
         let world = self.world_transforms(animation);
@@ -309,8 +304,8 @@ mod tests {
                 sampler: sampler(Interpolation::Linear, &[0.0, 1.0], &[0.0, 0.0, 0.0, 0.0, 2.0, 0.0]),
             }],
         };
-        let at_half = rig.instance_transforms(Some((&animation, 0.5)))[0];
+        let at_half = rig.pose(Some((&animation, 0.5))).transforms[0];
         assert!(at_half.transform_point3(Vec3::ZERO).abs_diff_eq(Vec3::new(1.0, 1.0, 0.0), 1e-6));
-        assert_eq!(rig.instance_transforms(None)[0].transform_point3(Vec3::ZERO), Vec3::new(2.0, 0.0, 0.0));
+        assert_eq!(rig.pose(None).transforms[0].transform_point3(Vec3::ZERO), Vec3::new(2.0, 0.0, 0.0));
     }
 }

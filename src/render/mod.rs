@@ -1,5 +1,6 @@
 //! `Renderer`: owns the passes and the frame slots, and draws a `GpuScene` into a
-//! `RenderTarget` the caller owns: pbr_forward → tonemap, in that fixed order.
+//! `RenderTarget` the caller owns: deform (skinning/morphs, when the pose changed) →
+//! pbr_forward → tonemap → the caller's overlay (`FrameHooks`), in that fixed order.
 
 pub mod deform;
 pub mod environment;

@@ -1,10 +1,12 @@
-//! Node animation (issue 6, first part: translation/rotation/scale channels).
+//! Keyframe animation: node translation/rotation/scale channels and morph-target weights.
 //! 1. InterpolationTest: every STEP/LINEAR/CUBICSPLINE channel sampled at 20 times (including
 //!    before the first and after the last key) equals the glTF 2.0 Appendix C formulas written
 //!    out here in f64, on key data read from the GLB by this test itself.
 //! 2. `glint render --time` poses the scene exactly: AnimatedCube at t = 0.25 s renders
 //!    bit-identically to a copy whose node has the hand-computed rotation and no animation.
 //! 3. Bad animation data gives warnings or one-sentence errors, never a panic.
+//! 4. Imported morph-weight channels (STEP/LINEAR/CUBICSPLINE) equal Appendix C in f64, and
+//!    `glint render --time` of them equals a copy of the file with those weights written in.
 
 mod common;
 
@@ -111,7 +113,7 @@ fn expected(interpolation: &str, times: &[f64], values: &[f64], width: usize, ro
 
 #[test]
 fn interpolation_test_channels_match_appendix_c() {
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     let path = assets.join("models/InterpolationTest/glTF-Binary/InterpolationTest.glb");
     let (doc, bin) = glb_chunks(&std::fs::read(&path).unwrap());
     let import = load(&path).unwrap_or_else(|e| panic!("{e}"));
@@ -168,7 +170,7 @@ fn rgb(path: &Path) -> Vec<u8> {
 
 #[test]
 fn render_time_poses_the_node_exactly() {
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     if common::gpu().is_none() {
         return;
     }
@@ -317,4 +319,95 @@ fn joint_index_out_of_range_is_a_clear_error() {
         load_slice(&skinned_gltf(3), None, Path::new("bad-joint.gltf")).err().expect("joint 3 of 1 is an error");
     let message = error.to_string();
     assert!(message.contains("bad-joint.gltf") && message.contains("joint 3"), "{message}");
+}
+
+const MORPH_TIMES: [f64; 4] = [0.0, 0.5, 1.0, 2.0];
+
+#[test]
+fn imported_morph_weight_channels_match_appendix_c() {
+    let (bytes, samplers) = common::fixtures::morph_box_gltf(None);
+    let import = load_slice(&bytes, None, Path::new("morph-box.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    assert!(import.report.warnings.is_empty(), "{:?}", import.report.warnings);
+    let rig = &import.scene.rig;
+    assert_eq!(rig.pose(None).weights[0], vec![0.1, 0.1], "mesh.weights are the rest pose");
+    let mut worst = 0.0f64;
+    for (animation, (interpolation, values)) in import.scene.animations.iter().zip(&samplers) {
+        assert_eq!(animation.channels.len(), 1, "{}", animation.name);
+        assert_eq!(animation.channels[0].property, Property::Weights);
+        for i in 0..25 {
+            let t = -0.3 + 2.6 * i as f64 / 24.0;
+            let want = expected(interpolation, &MORPH_TIMES, values, 2, false, t);
+            let got = &rig.pose(Some((animation, t as f32))).weights[0];
+            let error = (0..2).map(|c| (got[c] as f64 - want[c]).abs()).fold(0.0, f64::max);
+            worst = worst.max(error);
+            assert!(error < 1e-5, "{interpolation} at t = {t:.3}: {got:?} vs {want:?}");
+        }
+    }
+    println!("3 weight channels × 25 times: worst error {worst:.2e}");
+}
+
+#[test]
+fn render_time_plays_morph_weights_like_a_copy_with_the_weights_written_in() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let dir = common::artefact_dir("animation-morph");
+    let (bytes, samplers) = common::fixtures::morph_box_gltf(None);
+    let animated = dir.join("morph-box.gltf");
+    std::fs::write(&animated, &bytes).unwrap();
+    let view = ["--size", "96x96", "--orbit", "35,65,4", "--env", "none", "--msaa", "1"];
+    let render = |model: &Path, extra: &[&str], out: &Path| {
+        let mut all = vec!["render", model.to_str().unwrap(), "-o", out.to_str().unwrap()];
+        all.extend(view);
+        all.extend(extra);
+        let o = glint(&all);
+        assert!(o.status.success(), "{all:?}: {}", String::from_utf8_lossy(&o.stderr));
+        rgb(out)
+    };
+    let rest = render(&animated, &[], &dir.join("rest.png"));
+    for (animation, time) in [(0usize, 0.7f64), (1, 0.3), (1, 1.6), (2, 0.8), (2, 1.4)] {
+        let (interpolation, values) = &samplers[animation];
+        let w = expected(interpolation, &MORPH_TIMES, values, 2, false, time);
+        let copy = dir.join(format!("copy-{animation}-{time}.gltf"));
+        std::fs::write(&copy, common::fixtures::morph_box_gltf(Some([w[0], w[1]])).0).unwrap();
+        let (n, t) = (animation.to_string(), time.to_string());
+        let played = render(&animated, &["--animation", &n, "--time", &t], &dir.join(format!("played-{n}-{t}.png")));
+        let written = render(&copy, &[], &dir.join(format!("written-{n}-{t}.png")));
+        let off = played.iter().zip(&written).filter(|(a, b)| a.abs_diff(**b) > 2).count();
+        let moved = played.iter().zip(&rest).filter(|(a, b)| a.abs_diff(**b) > 8).count();
+        println!("{interpolation} t = {t}: weights {w:.4?}; {off} channels off the copy, {moved} moved from rest");
+        assert_eq!(off, 0, "{interpolation} at {t} s differs from the copy with weights {w:?}");
+        assert!(moved > 300, "{interpolation} at {t} s looks like the rest pose ({moved} channels differ)");
+    }
+}
+
+/// glTF 2.0 makes `channel.target.node` optional (KHR_animation_pointer leaves it out); the
+/// gltf crate's JSON model does not, and used to reject the whole file.
+#[test]
+fn a_channel_without_a_target_node_is_ignored_with_a_warning() {
+    let mut doc: Value =
+        serde_json::from_slice(&animated_gltf(&[0.0, 1.0], &[0.0, 0.0, 0.0, 0.0, 2.0, 0.0], 0)).unwrap();
+    let channels = doc["animations"][0]["channels"].as_array_mut().unwrap();
+    channels.insert(
+        0,
+        serde_json::json!({"sampler": 0, "target": {"path": "pointer",
+        "extensions": {"KHR_animation_pointer": {"pointer": "/nodes/0/translation"}}}}),
+    );
+    doc["extensionsUsed"] = serde_json::json!(["KHR_animation_pointer"]);
+    let bytes = doc.to_string().into_bytes();
+    let import = load_slice(&bytes, None, Path::new("pointer.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    let channels = &import.scene.animations[0].channels;
+    assert_eq!(channels.len(), 1, "the targeted channel still plays");
+    assert_eq!(channels[0].property, Property::Translation);
+    let warnings = import.report.warnings.join("\n");
+    assert!(warnings.contains("channel 0 (pointer): it has no target node"), "{warnings}");
+
+    // The same file through the command line: `glint info` succeeds and reports the warning.
+    let dir = common::artefact_dir("animation-pointer");
+    let file = dir.join("pointer.gltf");
+    std::fs::write(&file, &bytes).unwrap();
+    let out = glint(&["info", file.to_str().unwrap()]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("no target node"), "{stdout}");
 }

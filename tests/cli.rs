@@ -221,12 +221,7 @@ fn info_describes_a_model_and_rejects_bad_files() {
     let broken = dir.join("broken.glb");
     std::fs::write(&broken, b"glTF\x02\x00\x00\x00\x05\x00\x00\x00").unwrap();
     assert_one_sentence_error(&["info", broken.to_str().unwrap()], "broken.glb");
-    let assets = std::path::PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
-    let model = assets.join("models/BoxTextured/glTF-Binary/BoxTextured.glb");
-    if !model.exists() {
-        assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but {} is missing", model.display());
-        return;
-    }
+    let model = common::assets().join("models/BoxTextured/glTF-Binary/BoxTextured.glb");
     let out = glint(&["info", model.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = String::from_utf8_lossy(&out.stdout);
@@ -256,4 +251,43 @@ fn bake_writes_readable_ktx2_files() {
         assert_eq!((ktx.faces, ktx.levels.len()), (faces, levels), "{name}");
         assert!(ktx.metadata("glint.checksum").is_some(), "{name} has no checksum");
     }
+}
+
+#[test]
+fn negative_coordinates_as_separate_arguments_render_like_the_equals_form() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = common::artefact_dir("cli-negative");
+    let (spaced, joined) = (dir.join("spaced.png"), dir.join("joined.png"));
+    let common_args = ["--size", "96x64", "--env", "none", "--msaa", "1"];
+    let spaced_args = [
+        "--eye",
+        "-1.2,3,4",
+        "--target",
+        "-0.1,-0.2,0",
+        "--light",
+        "dir:-1,-1,-1:3",
+        "--env-rotation",
+        "-45",
+        "--exposure",
+        "1.5",
+    ];
+    let joined_args =
+        ["--eye=-1.2,3,4", "--target=-0.1,-0.2,0", "--light=dir:-1,-1,-1:3", "--env-rotation=-45", "--exposure=1.5"];
+    for (path, args) in [(&spaced, &spaced_args[..]), (&joined, &joined_args[..])] {
+        let mut all = vec!["render", "-o", path.to_str().unwrap()];
+        all.extend_from_slice(&common_args);
+        all.extend_from_slice(args);
+        let out = glint(&all);
+        assert!(out.status.success(), "{all:?}: {}", stderr(&out));
+    }
+    let (a, b) = (common::rgb(&spaced), common::rgb(&joined));
+    assert_eq!(a, b, "the two spellings give different images");
+    // And the camera really moved: the default framing differs.
+    let default_view = dir.join("default.png");
+    let mut all = vec!["render", "-o", default_view.to_str().unwrap()];
+    all.extend_from_slice(&common_args);
+    assert!(glint(&all).status.success());
+    assert_ne!(common::rgb(&default_view).2, a.2, "--eye had no effect");
 }

@@ -7,13 +7,13 @@ use std::path::PathBuf;
 
 use glint::scene::environment::EnvironmentImage;
 
-fn environments() -> Option<PathBuf> {
-    common::shared_assets().map(|dir| dir.join("environments"))
+fn environments() -> PathBuf {
+    common::assets().join("environments")
 }
 
 #[test]
 fn shared_panoramas_load_with_their_sizes() {
-    let Some(dir) = environments() else { return };
+    let dir = environments();
     for (file, size) in [
         ("studio_small_03_1k/studio_small_03_1k.hdr", (1024, 512)),
         ("rooitou_park_1k/rooitou_park_1k.hdr", (1024, 512)),
@@ -35,7 +35,7 @@ fn shared_panoramas_load_with_their_sizes() {
 fn outdoor_sky_is_brighter_above_than_below() {
     // An independent orientation check on real data: the sky (top rows) of the park panorama
     // carries far more radiance than the ground (bottom rows).
-    let Some(dir) = environments() else { return };
+    let dir = environments();
     let image = EnvironmentImage::load(&dir.join("rooitou_park_1k/rooitou_park_1k.hdr")).unwrap();
     let band = |rows: std::ops::Range<u32>| -> f64 {
         let mut sum = 0.0;

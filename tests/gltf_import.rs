@@ -30,7 +30,7 @@ fn model_files(assets: &Path) -> Vec<PathBuf> {
 
 #[test]
 fn every_sample_model_renders_validation_clean() {
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     let Some(device) = common::gpu() else { return };
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 96, 96).expect("target");
@@ -112,7 +112,7 @@ fn mutate(original: &[u8], i: usize, rng: &mut common::Rng) -> Vec<u8> {
 
 #[test]
 fn mutated_corpus_never_panics_or_hangs() {
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     let files: Vec<PathBuf> =
         model_files(&assets).into_iter().filter(|f| std::fs::metadata(f).is_ok_and(|m| m.len() < 600_000)).collect();
     assert!(!files.is_empty());
@@ -312,4 +312,35 @@ fn specular_glossiness_textures_convert_per_texel() {
     assert!((b0[0] as i32 - srgb(0.5) as i32).abs() <= 2 && (b0[2] as i32 - srgb(0.1) as i32).abs() <= 2, "{b0:?}");
     assert!((b1[0] as i32 - 255).abs() <= 3 && (b1[1] as i32 - srgb(0.71) as i32).abs() <= 6, "{b1:?}");
     assert_eq!((m.metallic, m.roughness), (1.0, 1.0), "factors are folded into the textures");
+}
+
+/// An outside reference for generated tangents: NormalTangentMirrorTest ships tangents written
+/// by its authoring tool, mirrored UV islands included. Glint's MikkTSpace tangents for the same
+/// geometry (TANGENT dropped) must agree in direction and handedness.
+#[test]
+fn generated_tangents_match_the_authored_ones_of_normal_tangent_mirror_test() {
+    let assets = common::assets();
+    let file = assets.join("models/NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf");
+    let import = load(&file).unwrap_or_else(|e| panic!("{e}"));
+    let (mut corners, mut same_sign, mut aligned) = (0usize, 0usize, 0usize);
+    for mesh in import.scene.meshes.iter().filter(|m| !m.tangents.is_empty()) {
+        let authored = mesh.unindexed();
+        let mut stripped = authored.clone();
+        stripped.tangents.clear();
+        let generated = glint::scene::tangents::generate_tangents(stripped, 0);
+        for (a, g) in authored.tangents.iter().zip(&generated.tangents) {
+            corners += 1;
+            same_sign += usize::from(a.w.signum() == g.w.signum());
+            aligned += usize::from(a.truncate().normalize().dot(g.truncate().normalize()) > 0.9);
+        }
+    }
+    assert!(corners > 1000, "only {corners} tangent-carrying corners");
+    let (sign, align) = (same_sign as f64 / corners as f64, aligned as f64 / corners as f64);
+    println!(
+        "{corners} corners: handedness agrees at {:.2} %, direction within 26° at {:.2} %",
+        sign * 100.0,
+        align * 100.0
+    );
+    assert!(sign > 0.99, "handedness agrees at only {:.2} % of corners", sign * 100.0);
+    assert!(align > 0.95, "direction agrees at only {:.2} % of corners", align * 100.0);
 }

@@ -1,4 +1,4 @@
-//! Issue 4, test 5: a mirror sphere in OpenEXR's orientation-labelled panorama
+//! Environment orientation: a mirror sphere in OpenEXR's orientation-labelled panorama
 //! (`environments/OrientationLatLong/OrientationLatLong.exr`) reflects each direction from where
 //! DESIGN.md's convention puts it: u = 0.5 + atan2(d.z, d.x) / 2π, v = 0.5 + asin(d.y) / π,
 //! v = 1 on the top row. The expected picture is traced on the CPU from that formula (written out
@@ -94,7 +94,7 @@ fn reflections(camera: &Camera) -> Vec<Option<DVec3>> {
 #[test]
 fn mirror_sphere_reflects_the_labelled_map_where_design_md_puts_it() {
     let Some(device) = common::gpu() else { return };
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     let path = assets.join("environments/OrientationLatLong/OrientationLatLong.exr");
     let env = EnvironmentImage::load(&path).expect("the orientation map loads");
     let mut renderer = Renderer::new(&device).expect("renderer");

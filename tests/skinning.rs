@@ -12,7 +12,7 @@ use glint::{Camera, FrameSettings, OffscreenTarget, Renderer};
 
 #[test]
 fn gpu_deformation_matches_the_f64_oracle() {
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     let Some(device) = common::gpu() else { return };
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 32, 32).expect("target");

@@ -92,7 +92,7 @@ fn model(assets: &Path, name: &str) -> PathBuf {
 }
 
 fn setup() -> Option<(Xvfb, PathBuf, PathBuf)> {
-    let assets = common::shared_assets()?;
+    let assets = common::assets();
     common::gpu()?;
     let xvfb = Xvfb::start()?;
     let dir = common::artefact_dir(&format!("viewer-{}", std::process::id()));
@@ -262,4 +262,43 @@ fn playing_fox_for_300_frames_is_validation_clean() {
     let json = stdout.lines().find(|l| l.starts_with('{')).expect("--stats prints a JSON line");
     println!("{json}");
     assert!(json.contains("\"frames\":300"), "{json}");
+}
+
+#[test]
+fn viewer_and_bench_play_imported_morph_weights_like_render() {
+    let Some((xvfb, _assets, dir)) = setup() else { return };
+    let (bytes, _) = common::fixtures::morph_box_gltf(None);
+    let file = dir.join("morph-box.gltf");
+    std::fs::write(&file, bytes).unwrap();
+    let file = file.to_str().unwrap();
+    let view = ["--size", "96x96", "--orbit", "35,65,4", "--env", "none", "--no-skybox", "--animation", "2"];
+    let (shown, expected, rest) =
+        (dir.join("morph-view.png"), dir.join("morph-render.png"), dir.join("morph-rest.png"));
+    let with = |first: &[&str], out: &Path| -> Vec<String> {
+        // `first` ends with the output flag (--screenshot / -o): the shared view options go
+        // before it, the path after it.
+        let (flag, head) = first.split_last().expect("an output flag");
+        let mut args: Vec<String> = head.iter().chain(&view).chain([flag]).map(|s| s.to_string()).collect();
+        args.push(out.to_str().unwrap().to_string());
+        args
+    };
+    let run = |args: Vec<String>| {
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        run_ok(&xvfb.display, &refs)
+    };
+    run(with(&["view", file, "--time", "1.4", "--frames", "2", "--hide-ui", "--screenshot"], &shown));
+    run(with(&["render", file, "--time", "1.4", "-o"], &expected));
+    run(with(&["render", file, "-o"], &rest));
+    assert_same_image(&shown, &expected, "the viewer poses morph weights as glint render does");
+    let (_, _, posed) = common::rgb(&expected);
+    let moved = posed.iter().zip(common::rgb(&rest).2).filter(|(a, b)| a.abs_diff(*b) > 8).count();
+    assert!(moved > 300, "the pose at 1.4 s must differ from the rest pose ({moved} channels)");
+
+    // bench advances the clip every frame through the same path.
+    let out = run_ok(
+        &xvfb.display,
+        &["bench", file, "--size", "64x64", "--env", "none", "--animate", "--frames", "5", "--stats"],
+    );
+    let stdout = text(&out.stdout);
+    assert!(stdout.lines().any(|l| l.starts_with('{') && l.contains("\"frames\":5")), "{stdout}");
 }

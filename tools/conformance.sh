@@ -3,10 +3,10 @@
 # camera 0, else the auto-framed front view) and the same default lights, and writes the
 # images plus a Markdown table to target/conformance/. Compare each image with the model's
 # screenshot/ folder by eye.
-#   usage: tools/conformance.sh [GLINT_ASSETS]   (default ../shared/assets)
+#   usage: tools/conformance.sh [ASSETS]   (default: the repository's assets/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-assets="${1:-${GLINT_ASSETS:-../shared/assets}}"
+assets="${1:-assets}"
 out=target/conformance
 mkdir -p "$out"
 cargo build --release --quiet

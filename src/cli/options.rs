@@ -108,7 +108,7 @@ pub struct FrameOptions {
     pub env: String,
 
     /// Scale of the image-based lighting
-    #[arg(long, value_name = "F", default_value_t = 1.0, value_parser = parse_non_negative)]
+    #[arg(long, allow_hyphen_values = true, value_name = "F", default_value_t = 1.0, value_parser = parse_non_negative)]
     pub env_intensity: f32,
 
     /// Turn off multiple-scattering energy compensation of the IBL specular term
@@ -124,7 +124,7 @@ pub struct FrameOptions {
     pub no_cache: bool,
 
     /// Rotate the environment about +Y, degrees (positive turns +Z towards +X, like --orbit's θ)
-    #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = parse_any_f32)]
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG", default_value_t = 0.0, value_parser = parse_any_f32)]
     pub env_rotation: f32,
 
     /// Draw the environment as the background (needs --env) [default: off in render]
@@ -136,7 +136,7 @@ pub struct FrameOptions {
     pub no_skybox: bool,
 
     /// Blur the skybox to this roughness (0..1; implies --skybox)
-    #[arg(long, value_name = "ROUGHNESS", value_parser = parse_unit)]
+    #[arg(long, allow_hyphen_values = true, value_name = "ROUGHNESS", value_parser = parse_unit)]
     pub skybox_blur: Option<f32>,
 
     /// Use the scene's glTF camera N (0-based) [default: camera 0 if the scene has one]
@@ -145,23 +145,23 @@ pub struct FrameOptions {
 
     /// Orbit camera around the target: azimuth θ from +Z towards +X and polar angle φ from +Y
     /// in degrees, distance in metres
-    #[arg(long, value_name = "THETA,PHI,RADIUS", value_parser = parse_orbit, conflicts_with = "eye")]
+    #[arg(long, allow_hyphen_values = true, value_name = "THETA,PHI,RADIUS", value_parser = parse_orbit, conflicts_with = "eye")]
     pub orbit: Option<(f32, f32, f32)>,
 
     /// Camera position in world space (metres)
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3)]
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z", value_parser = parse_vec3)]
     pub eye: Option<Vec3>,
 
     /// Look-at point [default: centre of the scene's bounding box]
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3)]
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,Z", value_parser = parse_vec3)]
     pub target: Option<Vec3>,
 
     /// Vertical field of view in degrees
-    #[arg(long, value_name = "DEG", default_value_t = 45.0, value_parser = parse_fov)]
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG", default_value_t = 45.0, value_parser = parse_fov)]
     pub fov: f32,
 
     /// Linear exposure multiplier applied before tone mapping
-    #[arg(long, value_name = "F", default_value_t = 1.0, value_parser = parse_positive)]
+    #[arg(long, allow_hyphen_values = true, value_name = "F", default_value_t = 1.0, value_parser = parse_positive)]
     pub exposure: f32,
 
     /// Tone mapper
@@ -183,12 +183,12 @@ pub struct FrameOptions {
 
     /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
     /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z
-    #[arg(long, value_name = "dir:X,Y,Z:LUX", value_parser = parse_light)]
+    #[arg(long, allow_hyphen_values = true, value_name = "dir:X,Y,Z:LUX", value_parser = parse_light)]
     pub light: Vec<Light>,
 
     /// Background when no skybox is drawn: `transparent` (PNG alpha = coverage) or linear
     /// R,G,B radiance [default: transparent; the demo scene uses a neutral grey]
-    #[arg(long, value_name = "transparent|R,G,B", value_parser = parse_background)]
+    #[arg(long, allow_hyphen_values = true, value_name = "transparent|R,G,B", value_parser = parse_background)]
     pub background: Option<Background>,
 
     /// Show one shading term instead of the final image
@@ -196,7 +196,7 @@ pub struct FrameOptions {
     pub debug_view: DebugViewArg,
 
     /// Pose the scene's animation at this time, seconds (clamped to its keys)
-    #[arg(long, value_name = "SECONDS", value_parser = parse_non_negative)]
+    #[arg(long, allow_hyphen_values = true, value_name = "SECONDS", value_parser = parse_non_negative)]
     pub time: Option<f32>,
 
     /// Which animation --time poses (or the viewer plays): index or name [default: 0]
@@ -378,5 +378,52 @@ mod tests {
         assert!(parse_background("red").is_err());
         assert!(parse_msaa("3").is_err());
         assert_eq!(parse_msaa("8"), Ok(8));
+    }
+
+    /// Parses `glint SUB ARGS…` and returns its frame options.
+    fn frame_options(sub: &str, args: &[&str]) -> Result<FrameOptions, String> {
+        use clap::Parser;
+        let mut argv = vec!["glint", sub];
+        argv.extend_from_slice(args);
+        if sub == "render" {
+            argv.extend_from_slice(&["-o", "out.png"]);
+        }
+        let cli = crate::cli::Cli::try_parse_from(argv).map_err(|e| e.to_string())?;
+        Ok(match cli.command {
+            crate::cli::Command::Render(a) => a.frame,
+            crate::cli::Command::Bench(a) => a.frame,
+            crate::cli::Command::View(a) => a.frame,
+            other => panic!("not a rendering subcommand: {other:?}"),
+        })
+    }
+
+    #[test]
+    fn negative_numbers_are_values_in_every_subcommand() {
+        for sub in ["render", "view", "bench"] {
+            let parse = |args: &[&str]| frame_options(sub, args).unwrap_or_else(|e| panic!("{sub} {args:?}: {e}"));
+            assert_eq!(parse(&["--eye", "-1.2,3,4"]).eye, Some(Vec3::new(-1.2, 3.0, 4.0)));
+            assert_eq!(parse(&["--target", "-0.5,-1,-2"]).target, Some(Vec3::new(-0.5, -1.0, -2.0)));
+            assert_eq!(parse(&["--orbit", "-30,-60,2"]).orbit, Some((-30.0, -60.0, 2.0)));
+            assert_eq!(parse(&["--env-rotation", "-90"]).env_rotation, -90.0);
+            let lights = parse(&["--light", "dir:-1,-2,-3:4", "--light", "point:-1,2,-3:10"]).light;
+            assert_eq!(lights[0].direction, Vec3::new(-1.0, -2.0, -3.0).normalize());
+            assert_eq!(lights[1].position, Vec3::new(-1.0, 2.0, -3.0));
+            assert_eq!(parse(&["--exposure", "2.5"]).exposure, 2.5);
+            assert_eq!(parse(&["--time", "0.3"]).time, Some(0.3));
+            // The same values spelled with `=` parse identically.
+            assert_eq!(parse(&["--eye=-1.2,3,4"]).eye, parse(&["--eye", "-1.2,3,4"]).eye);
+            // Out-of-range negatives reach the option's own parser, which names the problem
+            // (not clap's "unexpected argument").
+            for (option, value, message) in [
+                ("--exposure", "-1", "must be positive"),
+                ("--background", "-0.1,0.2,0.3", "must not be negative"),
+                ("--time", "-0.3", "must not be negative"),
+                ("--env-intensity", "-2", "must not be negative"),
+                ("--orbit", "-30,60,-2", "radius must be positive"),
+            ] {
+                let error = frame_options(sub, &[option, value]).expect_err(option);
+                assert!(error.contains(message), "{sub} {option} {value}: {error}");
+            }
+        }
     }
 }

@@ -244,7 +244,7 @@ pub fn framing_camera(bounds: &glint::scene::bounds::Aabb, fov: f32, aspect: f32
     Camera::framing(bounds, 0.0, phi, fov, aspect)
 }
 
-/// Without image-based lighting (issue #4) a scene without lights would render black, so one
+/// Without image-based lighting (`--env none`) a scene without lights would render black, so one
 /// gets a neutral two-light rig tied to the camera: a key from the upper left and a dimmer fill
 /// from the right, both white directional lights.
 pub fn default_lights(camera: &Camera) -> Vec<Light> {

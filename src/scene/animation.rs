@@ -201,7 +201,7 @@ impl Rig {
     pub fn world_transforms(&self, animation: Option<(&Animation, f32)>) -> Vec<Mat4> {
         let mut locals: Vec<LocalTransform> = self.nodes.iter().map(|n| n.local).collect();
         if let Some((animation, time)) = animation {
-            for channel in &animation.channels {
+            for channel in animation.channels.iter().filter(|c| c.property != Property::Weights) {
                 let Some(LocalTransform::Trs { translation, rotation, scale }) = locals.get_mut(channel.node) else {
                     continue; // matrix nodes are not animatable (glTF 2.0 §3.11); checked at import
                 };
@@ -210,7 +210,7 @@ impl Rig {
                     Property::Translation => *translation = v.truncate(),
                     Property::Rotation => *rotation = Quat::from_vec4(v).normalize(),
                     Property::Scale => *scale = v.truncate(),
-                    Property::Weights => {}
+                    Property::Weights => {} // filtered out above; `pose` applies them
                 }
             }
         }

@@ -25,12 +25,17 @@ impl mikktspace::Geometry for Geometry<'_> {
         self.mesh.normals[self.mesh.indices[face * 3 + vert] as usize].to_array()
     }
     fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
-        self.uvs[self.mesh.indices[face * 3 + vert] as usize].to_array()
+        // MikkTSpace's bitangent follows increasing v, with v growing up the image (OpenGL
+        // texture space); glTF's v grows down the image (§3.8.4.1) and its normal maps' green
+        // points up it (§3.9.3). Flipping v hands MikkTSpace the orientation the maps were baked
+        // in, so its sign comes out as glTF's (what Blender's glTF exporter does, too).
+        let uv = self.uvs[self.mesh.indices[face * 3 + vert] as usize];
+        [uv.x, 1.0 - uv.y]
     }
     fn set_tangent_encoded(&mut self, tangent: [f32; 4], face: usize, vert: usize) {
         let index = self.mesh.indices[face * 3 + vert] as usize;
         // glTF's bitangent is cross(normal, tangent.xyz) * w; MikkTSpace's sign uses the same
-        // convention.
+        // convention (for the flipped v of `tex_coord`).
         self.tangents[index] = Vec4::from(tangent);
     }
 }
@@ -59,9 +64,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn quad_in_xy_plane_gets_plus_x_tangent() {
-        // u grows along +X and v along −Y (glTF UV origin top-left): tangent +X. The bitangent
-        // cross(N, T)·w must point along +v, i.e. −Y, so w = −1 for N = +Z.
+    fn quad_in_xy_plane_gets_plus_x_tangent_and_green_up() {
+        // u grows along +X and v along −Y (glTF UV origin top-left): tangent +X. A normal map's
+        // green points up the image, towards decreasing v, i.e. +Y here, so the bitangent
+        // cross(N, T)·w must be +Y and w = +1 for N = +Z (glTF 2.0 §3.9.3).
         let mesh = Mesh {
             positions: vec![
                 Vec3::new(0.0, 0.0, 0.0),
@@ -78,6 +84,30 @@ mod tests {
         let mesh = generate_tangents(mesh, 0);
         for t in &mesh.tangents {
             assert!((t.truncate() - Vec3::X).length() < 1e-5, "{t:?}");
+            assert_eq!(t.w, 1.0);
+            let bitangent = Vec3::Z.cross(t.truncate()) * t.w;
+            assert!((bitangent - Vec3::Y).length() < 1e-5, "{bitangent:?}");
+        }
+    }
+
+    #[test]
+    fn mirrored_u_flips_the_handedness() {
+        // u grows along −X: tangent −X; green still points up the image (+Y), so w = −1.
+        let mesh = Mesh {
+            positions: vec![
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+            ],
+            normals: vec![Vec3::Z; 4],
+            uv0: vec![Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0), Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0)],
+            indices: vec![0, 1, 2, 0, 2, 3],
+            ..Default::default()
+        }
+        .unindexed();
+        for t in &generate_tangents(mesh, 0).tangents {
+            assert!((t.truncate() + Vec3::X).length() < 1e-5, "{t:?}");
             assert_eq!(t.w, -1.0);
         }
     }

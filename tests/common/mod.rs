@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod fixtures;
+
 use std::sync::Arc;
 
 use glint::gpu::{Device, DeviceDesc};
@@ -70,16 +72,13 @@ impl Rng {
     }
 }
 
-/// The shared assets folder (`GLINT_ASSETS`, default `../shared/assets`), or `None` (test
-/// skipped, with a notice) when it is absent — except under `CI=true`, where that fails.
-pub fn shared_assets() -> Option<std::path::PathBuf> {
-    let dir = std::path::PathBuf::from(std::env::var("GLINT_ASSETS").unwrap_or_else(|_| "../shared/assets".into()));
-    if dir.join("models").is_dir() {
-        return Some(dir);
-    }
-    assert!(std::env::var("CI").as_deref() != Ok("true"), "CI=true but no shared assets at {}", dir.display());
-    eprintln!("SKIPPED: no shared assets at {} (set GLINT_ASSETS)", dir.display());
-    None
+/// The repository's own `assets/`: the sample models, environments and render-fidelity data
+/// every test reads (assets/README.md lists their sources and licences). A clone always has it,
+/// so no test skips for want of data.
+pub fn assets() -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets");
+    assert!(dir.join("models").is_dir(), "{} has no models/: the checkout is incomplete", dir.display());
+    dir
 }
 
 /// The `glint` binary with the validation layer on (any message exits 3), a private runtime

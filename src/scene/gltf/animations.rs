@@ -1,6 +1,7 @@
 //! glTF animations → `scene::animation`. A channel that cannot be played (bad keys, a node
-//! outside the scene, a matrix-transformed node, morph weights) is dropped with a warning
-//! naming it; the rest of the file still loads.
+//! outside the scene, TRS on a matrix-transformed node, weights that do not match the node's
+//! morph targets, no target node) is dropped with a warning naming it; the rest of the file
+//! still loads.
 
 use super::accessor::read_f32;
 use crate::scene::animation::{Animation, Channel, Interpolation, LocalTransform, Property, Rig, Sampler};
@@ -30,18 +31,6 @@ pub fn import(document: &gltf::Document, buffers: &[Vec<u8>], rig: &Rig, warning
         }
         animations.push(Animation { name, channels });
     }
-    let morphs = document
-        .as_json()
-        .animations
-        .iter()
-        .flat_map(|a| &a.channels)
-        .filter(|c| {
-            c.target.path == gltf::json::validation::Checked::Valid(gltf::animation::Property::MorphTargetWeights)
-        })
-        .count();
-    if morphs > 0 {
-        warnings.push(format!("{morphs} morph-weight channel(s) are not played yet (morph targets, issue #6)"));
-    }
     animations
 }
 
@@ -56,14 +45,21 @@ fn import_channel(
         gltf::animation::Property::Scale => Property::Scale,
         gltf::animation::Property::MorphTargetWeights => Property::Weights,
     };
-    let node = channel.target().node().index();
+    let target = channel.target().node();
+    let node = target.index();
+    let in_scene = rig.order.contains(&node);
     match rig.nodes.get(node).map(|n| n.local) {
         None => return Err(format!("node {node} is not in the scene")),
-        Some(LocalTransform::Matrix(_)) if rig.order.contains(&node) => {
+        _ if !in_scene => return Err(format!("node {node} is not in the scene")),
+        // Morph weights belong to the node's mesh, whatever its transform (glTF 2.0 §3.11).
+        Some(LocalTransform::Matrix(_)) if property != Property::Weights => {
             return Err(format!("node {node} has a matrix transform, which cannot be animated"));
         }
-        Some(LocalTransform::Matrix(_)) => return Err(format!("node {node} is not in the scene")),
-        Some(LocalTransform::Trs { .. }) => {}
+        Some(_) => {}
+    }
+    let targets = target.mesh().map_or(0, |m| m.primitives().map(|p| p.morph_targets().len()).max().unwrap_or(0));
+    if property == Property::Weights && targets == 0 {
+        return Err(format!("node {node} animates morph weights but its mesh has no morph targets"));
     }
     let sampler = channel.sampler();
     let interpolation = match sampler.interpolation() {
@@ -82,8 +78,17 @@ fn import_channel(
             }
             width
         }
-        // SCALAR outputs: one weight per morph target per key.
-        Property::Weights => sampler.width(),
+        // SCALAR outputs: one weight per morph target per key (§3.11).
+        Property::Weights => {
+            if sampler.width() != targets || !sampler.values.len().is_multiple_of(sampler.times.len().max(1)) {
+                return Err(format!(
+                    "the sampler has {} weights for {} keys but node {node}'s mesh has {targets} morph targets",
+                    sampler.values.len(),
+                    sampler.times.len()
+                ));
+            }
+            targets
+        }
     };
     sampler.validate(width)?;
     Ok(Some(Channel { node, property, sampler }))

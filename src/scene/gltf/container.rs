@@ -22,6 +22,8 @@ pub struct Container {
     pub extensions_required: Vec<String>,
     pub buffers: Vec<Vec<u8>>,
     pub base_dir: Option<PathBuf>,
+    /// What parsing had to leave out (animation channels without a target node).
+    pub warnings: Vec<String>,
 }
 
 /// Checks the GLB header and chunk table before the `gltf` crate sees them (it computes
@@ -73,7 +75,8 @@ pub fn parse(bytes: &[u8], base_dir: Option<&Path>) -> Result<Container, String>
     } else if bytes.len() >= 4 && !bytes.iter().take(64).any(|b| *b == b'{') {
         return Err("this is neither glTF JSON nor a GLB container".into());
     }
-    let gltf = super::guard::catch(|| gltf::Gltf::from_slice_without_validation(bytes))
+    let (bytes, warnings) = super::untargeted_channels::remove(bytes);
+    let gltf = super::guard::catch(|| gltf::Gltf::from_slice_without_validation(&bytes))
         .map_err(|panic| format!("the glTF parser failed ({panic})"))?
         .map_err(describe_gltf_error)?;
     let blob = gltf.blob;
@@ -93,7 +96,7 @@ pub fn parse(bytes: &[u8], base_dir: Option<&Path>) -> Result<Container, String>
         .map_err(|panic| format!("the glTF validator failed ({panic})"))?
         .map_err(describe_gltf_error)?;
     let buffers = load_buffers(&document, blob, base_dir)?;
-    Ok(Container { document, extensions_required, buffers, base_dir: base_dir.map(Path::to_path_buf) })
+    Ok(Container { document, extensions_required, buffers, base_dir: base_dir.map(Path::to_path_buf), warnings })
 }
 
 fn describe_gltf_error(e: gltf::Error) -> String {

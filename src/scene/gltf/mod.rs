@@ -12,6 +12,7 @@ mod materials;
 mod mesh;
 mod nodes;
 pub mod spec_gloss;
+mod untargeted_channels;
 
 use std::path::{Path, PathBuf};
 
@@ -111,7 +112,7 @@ fn check_skinned_instances(scene: &Scene) -> Result<(), String> {
 
 fn build(container: &container::Container) -> Result<Import, String> {
     let document = &container.document;
-    let mut warnings = Vec::new();
+    let mut warnings = container.warnings.clone();
     for used in document.extensions_used() {
         if !SUPPORTED_EXTENSIONS.contains(&used) {
             warnings.push(format!("extension {used} is not supported and is ignored"));

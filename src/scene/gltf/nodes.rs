@@ -56,7 +56,10 @@ pub fn place(scene: &gltf::Scene<'_>, meshes: &MeshPrimitives, node_count: usize
                 placed.instances.push(Instance { mesh: mesh_index, material, transform: world });
                 placed.rig.instance_nodes.push(node.index());
                 placed.rig.instance_skins.push(node.skin().map(|s| s.index()));
-                let weights = node.weights().or_else(|| mesh.weights()).map(<[f32]>::to_vec).unwrap_or_default();
+                // node.weights, else mesh.weights, else zeros, one per morph target (§3.7.2.2).
+                let targets = mesh.primitives().map(|p| p.morph_targets().len()).max().unwrap_or(0);
+                let mut weights = node.weights().or_else(|| mesh.weights()).map(<[f32]>::to_vec).unwrap_or_default();
+                weights.resize(targets.max(weights.len()), 0.0);
                 placed.rig.instance_weights.push(weights);
             }
         }

@@ -73,6 +73,8 @@ pub const DEFORM_GROUP_SIZE: u32 = 64;
 pub const VERTEX_FLOATS: u32 = 18;
 pub const BINDING_MIP_DESTINATION: u32 = 1;
 pub const SPEC_MIP_ENCODE_SRGB: u32 = 0;
+/// prefilter.comp: integrate by quadrature over a mip level instead of importance sampling.
+pub const SPEC_PREFILTER_QUADRATURE: u32 = 0;
 /// Workgroup edge of the 2D compute passes.
 pub const COMPUTE_TILE: u32 = 8;
 
@@ -109,13 +111,17 @@ pub const BINDING_BAKE_SOURCE: u32 = 0;
 pub const BINDING_BAKE_DESTINATION: u32 = 1;
 /// Edge of the environment cube's level 0.
 pub const ENVIRONMENT_CUBE_SIZE: u32 = 512;
-/// Edge of the irradiance cube and its cosine samples per texel.
+/// Edge of the irradiance cube, and the face edge of the environment mip level its quadrature
+/// sums over (every texel of that level, 6 × 32² = 6,144 per irradiance texel).
 pub const IRRADIANCE_SIZE: u32 = 32;
-pub const IRRADIANCE_SAMPLES: u32 = 512;
+pub const IRRADIANCE_SOURCE_SIZE: u32 = 32;
 /// Edge of the prefiltered specular cube's level 0 (levels: log2 + 1) and the GGX samples of
 /// level 1 (each further level takes 4× as many, up to 1,024).
 pub const PREFILTER_SIZE: u32 = 256;
 pub const PREFILTER_SAMPLES: u32 = 128;
+/// Levels at least this rough are integrated by quadrature over the environment level with
+/// IRRADIANCE_SOURCE_SIZE² faces (their lobes span tens of its texels) instead of sampled.
+pub const PREFILTER_QUADRATURE_ROUGHNESS: f32 = 0.5;
 
 /// Vertex input locations.
 pub const LOCATION_POSITION: u32 = 0;
@@ -173,6 +179,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("VERTEX_FLOATS", VERTEX_FLOATS),
     ("BINDING_MIP_DESTINATION", BINDING_MIP_DESTINATION),
     ("SPEC_MIP_ENCODE_SRGB", SPEC_MIP_ENCODE_SRGB),
+    ("SPEC_PREFILTER_QUADRATURE", SPEC_PREFILTER_QUADRATURE),
     ("COMPUTE_TILE", COMPUTE_TILE),
     ("BRDF_LUT_SIZE", BRDF_LUT_SIZE),
     ("BRDF_LUT_SAMPLES", BRDF_LUT_SAMPLES),
@@ -192,6 +199,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_BAKE_SOURCE", BINDING_BAKE_SOURCE),
     ("BINDING_BAKE_DESTINATION", BINDING_BAKE_DESTINATION),
     ("ENVIRONMENT_CUBE_SIZE", ENVIRONMENT_CUBE_SIZE),
+    ("IRRADIANCE_SOURCE_SIZE", IRRADIANCE_SOURCE_SIZE),
     ("PREFILTER_SIZE", PREFILTER_SIZE),
     ("LOCATION_POSITION", LOCATION_POSITION),
     ("LOCATION_NORMAL", LOCATION_NORMAL),

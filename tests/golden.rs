@@ -12,7 +12,7 @@ const SIZE: u32 = 256;
 
 struct Case {
     name: &'static str,
-    /// Relative to `$GLINT_ASSETS/models`.
+    /// Relative to `assets/models`.
     file: &'static str,
     /// Largest accepted mean FLIP error.
     max_mean_flip: f32,
@@ -41,7 +41,7 @@ const CASES: &[Case] = &[
     },
     Case {
         name: "alpha_blend_mode",
-        file: "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf",
+        file: "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb",
         max_mean_flip: 0.01,
         args: &[],
     },
@@ -50,6 +50,13 @@ const CASES: &[Case] = &[
     Case {
         name: "normal_tangent_mirror",
         file: "NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf",
+        max_mean_flip: 0.01,
+        args: &[],
+    },
+    // Generated tangents (the file has no TANGENT): compared with its screenshot-larger.png.
+    Case {
+        name: "normal_tangent",
+        file: "NormalTangentTest/glTF/NormalTangentTest.gltf",
         max_mean_flip: 0.01,
         args: &[],
     },
@@ -91,7 +98,7 @@ fn render(model: &Path, out: &Path, args: &[&str]) {
 
 #[test]
 fn sample_models_match_goldens() {
-    let Some(assets) = common::shared_assets() else { return };
+    let assets = common::assets();
     if common::gpu().is_none() {
         return;
     }

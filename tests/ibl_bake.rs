@@ -69,8 +69,9 @@ fn environment_cube_matches_the_panorama() {
     // to 1/256 of the jump across a soft-box edge), not by f16 storage (~5e-4).
     assert!(mean < 1e-3, "mean {mean}");
     assert!(worst < 2e-2, "max {worst}");
-    // Box filter: each texel of level l is the mean of its four children in level l − 1
-    // (within f16 rounding of the parent values).
+    // Each texel of level l is the solid-angle-weighted mean of its four children in level
+    // l − 1 (weights dω ∝ (1 + s² + t²)^−3/2 at the child's face coordinates; within f16
+    // rounding of the parent values).
     let mut worst_mip: f32 = 0.0;
     for level in 1..levels.len() {
         let edge = size >> level;
@@ -79,16 +80,23 @@ fn environment_cube_matches_the_panorama() {
                 for x in 0..edge {
                     let child =
                         |dx: u32, dy: u32| levels[level - 1][face][((2 * y + dy) * 2 * edge + 2 * x + dx) as usize];
+                    let weight = |dx: u32, dy: u32| {
+                        let st = |i: u32| (i as f32 + 0.5) / (2 * edge) as f32 * 2.0 - 1.0;
+                        (1.0 + st(2 * x + dx).powi(2) + st(2 * y + dy).powi(2)).powf(-1.5)
+                    };
                     let parent = levels[level][face][(y * edge + x) as usize];
+                    let children = [(0, 0), (1, 0), (0, 1), (1, 1)];
+                    let total: f32 = children.iter().map(|&(dx, dy)| weight(dx, dy)).sum();
                     for c in 0..3 {
-                        let mean = (child(0, 0)[c] + child(1, 0)[c] + child(0, 1)[c] + child(1, 1)[c]) / 4.0;
+                        let mean =
+                            children.iter().map(|&(dx, dy)| weight(dx, dy) * child(dx, dy)[c]).sum::<f32>() / total;
                         worst_mip = worst_mip.max((parent[c] - mean).abs() / mean.max(0.05));
                     }
                 }
             }
         }
     }
-    println!("mip levels vs 2x2 means: max relative error {worst_mip:.2e}");
+    println!("mip levels vs solid-angle-weighted 2x2 means: max relative error {worst_mip:.2e}");
     assert!(worst_mip < 2e-3, "{worst_mip}");
     common::assert_validation_clean(&device);
 }
@@ -259,4 +267,107 @@ fn prefiltered_levels_match_a_brute_force_ggx_convolution() {
         assert!(rms <= 0.02, "roughness {roughness}: RMS {rms}");
     }
     common::assert_validation_clean(&device);
+}
+
+/// Every texel of a panorama as (direction, solid angle, radiance), in f64.
+fn panorama_texels(env: &EnvironmentImage) -> Vec<(glam::DVec3, f64, glam::DVec3)> {
+    let (w, h) = (env.width as usize, env.height as usize);
+    (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .map(|(x, y)| {
+            let uv = glam::Vec2::new((x as f32 + 0.5) / w as f32, 1.0 - (y as f32 + 0.5) / h as f32);
+            let d = glint::scene::environment::uv_to_direction(uv).as_dvec3();
+            let latitude = (uv.y as f64 - 0.5) * std::f64::consts::PI;
+            let solid_angle = latitude.cos() * (std::f64::consts::TAU / w as f64) * (std::f64::consts::PI / h as f64);
+            (d, solid_angle, Vec3::from(env.pixels[y * w + x]).as_dvec3())
+        })
+        .collect()
+}
+
+/// ∫ L(l)·k(n·l, n·h) dω / ∫ k dω over a panorama's texels (k = 0 below the horizon of n).
+fn weighted_mean(
+    texels: &[(glam::DVec3, f64, glam::DVec3)],
+    n: glam::DVec3,
+    k: impl Fn(f64, f64) -> f64,
+) -> glam::DVec3 {
+    let (mut sum, mut weight) = (glam::DVec3::ZERO, 0.0);
+    for (l, omega, radiance) in texels {
+        let n_dot_l = n.dot(*l);
+        if n_dot_l > 0.0 {
+            let w = k(n_dot_l, n.dot((n + *l).normalize())) * omega;
+            sum += *radiance * w;
+            weight += w;
+        }
+    }
+    sum / weight
+}
+
+/// The fidelity set's indoor panorama (bright windows low on the horizon, 2048×1024) and the
+/// built-in studio: the irradiance cube and the rough prefiltered levels against f64
+/// quadratures of the panorama itself, on the production cube sizes. Mip-filtered sampling got
+/// these 6–10 % wrong.
+#[test]
+fn irradiance_and_rough_prefilter_levels_match_f64_quadratures_of_the_panorama() {
+    let Some(device) = common::gpu() else { return };
+    let indoor = EnvironmentImage::load(&common::assets().join("environments/lightroom_14b.hdr")).expect("panorama");
+    check_irradiance_and_rough_prefilter(&device, "lightroom_14b", &indoor);
+    check_irradiance_and_rough_prefilter(&device, "studio", &EnvironmentImage::studio(1024));
+    common::assert_validation_clean(&device);
+}
+
+fn check_irradiance_and_rough_prefilter(
+    device: &std::sync::Arc<glint::gpu::Device>,
+    label: &str,
+    env: &EnvironmentImage,
+) {
+    use glint::reference::brdf::D_GGX;
+    use glint::render::ibl::irradiance::bake_irradiance;
+    use glint::render::ibl::prefilter::bake_prefiltered;
+    use glint::shader_interface as si;
+    let device = device.clone();
+    let cube = bake_environment_cube(&device, env, si::ENVIRONMENT_CUBE_SIZE, Access::COMPUTE_SAMPLED).expect("cube");
+    let irradiance = bake_irradiance(&device, &cube, Access::FRAGMENT_SAMPLED).expect("irradiance");
+    let prefiltered = bake_prefiltered(&device, &cube, Access::FRAGMENT_SAMPLED).expect("prefilter");
+    let panorama = panorama_texels(env);
+    let mut rng = common::Rng::new(7);
+    let read = |image: &glint::gpu::Image, level: u32| -> Vec<Vec<[f32; 3]>> {
+        (0..6)
+            .map(|f| texels(&read_back_subresource(&device, image, f, level, Access::FRAGMENT_SAMPLED).unwrap()))
+            .collect()
+    };
+    let mut check = |name: &str, faces: Vec<Vec<[f32; 3]>>, edge: u32, k: &dyn Fn(f64, f64) -> f64| {
+        let (mut squared, mut worst, count) = (0.0f64, 0.0f64, 40);
+        for i in 0..count {
+            // The six face centres first, then random texels.
+            let (face, x, y) = if i < 6 {
+                (i as u32, edge / 2, edge / 2)
+            } else {
+                let mut r = |n: u32| (rng.next_f64() * n as f64) as u32 % n;
+                (r(6), r(edge), r(edge))
+            };
+            let n = direction(face, x, y, edge).as_dvec3();
+            let cpu = weighted_mean(&panorama, n, k);
+            let gpu = Vec3::from(faces[face as usize][(y * edge + x) as usize]).as_dvec3();
+            let relative = (gpu - cpu).length() / cpu.length();
+            squared += relative * relative;
+            worst = worst.max(relative);
+        }
+        let rms = (squared / count as f64).sqrt();
+        println!(
+            "{label} {name}: RMS relative error {:.2} %, worst {:.2} % over {count} texels",
+            rms * 100.0,
+            worst * 100.0
+        );
+        assert!(worst <= 0.01, "{label} {name}: worst relative error {worst}");
+    };
+    // E(n)/π is the cosine-weighted mean radiance.
+    check("irradiance", read(&irradiance, 0), si::IRRADIANCE_SIZE, &|n_dot_l, _| n_dot_l);
+    let levels = prefiltered.desc.mip_levels;
+    for level in [4u32, 6, 8] {
+        let roughness = level as f64 / (levels - 1) as f64;
+        let alpha = roughness * roughness;
+        let edge = (si::PREFILTER_SIZE >> level).max(1);
+        let name = format!("prefiltered roughness {roughness:.2}");
+        check(&name, read(&prefiltered, level), edge, &|n_dot_l, n_dot_h| D_GGX(n_dot_h, alpha) * n_dot_l);
+    }
 }

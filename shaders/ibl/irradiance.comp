@@ -1,14 +1,18 @@
 #version 450
 // Diffuse irradiance cube: E(n)/π = (1/π) ∫ L(l) max(0, n·l) dω, stored divided by π so a
 // white Lambert surface renders L in a uniform environment L (DESIGN.md). A small cube rather
-// than 9 SH coefficients: it keeps sharp lighting (a sun) without SH ringing, and the
-// convolution is a one-pass compute job. Estimated with cosine-weighted Hammersley samples
-// (pdf = cos/π, so the estimator is the mean radiance), each from the mip level matching its
-// solid angle (mip-filtered samples: no fireflies from small bright sources).
+// than 9 SH coefficients: it keeps sharp lighting (a sun) without SH ringing.
+//
+// The integral is a quadrature over every texel of the environment's mip level with
+// IRRADIANCE_SOURCE_SIZE² faces, each weighted by its exact solid angle and the clamped cosine
+// at its centre. That level's texels are solid-angle-weighted means of level 0
+// (cube_downsample.comp), so the sum is the integral up to the variation of the cosine across
+// one texel (2.8° at 32²). Mip-filtered Monte Carlo samples (Colbert & Křivánek) were used
+// before: their coarse lookups near the horizon (lod 6–8) blurred light across it, 8–10 %
+// error in E for an indoor panorama with bright windows at low elevation.
 
 #include "common.glsl"
 #include "cubemap.glsl"
-#include "sampling.glsl"
 #include "bake.glsl"
 
 layout(local_size_x = COMPUTE_TILE, local_size_y = COMPUTE_TILE) in;
@@ -23,16 +27,21 @@ void main() {
         return;
     }
     vec3 n = cube_direction(uint(id.z), id.xy, size);
-    mat3 frame = tangent_frame(n);
+    uint source = uint(IRRADIANCE_SOURCE_SIZE);
+    float lod = log2(float(textureSize(environment, 0).x) / float(source));
     vec3 sum = vec3(0.0);
-    for (uint i = 0u; i < bake.samples; ++i) {
-        vec2 xi = hammersley(i, bake.samples);
-        // Cosine-weighted hemisphere direction (Malley's method).
-        float r = sqrt(xi.y);
-        float phi = 2.0 * PI * xi.x;
-        vec3 local = vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.y, 0.0)));
-        float pdf = local.z / PI;
-        sum += textureLod(environment, frame * local, sample_lod(pdf, bake.samples)).rgb;
+    for (uint face = 0u; face < 6u; ++face) {
+        for (int y = 0; y < int(source); ++y) {
+            for (int x = 0; x < int(source); ++x) {
+                vec3 l = cube_direction(face, ivec2(x, y), source);
+                float cosine = dot(n, l);
+                if (cosine > 0.0) {
+                    // A lookup at a texel centre returns exactly that texel.
+                    vec3 radiance = textureLod(environment, l, lod).rgb;
+                    sum += radiance * (cosine * cube_texel_solid_angle(ivec2(x, y), source));
+                }
+            }
+        }
     }
-    imageStore(irradiance, id, vec4(sum / float(bake.samples), 1.0));
+    imageStore(irradiance, id, vec4(sum / PI, 1.0));
 }

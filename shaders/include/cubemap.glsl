@@ -19,6 +19,21 @@ vec3 cube_direction(uint face, ivec2 texel, uint size) {
     return normalize(d);
 }
 
+// Exact solid angle of texel `texel` of a size² face: with A(x, y) = atan(xy, √(x² + y² + 1))
+// the solid angle of the face rectangle [0, x] × [0, y] (Girard's theorem on the projected
+// quad), a texel [x0, x1] × [y0, y1] covers A(x0, y0) − A(x0, y1) − A(x1, y0) + A(x1, y1).
+float cube_corner_area(float x, float y) {
+    return atan(x * y, sqrt(x * x + y * y + 1.0));
+}
+
+float cube_texel_solid_angle(ivec2 texel, uint size) {
+    float step = 2.0 / float(size);
+    vec2 lo = vec2(texel) * step - 1.0;
+    vec2 hi = lo + step;
+    return cube_corner_area(lo.x, lo.y) - cube_corner_area(lo.x, hi.y) - cube_corner_area(hi.x, lo.y)
+        + cube_corner_area(hi.x, hi.y);
+}
+
 // Texture coordinates of direction d in an equirect image whose row 0 is +Y: u = 0.5 +
 // atan2(d.z, d.x)/2π, and DESIGN.md's v = 0.5 + asin(d.y)/π (1 at the top) flipped to t = 1 − v.
 vec2 equirect_uv(vec3 d) {

@@ -23,13 +23,25 @@ struct IblTerms {
     vec3 lambert;    // irradiance × diffuse colour, unweighted (DEBUG_VIEW_DIFFUSE)
 };
 
+// Where the prefiltered cube is read. The split sum prefilters with n = v = r, but the true
+// specular lobe of a rough surface leans from r towards n (the Smith and n·l factors damp its
+// grazing side): Lagarde & de Rousiers 2014, "Moving Frostbite to PBR" §4.9.3, in Filament's
+// form mix(r, n, α²). Measured against an f64 integral of this BRDF over lightroom_14b on
+// random normals, the single-scatter specular's mean error at roughness 1 goes from −21 % (r)
+// to +4 %, RMS 34 % → 20 %; at roughness 0.75 −11 % → −6 %.
+vec3 specular_dominant_direction(vec3 n, vec3 V, float roughness) {
+    vec3 r = reflect(-V, n);
+    float alpha = roughness * roughness;
+    return normalize(mix(r, n, alpha * alpha));
+}
+
 IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
     vec3 n = s.normal;
     float NoV = max(dot(n, V), MIN_N_DOT_V);
     // LUT texel centres: x = N·V, y = roughness (shaders/ibl/brdf_lut.comp).
     vec2 ab = texture(brdf_lut, vec2(NoV, s.roughness)).rg;
     float max_lod = float(textureQueryLevels(prefiltered_map) - 1);
-    vec3 specular_light = textureLod(prefiltered_map, environment_direction(reflect(-V, n)), s.roughness * max_lod).rgb;
+    vec3 specular_light = textureLod(prefiltered_map, environment_direction(specular_dominant_direction(n, V, s.roughness)), s.roughness * max_lod).rgb;
     vec3 irradiance = texture(irradiance_map, environment_direction(n)).rgb;
 
     vec3 f0 = mix(vec3(s.f0), s.base_color, s.metallic);

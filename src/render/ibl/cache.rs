@@ -14,7 +14,7 @@ use crate::scene::ktx2::{fnv1a, Ktx2Image, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FOR
 use crate::shader_interface as si;
 
 /// Bumped whenever a bake shader or its parameters change meaning.
-const BAKE_VERSION: u32 = 1;
+const BAKE_VERSION: u32 = 2;
 const CHECKSUM_KEY: &str = "glint.checksum";
 
 /// The cache key of an environment's baked set.
@@ -23,9 +23,10 @@ pub fn key(image: &EnvironmentImage) -> u64 {
         BAKE_VERSION,
         si::ENVIRONMENT_CUBE_SIZE,
         si::IRRADIANCE_SIZE,
-        si::IRRADIANCE_SAMPLES,
+        si::IRRADIANCE_SOURCE_SIZE,
         si::PREFILTER_SIZE,
         si::PREFILTER_SAMPLES,
+        si::PREFILTER_QUADRATURE_ROUGHNESS.to_bits(),
         si::BRDF_LUT_SIZE,
         si::BRDF_LUT_SAMPLES,
         image.width,

@@ -1,5 +1,6 @@
 //! The diffuse irradiance cube (`shaders/ibl/irradiance.comp`): IRRADIANCE_SIZE² faces of
-//! E(n)/π, baked from the environment cube with mip-filtered cosine samples.
+//! E(n)/π, baked from the environment cube by quadrature over every texel of one of its mip
+//! levels.
 
 use std::sync::Arc;
 
@@ -40,7 +41,7 @@ pub fn bake_irradiance(device: &Arc<Device>, environment: &Image, final_access: 
     let constants = BakeConstants {
         source_texel_solid_angle: texel_solid_angle(environment.extent().width),
         roughness: 1.0,
-        samples: si::IRRADIANCE_SAMPLES,
+        samples: 6 * si::IRRADIANCE_SOURCE_SIZE * si::IRRADIANCE_SOURCE_SIZE,
         _pad: 0,
     };
     submit_and_wait(device, "irradiance bake", |cmd| {

@@ -1,5 +1,7 @@
 //! The GGX-prefiltered specular cube (`shaders/ibl/prefilter.comp`): PREFILTER_SIZE² faces,
-//! one mip per roughness step, roughness = level / (levels − 1).
+//! one mip per roughness step, roughness = level / (levels − 1). Smooth levels are importance
+//! sampled; levels from PREFILTER_QUADRATURE_ROUGHNESS up by quadrature (the shader's two
+//! specializations).
 
 use std::sync::Arc;
 
@@ -36,16 +38,18 @@ pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access:
             "prefiltered level",
         )?);
     }
-    let pass = BakePass::new(device, shaders::PREFILTER_COMP, &[])?;
+    let sampled = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 0)])?;
+    let quadrature = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 1)])?;
     let sampler = cube_sampler(device)?;
     let pool = bake_pool(device, levels)?;
     submit_and_wait(device, "prefilter bake", |cmd| {
         image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
         for level in 0..levels {
             let edge = (size >> level).max(1);
+            let roughness = level as f32 / (levels - 1).max(1) as f32;
             let constants = BakeConstants {
                 source_texel_solid_angle: texel_solid_angle(environment.extent().width),
-                roughness: level as f32 / (levels - 1).max(1) as f32,
+                roughness,
                 // Each level has a quarter of the texels of the one above, so quadrupling its
                 // samples keeps the cost per level constant while rough (wide) lobes get the
                 // samples they need.
@@ -58,6 +62,7 @@ pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access:
                 destination: &views[level as usize],
             };
             let groups = [edge.div_ceil(si::COMPUTE_TILE), edge.div_ceil(si::COMPUTE_TILE), 6];
+            let pass = if roughness >= si::PREFILTER_QUADRATURE_ROUGHNESS { &quadrature } else { &sampled };
             pass.record(cmd, &pool, io, constants, groups)?;
         }
         image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::COMPUTE_WRITE, final_access)]);

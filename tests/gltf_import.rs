@@ -344,3 +344,20 @@ fn generated_tangents_match_the_authored_ones_of_normal_tangent_mirror_test() {
     assert!(sign > 0.99, "handedness agrees at only {:.2} % of corners", sign * 100.0);
     assert!(align > 0.95, "direction agrees at only {:.2} % of corners", align * 100.0);
 }
+
+/// A URI naming a device or a directory is an error naming it, not an endless read.
+#[test]
+fn uris_that_are_not_regular_files_are_refused() {
+    for uri in ["/dev/zero", "/dev/urandom", "/tmp"] {
+        let json = format!(
+            r#"{{"asset": {{"version": "2.0"}}, "buffers": [{{"byteLength": 4, "uri": "{uri}"}}], "scenes": [{{"nodes": []}}]}}"#
+        );
+        let start = Instant::now();
+        let error = load_slice(json.as_bytes(), Some(Path::new("/")), Path::new("device.gltf"))
+            .err()
+            .unwrap_or_else(|| panic!("{uri} was accepted as a buffer"));
+        let message = error.to_string();
+        assert!(message.contains(uri) && message.contains("not a regular file"), "{message}");
+        assert!(start.elapsed() < Duration::from_secs(2), "{uri}: {:?}", start.elapsed());
+    }
+}

@@ -141,6 +141,12 @@ pub fn read_uri(uri: &str, base_dir: Option<&Path>) -> Result<Vec<u8>, String> {
         Some(dir) => dir.join(&decoded),
         None => PathBuf::from(&decoded),
     };
+    // Only regular files: a URI naming a device, FIFO or directory (`/dev/zero`, `/dev/stdin`)
+    // would otherwise block or read without end.
+    let metadata = std::fs::metadata(&path).map_err(|e| format!("cannot read '{}': {e}", path.display()))?;
+    if !metadata.is_file() {
+        return Err(format!("'{}' is not a regular file", path.display()));
+    }
     std::fs::read(&path).map_err(|e| format!("cannot read '{}': {e}", path.display()))
 }
 

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Scores `glint render` on the 32 Khronos render-fidelity scenarios in assets/fidelity/ against
+# their path-traced (Blender Cycles) goldens, next to four real-time renderers, and prints the
+# summary beside the previous run's. A benchmark, not a test: run it before and after every
+# shading change and report both medians (lower dB = closer to Cycles).
+#   usage: tools/fidelity.sh [--only khronos-Box,khronos-Duck] [other run_fidelity.py options]
+# Results: target/fidelity/latest/ (results.csv, summary.txt, renders/, thumbs/, logs/); the run
+# before it is kept in target/fidelity/previous/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! python3 -c 'import numpy, PIL' 2>/dev/null; then
+  echo "fidelity.sh: installing numpy and Pillow for the harness (pip --user)" >&2
+  python3 -m pip install --user --quiet numpy pillow
+fi
+
+cargo build --release --quiet
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+
+out=target/fidelity
+mkdir -p "$out"
+if [ -d "$out/latest" ]; then
+  rm -rf "$out/previous"
+  mv "$out/latest" "$out/previous"
+fi
+
+python3 assets/fidelity/run_fidelity.py --bin target/release/glint --out "$out/latest" "$@" > "$out/latest.log" 2>&1 || {
+  tail -20 "$out/latest.log" >&2
+  echo "fidelity.sh: the harness failed (full log: $out/latest.log)" >&2
+  exit 1
+}
+
+python3 - "$out/latest/results.csv" "$out/previous/results.csv" <<'EOF'
+import csv, statistics, sys
+from pathlib import Path
+
+def load(path):
+    p = Path(path)
+    return {r["scenario"]: r for r in csv.DictReader(p.open())} if p.exists() else {}
+
+now, before = load(sys.argv[1]), load(sys.argv[2])
+num = lambda v: float(v) if v not in ("", None) else float("nan")
+failed = [n for n, r in now.items() if r["status"] != "ok"]
+print(f"{'scenario':38} {'ours dB':>8} {'previous':>9} {'change':>7} {'Filament':>9} {'closer than Filament':>21}")
+for name in sorted(now, key=lambda n: num(now[n]["ours_vs_ref_db"])):
+    r = now[name]
+    ours, filament = num(r["ours_vs_ref_db"]), num(r["peer_filament_vs_ref_db"])
+    prev = num(before[name]["ours_vs_ref_db"]) if name in before else float("nan")
+    change = f"{ours - prev:+7.2f}" if prev == prev else "       "
+    prev_text = f"{prev:9.2f}" if prev == prev else "        -"
+    print(f"{name:38} {ours:8.2f} {prev_text} {change} {filament:9.2f} {'yes' if ours < filament else 'no':>21}")
+
+def summary(rows):
+    ours = [num(r["ours_vs_ref_db"]) for r in rows.values() if r["status"] == "ok"]
+    beats = sum(num(r["ours_vs_ref_db"]) < num(r["peer_filament_vs_ref_db"]) for r in rows.values() if r["status"] == "ok")
+    return (statistics.median(ours) if ours else float("nan")), beats, len(rows)
+
+median, beats, count = summary(now)
+line = f"median {median:.2f} dB over {count} scenarios, closer than Filament in {beats}"
+if before:
+    m0, b0, c0 = summary(before)
+    line += f"   (previous run: median {m0:.2f} dB, closer than Filament in {b0} of {c0})"
+peers = {p: statistics.median(num(r[f"peer_{p}_vs_ref_db"]) for r in now.values())
+         for p in ("filament", "model-viewer", "gltf-sample-viewer", "babylon")}
+print()
+print(line)
+print("peers' medians: " + ", ".join(f"{p} {m:.2f}" for p, m in peers.items()))
+if failed:
+    print(f"FAILED renders ({len(failed)}): {', '.join(failed)} (see the logs/ folder)")
+    sys.exit(1)
+EOF

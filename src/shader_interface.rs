@@ -118,7 +118,7 @@ pub const IRRADIANCE_SOURCE_SIZE: u32 = 32;
 /// Edge of the prefiltered specular cube's level 0 (levels: log2 + 1) and the GGX samples of
 /// level 1 (each further level takes 4× as many, up to 1,024).
 pub const PREFILTER_SIZE: u32 = 256;
-pub const PREFILTER_SAMPLES: u32 = 128;
+pub const PREFILTER_SAMPLES: u32 = 512;
 /// Levels at least this rough are integrated by quadrature over the environment level with
 /// IRRADIANCE_SOURCE_SIZE² faces (their lobes span tens of its texels) instead of sampled.
 pub const PREFILTER_QUADRATURE_ROUGHNESS: f32 = 0.5;

@@ -335,39 +335,50 @@ fn check_irradiance_and_rough_prefilter(
             .map(|f| texels(&read_back_subresource(&device, image, f, level, Access::FRAGMENT_SAMPLED).unwrap()))
             .collect()
     };
-    let mut check = |name: &str, faces: Vec<Vec<[f32; 3]>>, edge: u32, k: &dyn Fn(f64, f64) -> f64| {
-        let (mut squared, mut worst, count) = (0.0f64, 0.0f64, 40);
-        for i in 0..count {
-            // The six face centres first, then random texels.
-            let (face, x, y) = if i < 6 {
-                (i as u32, edge / 2, edge / 2)
-            } else {
-                let mut r = |n: u32| (rng.next_f64() * n as f64) as u32 % n;
-                (r(6), r(edge), r(edge))
-            };
-            let n = direction(face, x, y, edge).as_dvec3();
-            let cpu = weighted_mean(&panorama, n, k);
-            let gpu = Vec3::from(faces[face as usize][(y * edge + x) as usize]).as_dvec3();
-            let relative = (gpu - cpu).length() / cpu.length();
-            squared += relative * relative;
-            worst = worst.max(relative);
-        }
-        let rms = (squared / count as f64).sqrt();
-        println!(
-            "{label} {name}: RMS relative error {:.2} %, worst {:.2} % over {count} texels",
-            rms * 100.0,
-            worst * 100.0
-        );
-        assert!(worst <= 0.01, "{label} {name}: worst relative error {worst}");
-    };
+    // (rms, worst) limits: the quadrature-integrated images are exact up to texel size; the
+    // importance-sampled smooth levels carry sampling error and, against the 2048×1024
+    // panorama itself, the 512² cube's resampling of its sharp window edges.
+    let mut check =
+        |name: &str, faces: Vec<Vec<[f32; 3]>>, edge: u32, limits: (f64, f64), k: &dyn Fn(f64, f64) -> f64| {
+            let (mut squared, mut worst, count) = (0.0f64, 0.0f64, 40);
+            for i in 0..count {
+                // The six face centres first, then random texels.
+                let (face, x, y) = if i < 6 {
+                    (i as u32, edge / 2, edge / 2)
+                } else {
+                    let mut r = |n: u32| (rng.next_f64() * n as f64) as u32 % n;
+                    (r(6), r(edge), r(edge))
+                };
+                let n = direction(face, x, y, edge).as_dvec3();
+                let cpu = weighted_mean(&panorama, n, k);
+                let gpu = Vec3::from(faces[face as usize][(y * edge + x) as usize]).as_dvec3();
+                let relative = (gpu - cpu).length() / cpu.length();
+                squared += relative * relative;
+                worst = worst.max(relative);
+            }
+            let rms = (squared / count as f64).sqrt();
+            println!(
+                "{label} {name}: RMS relative error {:.2} %, worst {:.2} % over {count} texels",
+                rms * 100.0,
+                worst * 100.0
+            );
+            assert!(rms <= limits.0 && worst <= limits.1, "{label} {name}: RMS {rms}, worst {worst}");
+        };
     // E(n)/π is the cosine-weighted mean radiance.
-    check("irradiance", read(&irradiance, 0), si::IRRADIANCE_SIZE, &|n_dot_l, _| n_dot_l);
+    check("irradiance", read(&irradiance, 0), si::IRRADIANCE_SIZE, (0.01, 0.01), &|n_dot_l, _| n_dot_l);
     let levels = prefiltered.desc.mip_levels;
-    for level in [4u32, 6, 8] {
+    for (level, limits) in [
+        (1u32, (0.07, 0.25)),
+        (2, (0.04, 0.15)),
+        (3, (0.04, 0.15)),
+        (4, (0.01, 0.01)),
+        (6, (0.01, 0.01)),
+        (8, (0.01, 0.01)),
+    ] {
         let roughness = level as f64 / (levels - 1) as f64;
         let alpha = roughness * roughness;
         let edge = (si::PREFILTER_SIZE >> level).max(1);
         let name = format!("prefiltered roughness {roughness:.2}");
-        check(&name, read(&prefiltered, level), edge, &|n_dot_l, n_dot_h| D_GGX(n_dot_h, alpha) * n_dot_l);
+        check(&name, read(&prefiltered, level), edge, limits, &|n_dot_l, n_dot_h| D_GGX(n_dot_h, alpha) * n_dot_l);
     }
 }

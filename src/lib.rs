@@ -2,7 +2,8 @@
 //!
 //! Layers (dependencies point one way): `gpu` (everything that calls ash) and `scene` (CPU
 //! scene, no ash) are used by `render` (the Renderer and its passes); `reference` is the f64
-//! CPU oracle the tests compare against.
+//! CPU oracle the tests compare against. Built with `default-features = false`, the library
+//! depends on none of the `glint` program's crates (command line, window, UI).
 
 pub mod gpu;
 pub mod reference;

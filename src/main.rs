@@ -1,16 +1,20 @@
 //! The `glint` binary: parses the command line and dispatches; nothing else.
 
+mod app;
 mod cli;
 mod viewer;
 
 use std::process::ExitCode;
 use std::time::Instant;
 
+use anyhow::Result;
 use clap::error::ErrorKind;
-use clap::Parser;
+use clap::{Parser, Subcommand};
+
+use app::stats::ProcessClock;
 
 fn main() -> ExitCode {
-    let clock = cli::stats::ProcessClock(Instant::now());
+    let clock = ProcessClock(Instant::now());
     limit_mmap_threshold();
     env_logger::Builder::from_env(env_logger::Env::new().filter_or("GLINT_LOG", "warn").write_style("GLINT_LOG_STYLE"))
         .format_timestamp(None)
@@ -30,12 +34,12 @@ fn main() -> ExitCode {
         eprintln!("glint: internal error{location}: {payload} (this is a bug; please report it)");
     }));
 
-    let cli = match cli::Cli::try_parse() {
+    let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => return usage_error(e),
     };
     let validation = glint::gpu::DeviceDesc::from_env().validation;
-    let result = cli::run(cli, &clock);
+    let result = run(cli, &clock);
     // Every GPU object is gone by now, so validation messages from destruction are counted.
     let messages = glint::gpu::instance::messages_reported();
     match result {
@@ -48,6 +52,47 @@ fn main() -> ExitCode {
             ExitCode::from(3)
         }
         Ok(()) => ExitCode::SUCCESS,
+    }
+}
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "glint",
+    version,
+    about = "A physically based glTF 2.0 renderer on Vulkan",
+    long_about = "A physically based glTF 2.0 renderer on Vulkan.\n\n\
+        Without a SCENE, the built-in demo (a 7×7 metalness × roughness sphere grid under a \
+        directional, a point and a spot light) is rendered.\n\n\
+        Environment: GLINT_DEVICE=<name substring> picks the Vulkan device; GLINT_VALIDATION=1 \
+        enables the Khronos validation layer (any message makes the command fail); GLINT_LOG \
+        sets the log level (error, warn, info, debug)."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Render a scene to a PNG (tone-mapped) or an EXR (linear radiance)
+    Render(cli::render::RenderArgs),
+    /// Render a scene repeatedly and print frame timings
+    Bench(cli::bench::BenchArgs),
+    /// Open a scene in a window: orbit camera, drag-and-drop, a UI panel (H hides it)
+    View(viewer::ViewArgs),
+    /// Bake an environment's IBL maps into KTX2 files
+    Bake(cli::bake::BakeArgs),
+    /// Describe a glTF file: contents, textures, extensions and import warnings
+    Info(cli::info::InfoArgs),
+}
+
+pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
+    match cli.command {
+        Command::Render(args) => cli::render::run(args, clock),
+        Command::Bench(args) => cli::bench::run(args, clock),
+        Command::View(args) => viewer::run(args, clock),
+        Command::Bake(args) => cli::bake::run(args),
+        Command::Info(args) => cli::info::run(args),
     }
 }
 

@@ -4,9 +4,9 @@ use anyhow::Result;
 use clap::Args;
 
 use super::frames::render_frames;
-use super::options::{FrameOptions, SceneArg};
-use super::setup;
-use super::stats::ProcessClock;
+use crate::app::options::{FrameOptions, SceneArg};
+use crate::app::setup;
+use crate::app::stats::ProcessClock;
 use glint::OffscreenTarget;
 
 #[derive(Args, Debug)]

@@ -3,8 +3,8 @@
 use anyhow::Result;
 use std::time::Instant;
 
-use super::setup::{ms_since, Session};
-use super::stats::{median, peak_rss_mb, ProcessClock, Stats};
+use crate::app::setup::{ms_since, Session};
+use crate::app::stats::{median, peak_rss_mb, ProcessClock, Stats};
 use glint::OffscreenTarget;
 
 /// Renders `frames` frames into `target`, each waited for, and returns the timings. With

@@ -72,6 +72,15 @@ impl Drop for Surface {
 }
 
 /// One acquired image, to be rendered into and handed back to `present`.
+/// One swapchain image as raw handles (owned by the swapchain).
+#[derive(Clone, Copy, Debug)]
+pub struct SwapchainImage {
+    pub image: vk::Image,
+    pub view: vk::ImageView,
+    pub format: vk::Format,
+    pub extent: vk::Extent2D,
+}
+
 pub struct AcquiredImage {
     pub index: u32,
     /// Signalled when the image may be written; the frame's submission waits on it.
@@ -290,14 +299,14 @@ impl Swapchain {
         }
     }
 
-    /// Where the renderer draws the acquired image.
-    pub fn target(&self, image: &AcquiredImage) -> crate::render::RenderTarget {
-        crate::render::RenderTarget {
+    /// The acquired image, its view, format and extent; it must reach `PRESENT` before
+    /// `present` (the renderer's `RenderTarget::presentable` says so).
+    pub fn image(&self, image: &AcquiredImage) -> SwapchainImage {
+        SwapchainImage {
             image: self.images[image.index as usize],
             view: self.views[image.index as usize],
             format: self.format,
             extent: self.extent,
-            final_access: PRESENT,
         }
     }
 

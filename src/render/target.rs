@@ -1,5 +1,5 @@
 //! Where a frame ends up: an image the caller owns. Offscreen images for `glint render` and
-//! tests; the viewer will hand in acquired swapchain images the same way.
+//! tests; the viewer hands in acquired swapchain images the same way.
 
 use std::sync::Arc;
 
@@ -17,6 +17,19 @@ pub struct RenderTarget {
     pub extent: vk::Extent2D,
     /// The state the image is left in after the frame (e.g. TRANSFER_SRC, or PRESENT).
     pub final_access: Access,
+}
+
+impl RenderTarget {
+    /// An acquired swapchain image, left ready for presentation.
+    pub fn presentable(image: crate::gpu::swapchain::SwapchainImage) -> Self {
+        Self {
+            image: image.image,
+            view: image.view,
+            format: image.format,
+            extent: image.extent,
+            final_access: crate::gpu::swapchain::PRESENT,
+        }
+    }
 }
 
 /// How a frame synchronizes with whoever owns its target (the viewer's swapchain), and what

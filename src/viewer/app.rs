@@ -13,7 +13,7 @@ use winit::window::WindowId;
 use super::script::Script;
 use super::view::View;
 use super::ViewArgs;
-use crate::cli::output::OutputFile;
+use crate::app::output::OutputFile;
 
 /// How often a window that is waiting on a load redraws its progress indicator.
 const PROGRESS_INTERVAL: Duration = Duration::from_millis(100);

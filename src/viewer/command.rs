@@ -9,7 +9,7 @@ use glint::scene::orbit::Orbit;
 use glint::{BrdfVariant, DebugView, Light, Tonemap};
 
 use super::ui::ViewState;
-use crate::cli::options::FrameOptions;
+use crate::app::options::FrameOptions;
 
 pub struct ViewDescription<'a> {
     pub scene: Option<&'a Path>,
@@ -90,8 +90,8 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
     }
     if let Some(background) = view.options.background {
         args.push(match background {
-            crate::cli::options::Background::Transparent => "--background transparent".into(),
-            crate::cli::options::Background::Color(c) => format!("--background {},{},{}", c.x, c.y, c.z),
+            crate::app::options::Background::Transparent => "--background transparent".into(),
+            crate::app::options::Background::Color(c) => format!("--background {},{},{}", c.x, c.y, c.z),
         });
     }
     args.join(" ")

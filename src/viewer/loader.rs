@@ -10,8 +10,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 
-use crate::cli::info::describe;
-use crate::cli::setup::load_environment;
+use crate::app::report::describe;
+use crate::app::setup::load_environment;
 use glint::gpu::Device;
 use glint::render::SceneUploader;
 use glint::scene::bounds::Aabb;

@@ -23,8 +23,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use winit::event_loop::{ControlFlow, EventLoop};
 
-use crate::cli::options::{FrameOptions, SceneArg};
-use crate::cli::stats::ProcessClock;
+use crate::app::options::{FrameOptions, SceneArg};
+use crate::app::stats::ProcessClock;
 
 #[derive(Args, Debug)]
 pub struct ViewArgs {
@@ -72,7 +72,7 @@ pub struct ViewArgs {
 
 pub fn run(args: ViewArgs, clock: &ProcessClock) -> Result<()> {
     // Fail before opening a window when the screenshot cannot be written.
-    let screenshot = args.screenshot.as_deref().map(crate::cli::output::OutputFile::create).transpose()?;
+    let screenshot = args.screenshot.as_deref().map(crate::app::output::OutputFile::create).transpose()?;
     let event_loop = EventLoop::new().context(
         "cannot open a window: no X11 display (set DISPLAY, e.g. run under Xvfb; Wayland sessions need XWayland)",
     )?;

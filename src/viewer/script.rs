@@ -9,8 +9,8 @@ use winit::dpi::PhysicalSize;
 
 use super::view::View;
 use super::ViewArgs;
-use crate::cli::output::OutputFile;
-use crate::cli::stats::{current_rss_mb, median, peak_rss_mb};
+use crate::app::output::OutputFile;
+use crate::app::stats::{current_rss_mb, median, peak_rss_mb};
 
 pub struct Script {
     frames: Option<u32>,

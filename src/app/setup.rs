@@ -195,7 +195,7 @@ pub fn load_scene(path: Option<&Path>) -> Result<(Scene, String, String)> {
     for warning in &import.report.warnings {
         log::warn!("{}: {warning}", path.display());
     }
-    let info = super::info::describe(path, &import);
+    let info = super::report::describe(path, &import);
     let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
     Ok((import.scene, name, info))
 }

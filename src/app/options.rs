@@ -388,11 +388,11 @@ mod tests {
         if sub == "render" {
             argv.extend_from_slice(&["-o", "out.png"]);
         }
-        let cli = crate::cli::Cli::try_parse_from(argv).map_err(|e| e.to_string())?;
+        let cli = crate::Cli::try_parse_from(argv).map_err(|e| e.to_string())?;
         Ok(match cli.command {
-            crate::cli::Command::Render(a) => a.frame,
-            crate::cli::Command::Bench(a) => a.frame,
-            crate::cli::Command::View(a) => a.frame,
+            crate::Command::Render(a) => a.frame,
+            crate::Command::Bench(a) => a.frame,
+            crate::Command::View(a) => a.frame,
             other => panic!("not a rendering subcommand: {other:?}"),
         })
     }

@@ -1,0 +1,67 @@
+//! The scene report: what a glTF file contains and what Glint makes of it (`glint info`, the
+//! viewer's scene panel).
+
+use std::path::Path;
+
+use glint::scene::gltf::{Import, SUPPORTED_EXTENSIONS};
+
+/// `writeln!` into a String, which cannot fail.
+macro_rules! out_line {
+    ($out:expr, $($arg:tt)*) => {
+        let _ = writeln!($out, $($arg)*);
+    };
+}
+
+/// The report `glint info` prints (also the viewer's scene panel).
+pub fn describe(path: &Path, import: &Import) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let r = &import.report;
+    let bounds = import.scene.bounds();
+    out_line!(out, "{}", path.display());
+    out_line!(
+        out,
+        "  scenes {}, nodes {}, meshes {}, primitives {}, triangles {}",
+        r.scenes,
+        r.nodes,
+        r.meshes,
+        r.primitives,
+        r.triangles
+    );
+    out_line!(out, "  draws {} (mesh instances after flattening the node tree)", import.scene.instances.len());
+    out_line!(
+        out,
+        "  materials {}, cameras {}, lights {}, animations {}",
+        r.materials,
+        r.cameras,
+        r.lights,
+        r.animations
+    );
+    if !bounds.is_empty() {
+        out_line!(out, "  bounds min {:.4?} max {:.4?} (metres)", bounds.min.to_array(), bounds.max.to_array());
+    }
+    out_line!(out, "  textures {}", r.images.len());
+    for (i, (name, w, h, format)) in r.images.iter().enumerate() {
+        out_line!(out, "    [{i}] {name}: {w}x{h} {format}");
+    }
+    let support = |e: &String| {
+        if SUPPORTED_EXTENSIONS.contains(&e.as_str()) {
+            "supported"
+        } else {
+            "NOT supported"
+        }
+    };
+    out_line!(out, "  extensions used {}", r.extensions_used.len());
+    for e in &r.extensions_used {
+        out_line!(out, "    {e} ({})", support(e));
+    }
+    out_line!(out, "  extensions required {}", r.extensions_required.len());
+    for e in &r.extensions_required {
+        out_line!(out, "    {e} ({})", support(e));
+    }
+    out_line!(out, "  warnings {}", r.warnings.len());
+    for w in &r.warnings {
+        out_line!(out, "    {w}");
+    }
+    out
+}

@@ -80,8 +80,22 @@ pub struct Device {
     debug_utils: Option<ext::debug_utils::Device>,
     live: [AtomicI64; OBJECT_KINDS],
     pub info: DeviceInfo,
+    /// Glint created the logical device (`new`) and destroys it; false for `from_raw`.
+    owned: bool,
     // Last: dropped after the logical device is destroyed in Drop.
     pub(crate) instance: Instance,
+}
+
+/// A logical device and what Glint needs to know about it (`Device::assemble`).
+pub(super) struct DeviceParts {
+    pub raw: ash::Device,
+    pub physical: vk::PhysicalDevice,
+    pub queue_family: u32,
+    pub queue: vk::Queue,
+    pub name: String,
+    pub device_type: vk::PhysicalDeviceType,
+    pub sampler_anisotropy: bool,
+    pub owned: bool,
 }
 
 struct Candidate {
@@ -125,7 +139,28 @@ impl Device {
         let raw = unsafe { instance.raw.create_device(physical, &create_info, None) }.context("vkCreateDevice")?;
         // SAFETY: family/index 0 were requested above.
         let queue = unsafe { raw.get_device_queue(candidate.queue_family, 0) };
+        let parts = DeviceParts {
+            raw,
+            physical,
+            queue_family: candidate.queue_family,
+            queue,
+            name: candidate.name,
+            device_type: candidate.device_type,
+            sampler_anisotropy: features.sampler_anisotropy == vk::TRUE,
+            owned: true,
+        };
+        // SAFETY: the device was just created from this instance with the features Glint needs.
+        unsafe { Self::assemble(instance, parts) }
+    }
 
+    /// The allocator, timeline and info around a created (or the caller's) logical device.
+    ///
+    /// # Safety
+    /// `parts.raw` was created from `instance` on `parts.physical` with timelineSemaphore,
+    /// dynamicRendering, synchronization2 and maintenance4 enabled, and `parts.queue` belongs to
+    /// `parts.queue_family` of it.
+    pub(super) unsafe fn assemble(instance: Instance, parts: DeviceParts) -> Result<Arc<Self>> {
+        let DeviceParts { raw, physical, queue_family, queue, name, device_type, sampler_anisotropy, owned } = parts;
         let allocator = Allocator::new(&AllocatorCreateDesc {
             instance: instance.raw.clone(),
             device: raw.clone(),
@@ -147,19 +182,15 @@ impl Device {
         let families = unsafe { instance.raw.get_physical_device_queue_family_properties(physical) };
         let limits = properties.limits;
         let info = DeviceInfo {
-            name: candidate.name.clone(),
-            device_type: candidate.device_type,
+            name,
+            device_type,
             timestamp_period_ns: limits.timestamp_period,
-            timestamps_supported: families[candidate.queue_family as usize].timestamp_valid_bits > 0,
+            timestamps_supported: families.get(queue_family as usize).is_some_and(|f| f.timestamp_valid_bits > 0),
             max_image_dimension_2d: limits.max_image_dimension2_d,
             color_sample_counts: limits.framebuffer_color_sample_counts & limits.framebuffer_depth_sample_counts,
             min_uniform_offset_alignment: limits.min_uniform_buffer_offset_alignment,
             min_storage_offset_alignment: limits.min_storage_buffer_offset_alignment,
-            max_anisotropy: if features.sampler_anisotropy == vk::TRUE {
-                limits.max_sampler_anisotropy as u32
-            } else {
-                0
-            },
+            max_anisotropy: if sampler_anisotropy { limits.max_sampler_anisotropy as u32 } else { 0 },
         };
         let debug_utils = instance.debug_utils_enabled.then(|| ext::debug_utils::Device::new(&instance.raw, &raw));
         log::info!("using Vulkan device '{}' ({:?})", info.name, info.device_type);
@@ -167,7 +198,7 @@ impl Device {
         let device = Arc::new(Self {
             raw,
             physical,
-            queue_family: candidate.queue_family,
+            queue_family,
             queue: Mutex::new(queue),
             allocator: ManuallyDrop::new(Mutex::new(allocator)),
             timeline,
@@ -176,6 +207,7 @@ impl Device {
             debug_utils,
             live: Default::default(),
             info,
+            owned,
             instance,
         });
         device.set_name(device.timeline, "submission timeline");
@@ -268,6 +300,14 @@ impl Device {
         Ok(())
     }
 
+    fn wait_timeline_idle(&self) -> std::result::Result<(), vk::Result> {
+        let semaphores = [self.timeline];
+        let values = [self.last_submitted()];
+        let info = vk::SemaphoreWaitInfo::default().semaphores(&semaphores).values(&values);
+        // SAFETY: valid timeline semaphore of this device.
+        unsafe { self.raw.wait_semaphores(&info, u64::MAX) }
+    }
+
     /// Waits for everything submitted so far.
     pub fn wait_for_all(&self) -> Result<()> {
         self.wait_for(self.last_submitted())
@@ -334,11 +374,14 @@ impl Device {
 
 impl Drop for Device {
     fn drop(&mut self) {
-        // Shutdown is one of the two places device_wait_idle is allowed (STYLE.md §2.3).
-        // SAFETY: no other thread can use the device: this is the last Arc.
+        // Shutdown is one of the two places device_wait_idle is allowed (STYLE.md §2.3); a
+        // caller's device may be busy with the caller's own work, so only Glint's submissions
+        // are waited for there.
+        // SAFETY: no other thread can use the device through Glint: this is the last Arc.
         unsafe {
-            if let Err(e) = self.raw.device_wait_idle() {
-                log::error!("vkDeviceWaitIdle at shutdown failed: {e}");
+            let idle = if self.owned { self.raw.device_wait_idle() } else { self.wait_timeline_idle() };
+            if let Err(e) = idle {
+                log::error!("waiting for the GPU at shutdown failed: {e}");
             }
             let garbage = self.deletion.get_mut().map(|q| q.take_all()).unwrap_or_default();
             let allocator = self.allocator.get_mut().expect("allocator mutex is never poisoned");
@@ -351,7 +394,9 @@ impl Drop for Device {
             }
             ManuallyDrop::drop(&mut self.allocator);
             self.raw.destroy_semaphore(self.timeline, None);
-            self.raw.destroy_device(None);
+            if self.owned {
+                self.raw.destroy_device(None);
+            }
         }
     }
 }

@@ -46,6 +46,8 @@ pub struct Instance {
     pub(crate) debug_utils_enabled: bool,
     pub(crate) validation_enabled: bool,
     counters: Arc<ValidationCounters>,
+    /// Glint created the instance and destroys it; false for a caller's (`Device::from_raw`).
+    owned: bool,
 }
 
 impl Instance {
@@ -79,17 +81,7 @@ impl Instance {
         extension_names.extend_from_slice(surface_extensions);
 
         let counters = Arc::new(ValidationCounters::default());
-        let mut messenger_info = vk::DebugUtilsMessengerCreateInfoEXT::default()
-            .message_severity(
-                vk::DebugUtilsMessageSeverityFlagsEXT::WARNING | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR,
-            )
-            .message_type(
-                vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
-                    | vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
-                    | vk::DebugUtilsMessageTypeFlagsEXT::PERFORMANCE,
-            )
-            .pfn_user_callback(Some(debug_callback))
-            .user_data(Arc::as_ptr(&counters) as *mut c_void);
+        let mut messenger_info = messenger_info(&counters);
 
         let mut create_info = vk::InstanceCreateInfo::default()
             .application_info(&app_info)
@@ -117,7 +109,36 @@ impl Instance {
         } else {
             None
         };
-        Ok(Self { entry, raw, debug, debug_utils_enabled, validation_enabled: validation, counters })
+        Ok(Self { entry, raw, debug, debug_utils_enabled, validation_enabled: validation, counters, owned: true })
+    }
+
+    /// Wraps a caller's instance, which Glint never destroys. With `debug_utils` (the caller
+    /// enabled VK_EXT_debug_utils) Glint names its objects, and with `count_messages` it
+    /// registers its own messenger to count validation errors and warnings, removed on drop.
+    ///
+    /// # Safety
+    /// `raw` was created from `entry` and outlives this value; `debug_utils` is true only if
+    /// VK_EXT_debug_utils is enabled on it.
+    pub unsafe fn from_raw(
+        entry: ash::Entry,
+        raw: ash::Instance,
+        debug_utils: bool,
+        count_messages: bool,
+    ) -> Result<Self> {
+        let counters = Arc::new(ValidationCounters::default());
+        let debug = if debug_utils && count_messages {
+            let info = messenger_info(&counters);
+            let loader = ext::debug_utils::Instance::new(&entry, &raw);
+            // SAFETY: as in `new`: the user data points into `counters`, dropped after the
+            // messenger is destroyed.
+            let messenger = unsafe { loader.create_debug_utils_messenger(&info, None) }
+                .context("vkCreateDebugUtilsMessengerEXT")?;
+            Some((loader, messenger))
+        } else {
+            None
+        };
+        let validation_enabled = debug.is_some();
+        Ok(Self { entry, raw, debug, debug_utils_enabled: debug_utils, validation_enabled, counters, owned: false })
     }
 
     pub fn validation_counters(&self) -> &Arc<ValidationCounters> {
@@ -125,15 +146,30 @@ impl Instance {
     }
 }
 
+/// Warnings and errors of every type, counted into `counters` by `debug_callback`.
+fn messenger_info(counters: &Arc<ValidationCounters>) -> vk::DebugUtilsMessengerCreateInfoEXT<'static> {
+    vk::DebugUtilsMessengerCreateInfoEXT::default()
+        .message_severity(vk::DebugUtilsMessageSeverityFlagsEXT::WARNING | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR)
+        .message_type(
+            vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
+                | vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
+                | vk::DebugUtilsMessageTypeFlagsEXT::PERFORMANCE,
+        )
+        .pfn_user_callback(Some(debug_callback))
+        .user_data(Arc::as_ptr(counters) as *mut c_void)
+}
+
 impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: the Device (which owns this Instance as its last field) has destroyed every
-        // child object before this runs.
+        // child object before this runs; a caller's instance is left to the caller.
         unsafe {
             if let Some((loader, messenger)) = self.debug.take() {
                 loader.destroy_debug_utils_messenger(messenger, None);
             }
-            self.raw.destroy_instance(None);
+            if self.owned {
+                self.raw.destroy_instance(None);
+            }
         }
     }
 }

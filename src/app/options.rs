@@ -181,6 +181,10 @@ pub struct FrameOptions {
     #[arg(long)]
     pub no_lights: bool,
 
+    /// Draw every object, also those outside the view (frustum culling is on by default)
+    #[arg(long)]
+    pub no_culling: bool,
+
     /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
     /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z
     #[arg(long, allow_hyphen_values = true, value_name = "dir:X,Y,Z:LUX", value_parser = parse_light)]

@@ -109,6 +109,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         multiscatter: !options.no_multiscatter,
         environment_rotation_deg: options.env_rotation,
         debug_view: options.debug_view.into(),
+        frustum_culling: !options.no_culling,
         skybox: if options.no_skybox {
             None
         } else if options.skybox || options.skybox_blur.is_some() || start.skybox_by_default {

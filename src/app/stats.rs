@@ -19,13 +19,16 @@ pub struct Stats {
     pub peak_rss_mb: f64,
     /// Median CPU time of posing the animation per frame (`bench --animate`), else 0.
     pub pose_ms: f64,
+    /// Forward-pass draw calls of the last frame, and the draws frustum culling left out.
+    pub draws: usize,
+    pub culled: usize,
 }
 
 impl Stats {
     pub fn to_json(&self) -> String {
         format!(
-            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4}}}",
-            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms
+            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4},\"draws\":{},\"culled\":{}}}",
+            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms, self.draws, self.culled
         )
     }
 }

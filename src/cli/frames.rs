@@ -50,6 +50,8 @@ pub fn render_frames(
         frames: cpu_ms.len(),
         peak_rss_mb: peak_rss_mb(),
         pose_ms: median(&pose_ms),
+        draws: session.renderer.frame_stats().draws,
+        culled: session.renderer.frame_stats().culled,
     };
     Ok((stats, gpu_ms))
 }

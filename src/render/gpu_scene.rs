@@ -32,6 +32,8 @@ pub(crate) struct Draw {
     pub blend: bool,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
+    /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.
+    pub world_bounds: Aabb,
     /// The `Scene::instances` entry it draws, and its mesh's local bounds (for posing).
     pub instance: usize,
     pub local_bounds: Aabb,
@@ -110,6 +112,7 @@ impl GpuScene {
                 mirrored: instance.transform.determinant() < 0.0,
                 blend: material.alpha_mode == AlphaMode::Blend,
                 center: scene.meshes[instance.mesh].bounds().transformed(&instance.transform).center(),
+                world_bounds: scene.meshes[instance.mesh].bounds().transformed(&instance.transform),
                 instance: instance_index,
                 local_bounds: scene.meshes[instance.mesh].bounds(),
                 deform: None,
@@ -194,7 +197,8 @@ impl GpuScene {
             let Some(transform) = pose.transforms.get(draw.instance) else { continue };
             draw.constants = DrawConstants::new(*transform, draw.constants.material_index);
             draw.mirrored = transform.determinant() < 0.0;
-            draw.center = draw.local_bounds.transformed(transform).center();
+            draw.world_bounds = draw.local_bounds.transformed(transform);
+            draw.center = draw.world_bounds.center();
             if let Some(deform) = &draw.deform {
                 let mut weights = pose.weights.get(draw.instance).cloned().unwrap_or_default();
                 weights.resize(deform.target_count as usize, 0.0);

@@ -23,6 +23,7 @@ use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, Descriptor
 use crate::gpu::format::sample_count_flags;
 use crate::gpu::upload::{read_back_image, Uploader};
 use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, FRAMES_IN_FLIGHT};
+use crate::scene::frustum::Frustum;
 use crate::scene::{Camera, Light, Scene};
 use crate::settings::{BrdfVariant, Tonemap};
 use crate::shader_interface as si;
@@ -58,6 +59,17 @@ pub struct FrameSettings {
     pub skybox: Option<f32>,
     /// Show one shading term instead of the final image.
     pub debug_view: crate::settings::DebugView,
+    /// Skip the draws whose world bounds lie outside the view (on the CPU, before recording).
+    pub frustum_culling: bool,
+}
+
+/// What the last recorded frame drew.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameStats {
+    /// Draw calls of the forward pass (the skybox not counted).
+    pub draws: usize,
+    /// Draws left out by frustum culling.
+    pub culled: usize,
 }
 
 impl Default for FrameSettings {
@@ -73,6 +85,7 @@ impl Default for FrameSettings {
             environment_rotation_deg: 0.0,
             skybox: None,
             debug_view: crate::settings::DebugView::None,
+            frustum_culling: true,
         }
     }
 }
@@ -85,6 +98,7 @@ pub struct Renderer {
     slots: Vec<FrameSlot>,
     frame_index: usize,
     gpu_times_ms: Vec<f64>,
+    last_frame: FrameStats,
     /// The IBL set the forward pass binds (the black placeholder when there is none).
     environment: Arc<Environment>,
     placeholder_environment: Arc<Environment>,
@@ -171,6 +185,7 @@ impl Renderer {
             slots,
             frame_index: 0,
             gpu_times_ms: Vec::new(),
+            last_frame: FrameStats::default(),
             environment: placeholder_environment.clone(),
             placeholder_environment,
             uploader: SceneUploader {
@@ -344,16 +359,18 @@ impl Renderer {
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         let clear = clear_value(settings.background, settings.exposure);
-        self.forward.record(
+        let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
+        let draws = self.forward.record(
             &ctx,
             targets,
             scene,
             frame_set,
-            camera.view(),
+            (camera.view(), frustum),
             settings.brdf,
             clear,
             (skybox, self.environment.enabled),
         )?;
+        self.last_frame = FrameStats { draws, culled: scene.draws.len() - draws };
         // Material data views show values as authored: no tone curve.
         let tonemap = if settings.debug_view.is_data() { Tonemap::Linear } else { settings.tonemap };
         if let Some(overlay) = hooks.overlay.as_mut() {
@@ -411,6 +428,11 @@ impl Renderer {
         let cmd = slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], waits, signals)?;
         Ok(slot.submitted)
+    }
+
+    /// Draw calls and culled draws of the last frame recorded.
+    pub fn frame_stats(&self) -> FrameStats {
+        self.last_frame
     }
 
     /// GPU times (ms) of the frames that completed since the last call, without waiting.

@@ -6,6 +6,7 @@ pub mod bounds;
 pub mod camera;
 pub mod demo;
 pub mod environment;
+pub mod frustum;
 pub mod gltf;
 pub mod ktx2;
 pub mod light;

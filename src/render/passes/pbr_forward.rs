@@ -17,6 +17,7 @@ use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::GpuScene;
 use crate::render::gpu_types::{DrawConstants, Vertex};
 use crate::render::shaders;
+use crate::scene::frustum::Frustum;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
 
@@ -101,6 +102,7 @@ impl PbrForwardPass {
     }
 
     /// Records the pass. Leaves `targets.hdr` ready for sampling in the fragment shader.
+    /// Draws whose world bounds miss `frustum` are not recorded; returns the draws recorded.
     #[allow(clippy::too_many_arguments)]
     pub fn record(
         &mut self,
@@ -108,11 +110,11 @@ impl PbrForwardPass {
         targets: &FrameTargets,
         scene: &GpuScene,
         frame_set: vk::DescriptorSet,
-        view: Mat4,
+        (view, frustum): (Mat4, Option<Frustum>),
         brdf: BrdfVariant,
         clear: [f32; 4],
         (skybox, ibl): (bool, bool),
-    ) -> Result<()> {
+    ) -> Result<usize> {
         let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl };
         let opaque = self.pipeline(key)?;
         let blended = self.pipeline(PipelineKey { blend: true, ..key })?;
@@ -161,7 +163,7 @@ impl PbrForwardPass {
             .color_attachments(&color_attachments)
             .depth_attachment(&depth_attachment);
 
-        let order = draw_order(scene, view);
+        let order = draw_order(scene, view, frustum.as_ref());
         // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
         // frame's submission completes (owners defer destruction past it).
         unsafe {
@@ -238,15 +240,21 @@ impl PbrForwardPass {
             cmd,
             &[ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
         );
-        Ok(())
+        Ok(order.len())
     }
 }
 
-/// Opaque and masked draws in scene order, then blended draws farthest first.
-fn draw_order(scene: &GpuScene, view: Mat4) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..scene.draws.len()).filter(|&i| !scene.draws[i].blend).collect();
+/// Opaque and masked draws in scene order, then blended draws farthest first; with a frustum,
+/// only the draws whose world bounds it intersects. Skinned and morphed draws are always kept:
+/// their posed vertices (and so their bounds) exist only on the GPU.
+fn draw_order(scene: &GpuScene, view: Mat4, frustum: Option<&Frustum>) -> Vec<usize> {
+    let visible = |i: usize| {
+        let draw = &scene.draws[i];
+        draw.deform.is_some() || frustum.is_none_or(|f| f.intersects(&draw.world_bounds))
+    };
+    let mut order: Vec<usize> = (0..scene.draws.len()).filter(|&i| !scene.draws[i].blend && visible(i)).collect();
     let mut blended: Vec<(f32, usize)> = (0..scene.draws.len())
-        .filter(|&i| scene.draws[i].blend)
+        .filter(|&i| scene.draws[i].blend && visible(i))
         .map(|i| (view.transform_point3(scene.draws[i].center).z, i))
         .collect();
     // View space looks down −Z: the most negative z is the farthest.

@@ -38,7 +38,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return usage_error(e),
     };
-    let validation = glint::gpu::DeviceDesc::from_env().validation;
+    let validation = app::device::desc_from_env().validation;
     let result = run(cli, &clock);
     // Every GPU object is gone by now, so validation messages from destruction are counted.
     let messages = glint::gpu::instance::messages_reported();
@@ -123,7 +123,8 @@ fn usage_error(e: clap::Error) -> ExitCode {
     }
 }
 
-/// The error and its causes joined into one line, without repeating a cause already quoted.
+/// The error and its causes joined into one line, without repeating a cause already quoted,
+/// and the install hint of a device error that has one.
 fn one_sentence(e: &anyhow::Error) -> String {
     let mut text = e.to_string();
     for cause in e.chain().skip(1) {
@@ -132,6 +133,10 @@ fn one_sentence(e: &anyhow::Error) -> String {
             text.push_str(": ");
             text.push_str(&cause);
         }
+    }
+    if let Some(hint) = e.chain().find_map(|c| c.downcast_ref::<glint::gpu::Error>()).and_then(app::device::hint) {
+        text.push_str("; ");
+        text.push_str(hint);
     }
     text
 }

@@ -2,6 +2,7 @@
 //! share, scene + environment setup, cameras and framing, output files, the scene report and
 //! timing statistics. `cli` and `viewer` use this module and never each other.
 
+pub mod device;
 pub mod options;
 pub mod output;
 pub mod report;

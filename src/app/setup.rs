@@ -44,7 +44,12 @@ pub struct StartOptions<'a> {
 
 /// Loads the scene (or builds the demo), creates the device and renderer and uploads.
 pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Session> {
-    let start = StartOptions { device: DeviceDesc::from_env(), skybox_by_default: false, inspect: None, scene: None };
+    let start = StartOptions {
+        device: crate::app::device::desc_from_env(),
+        skybox_by_default: false,
+        inspect: None,
+        scene: None,
+    };
     start_with(scene_path, options, start)
 }
 

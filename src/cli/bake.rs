@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use glint::gpu::{Device, DeviceDesc};
+use glint::gpu::Device;
 use glint::scene::environment::EnvironmentImage;
 use glint::Environment;
 
@@ -32,7 +32,7 @@ pub fn run(args: BakeArgs) -> Result<()> {
     };
     let load_ms = start.elapsed().as_secs_f64() * 1e3;
     std::fs::create_dir_all(&args.output).with_context(|| format!("cannot create '{}'", args.output.display()))?;
-    let device = Device::new(&DeviceDesc::from_env())?;
+    let device = Device::new(&crate::app::device::desc_from_env())?;
 
     let bar = ProgressBar::new(4);
     bar.set_style(

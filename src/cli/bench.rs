@@ -33,7 +33,7 @@ pub struct BenchArgs {
 
 pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     let start = setup::StartOptions {
-        device: glint::gpu::DeviceDesc::from_env(),
+        device: crate::app::device::desc_from_env(),
         skybox_by_default: false,
         inspect: None,
         scene: args

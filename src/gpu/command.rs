@@ -31,7 +31,7 @@ impl CommandPool {
             Ok(buffers) => buffers[0],
             Err(result) => {
                 device.defer_destroy(ObjectKind::CommandPool, Garbage::CommandPool(raw));
-                return Err(super::Error::Vulkan { context: "vkAllocateCommandBuffers", result });
+                return Err(super::Error::from_vk("vkAllocateCommandBuffers", result));
             }
         };
         device.set_name(raw, name);

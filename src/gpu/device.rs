@@ -25,17 +25,6 @@ pub struct DeviceDesc {
     pub display: Option<raw_window_handle::RawDisplayHandle>,
 }
 
-impl DeviceDesc {
-    /// `GLINT_VALIDATION=1` turns validation on, `GLINT_DEVICE=<substring>` picks a device.
-    pub fn from_env() -> Self {
-        Self {
-            validation: std::env::var("GLINT_VALIDATION").is_ok_and(|v| v == "1" || v.eq_ignore_ascii_case("true")),
-            preferred_name: std::env::var("GLINT_DEVICE").ok().filter(|s| !s.is_empty()),
-            display: None,
-        }
-    }
-}
-
 /// What the renderer needs to know about the chosen device.
 #[derive(Clone, Debug)]
 pub struct DeviceInfo {
@@ -406,7 +395,7 @@ fn supports_anisotropy(instance: &Instance, physical: vk::PhysicalDevice) -> boo
     unsafe { instance.raw.get_physical_device_features(physical) }.sampler_anisotropy == vk::TRUE
 }
 
-/// Rank: discrete > integrated > virtual > CPU; GLINT_DEVICE overrides.
+/// Rank: discrete > integrated > virtual > CPU; `DeviceDesc::preferred_name` overrides.
 fn choose_physical_device(instance: &Instance, preferred: Option<&str>) -> Result<Candidate> {
     // SAFETY: plain enumeration on a valid instance.
     let physicals = unsafe { instance.raw.enumerate_physical_devices() }.unwrap_or_default();

@@ -96,7 +96,7 @@ impl Instance {
             Ok(raw) => raw,
             // The loader's answer when no driver (ICD) is installed at all.
             Err(vk::Result::ERROR_INCOMPATIBLE_DRIVER) => return Err(Error::NoSuitableDevice),
-            Err(result) => return Err(Error::Vulkan { context: "vkCreateInstance", result }),
+            Err(result) => return Err(Error::from_vk("vkCreateInstance", result)),
         };
 
         let debug = if validation {

@@ -295,7 +295,7 @@ impl Swapchain {
                 }))
             }
             Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => Ok(None),
-            Err(result) => Err(Error::Vulkan { context: "vkAcquireNextImageKHR", result }),
+            Err(result) => Err(Error::from_vk("vkAcquireNextImageKHR", result)),
         }
     }
 
@@ -324,7 +324,7 @@ impl Swapchain {
         match result {
             Ok(suboptimal) => Ok(suboptimal || image.suboptimal),
             Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => Ok(true),
-            Err(result) => Err(Error::Vulkan { context: "vkQueuePresentKHR", result }),
+            Err(result) => Err(Error::from_vk("vkQueuePresentKHR", result)),
         }
     }
 }

@@ -272,15 +272,9 @@ impl Renderer {
     ) -> Result<u64> {
         let samples = sample_count_flags(settings.msaa)
             .filter(|s| self.device.info.color_sample_counts.contains(*s))
-            .ok_or_else(|| {
-            Error::Unsupported(format!("{}x MSAA is not supported by this device", settings.msaa))
-        })?;
+            .ok_or(Error::UnsupportedSampleCount { requested: settings.msaa })?;
         if lights.len() > si::MAX_LIGHTS as usize {
-            return Err(Error::Unsupported(format!(
-                "{} lights exceed the limit of {} per frame",
-                lights.len(),
-                si::MAX_LIGHTS
-            )));
+            return Err(Error::TooManyLights { count: lights.len(), max: si::MAX_LIGHTS as usize });
         }
         if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples)) {
             // Old targets are dropped into the deletion queue, never waited on here.

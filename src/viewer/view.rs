@@ -79,7 +79,7 @@ impl View {
         let mut inspected = None;
         let mut inspect = |scene: &glint::Scene| inspected = Some(LoadedScene::inspect(scene));
         let start = StartOptions {
-            device: DeviceDesc { display: Some(display), ..DeviceDesc::from_env() },
+            device: DeviceDesc { display: Some(display), ..crate::app::device::desc_from_env() },
             skybox_by_default: true,
             inspect: Some(&mut inspect),
             scene: None,

@@ -1,0 +1,32 @@
+//! The renderer's errors are variants a caller can match, not strings.
+
+mod common;
+
+use glam::Vec3;
+use glint::gpu::Error;
+use glint::{FrameSettings, Light, OffscreenTarget, Renderer};
+
+#[test]
+fn too_many_lights_and_unsupported_sample_counts_are_matchable() {
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let scene = glint::scene::demo::demo_scene();
+    let gpu_scene = renderer.upload(&scene).expect("upload");
+    let target = OffscreenTarget::new(&device, 16, 16).expect("target");
+    let camera = glint::Camera::framing(&scene.bounds(), 0.0, 90.0, 45f32.to_radians(), 1.0);
+    let max = glint::shader_interface::MAX_LIGHTS as usize;
+    let lights = vec![Light::directional(Vec3::NEG_Y, Vec3::ONE, 1.0); max + 1];
+    let settings = FrameSettings { msaa: 1, ..Default::default() };
+    match renderer.render(&gpu_scene, &camera, &lights, &settings, &target.target()) {
+        Err(Error::TooManyLights { count, max: limit }) => assert_eq!((count, limit), (max + 1, max)),
+        other => panic!("expected TooManyLights, got {other:?}"),
+    }
+    let unsupported = FrameSettings { msaa: 3, ..Default::default() };
+    match renderer.render(&gpu_scene, &camera, &lights[..1], &unsupported, &target.target()) {
+        Err(Error::UnsupportedSampleCount { requested: 3 }) => {}
+        other => panic!("expected UnsupportedSampleCount, got {other:?}"),
+    }
+    // The renderer is still usable after both refusals.
+    renderer.render(&gpu_scene, &camera, &lights[..1], &settings, &target.target()).expect("a valid frame");
+    common::assert_validation_clean(&device);
+}

@@ -17,6 +17,7 @@ layout(location = 2) in vec4 in_world_tangent;
 layout(location = 3) in vec2 in_uv0;
 layout(location = 4) in vec2 in_uv1;
 layout(location = 5) in vec4 in_color;
+layout(location = 6) flat in uint in_material_index;
 
 layout(location = 0) out vec4 out_radiance;
 
@@ -36,7 +37,7 @@ vec3 shading_normal(GpuMaterial m, vec3 geometric, UvFrame f) {
 
 void main() {
     UvFrame f = uv_frame(in_uv0, in_uv1);
-    GpuMaterial m = materials[draw.material_index];
+    GpuMaterial m = materials[in_material_index];
     vec4 base = m.base_color * sample_slot(base_color_texture, m, TEX_BASE_COLOR, f) * in_color;
     if ((m.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < m.alpha_cutoff) {
         discard;

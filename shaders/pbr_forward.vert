@@ -17,8 +17,10 @@ layout(location = 2) out vec4 out_world_tangent;
 layout(location = 3) out vec2 out_uv0;
 layout(location = 4) out vec2 out_uv1;
 layout(location = 5) out vec4 out_color;
+layout(location = 6) flat out uint out_material_index;
 
 void main() {
+    GpuInstance draw = instances[gl_InstanceIndex];
     vec4 world = draw.model * vec4(in_position, 1.0);
     out_world_position = world.xyz;
     out_world_normal = draw.normal_matrix * in_normal;
@@ -27,5 +29,6 @@ void main() {
     out_uv0 = in_uv0;
     out_uv1 = in_uv1;
     out_color = in_color;
+    out_material_index = draw.material_index;
     gl_Position = frame.view_proj * world;
 }

@@ -38,6 +38,8 @@ pub const BINDING_LIGHTS: u32 = 1;
 pub const BINDING_IRRADIANCE: u32 = 2;
 pub const BINDING_PREFILTERED: u32 = 3;
 pub const BINDING_BRDF_LUT: u32 = 4;
+/// The forward pass's per-instance records (`GpuInstance`), a storage buffer in the frame's ring.
+pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
 pub const IBL_ENABLED: u32 = 1;
 pub const IBL_MULTISCATTER: u32 = 2;
@@ -155,6 +157,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_IRRADIANCE", BINDING_IRRADIANCE),
     ("BINDING_PREFILTERED", BINDING_PREFILTERED),
     ("BINDING_BRDF_LUT", BINDING_BRDF_LUT),
+    ("BINDING_INSTANCES", BINDING_INSTANCES),
     ("IBL_ENABLED", IBL_ENABLED),
     ("IBL_MULTISCATTER", IBL_MULTISCATTER),
     ("SET_MATERIAL", SET_MATERIAL),

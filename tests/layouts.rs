@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::mem::offset_of;
 
-use glint::render::gpu_types::{DrawConstants, FrameUniforms, GpuLight, GpuMaterial};
+use glint::render::gpu_types::{FrameUniforms, GpuInstance, GpuLight, GpuMaterial};
 use glint::render::shaders;
 
 const OP_NAME: u32 = 5;
@@ -133,11 +133,11 @@ fn rust_mirrors_match_spirv_offsets() {
     );
     check(
         &structs,
-        "DrawConstants",
+        "GpuInstance",
         &[
-            ("model", offset_of!(DrawConstants, model)),
-            ("normal_matrix", offset_of!(DrawConstants, normal_matrix)),
-            ("material_index", offset_of!(DrawConstants, material_index)),
+            ("model", offset_of!(GpuInstance, model)),
+            ("normal_matrix", offset_of!(GpuInstance, normal_matrix)),
+            ("material_index", offset_of!(GpuInstance, material_index)),
         ],
     );
 }

@@ -25,11 +25,8 @@ layout(set = SET_MATERIAL, binding = BINDING_NORMAL_TEXTURE) uniform sampler2D n
 layout(set = SET_MATERIAL, binding = BINDING_OCCLUSION_TEXTURE) uniform sampler2D occlusion_texture;
 layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_TEXTURE) uniform sampler2D emissive_texture;
 
-// Per-draw data.
-layout(push_constant, std430) uniform DrawConstants {
-    mat4 model;
-    mat3 normal_matrix;     // inverse-transpose of model's upper 3x3
-    uint material_index;
-} draw;
+layout(set = SET_FRAME, binding = BINDING_INSTANCES, std430) readonly buffer InstanceBlock {
+    GpuInstance instances[];
+};
 
 #endif

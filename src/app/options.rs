@@ -185,6 +185,11 @@ pub struct FrameOptions {
     #[arg(long)]
     pub no_culling: bool,
 
+    /// One draw call per object (runs of objects sharing mesh and material are otherwise drawn
+    /// instanced)
+    #[arg(long)]
+    pub no_instancing: bool,
+
     /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
     /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z
     #[arg(long, allow_hyphen_values = true, value_name = "dir:X,Y,Z:LUX", value_parser = parse_light)]

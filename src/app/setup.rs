@@ -115,6 +115,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         environment_rotation_deg: options.env_rotation,
         debug_view: options.debug_view.into(),
         frustum_culling: !options.no_culling,
+        instancing: !options.no_instancing,
         skybox: if options.no_skybox {
             None
         } else if options.skybox || options.skybox_blur.is_some() || start.skybox_by_default {

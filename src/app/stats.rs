@@ -19,16 +19,18 @@ pub struct Stats {
     pub peak_rss_mb: f64,
     /// Median CPU time of posing the animation per frame (`bench --animate`), else 0.
     pub pose_ms: f64,
-    /// Forward-pass draw calls of the last frame, and the draws frustum culling left out.
-    pub draws: usize,
+    /// Forward-pass draw calls of the last frame, the objects they drew, and the objects frustum
+    /// culling left out.
+    pub draw_calls: usize,
+    pub objects: usize,
     pub culled: usize,
 }
 
 impl Stats {
     pub fn to_json(&self) -> String {
         format!(
-            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4},\"draws\":{},\"culled\":{}}}",
-            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms, self.draws, self.culled
+            "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4},\"draw_calls\":{},\"objects\":{},\"culled\":{}}}",
+            self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms, self.draw_calls, self.objects, self.culled
         )
     }
 }

@@ -50,7 +50,8 @@ pub fn render_frames(
         frames: cpu_ms.len(),
         peak_rss_mb: peak_rss_mb(),
         pose_ms: median(&pose_ms),
-        draws: session.renderer.frame_stats().draws,
+        draw_calls: session.renderer.frame_stats().draw_calls,
+        objects: session.renderer.frame_stats().objects,
         culled: session.renderer.frame_stats().culled,
     };
     Ok((stats, gpu_ms))

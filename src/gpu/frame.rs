@@ -15,7 +15,7 @@ use super::query::TimestampPair;
 pub const FRAMES_IN_FLIGHT: usize = 2;
 
 /// Bytes of per-frame constants a slot can hold (camera, lights, …).
-const RING_BYTES: u64 = 1 << 20;
+const RING_BYTES: u64 = 4 << 20;
 
 pub struct FrameSlot {
     pub commands: CommandPool,

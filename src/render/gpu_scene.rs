@@ -7,7 +7,7 @@ use ash::vk;
 use glam::Vec3;
 
 use super::deform::{DeformBuffers, DeformJob};
-use super::gpu_types::{DrawConstants, GpuMaterial, Vertex};
+use super::gpu_types::{GpuInstance, GpuMaterial, Vertex};
 use super::mipmaps::MipGenerator;
 use super::textures::{Fallback, GpuTextures, SceneImages};
 use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
@@ -25,7 +25,7 @@ pub(crate) struct GpuMesh {
 pub(crate) struct Draw {
     pub mesh: usize,
     pub material: usize,
-    pub constants: DrawConstants,
+    pub gpu_instance: GpuInstance,
     pub double_sided: bool,
     /// A mirroring transform (negative determinant) reverses the winding.
     pub mirrored: bool,
@@ -107,7 +107,7 @@ impl GpuScene {
             draws.push(Draw {
                 mesh: instance.mesh,
                 material: instance.material,
-                constants: DrawConstants::new(instance.transform, instance.material as u32),
+                gpu_instance: GpuInstance::new(instance.transform, instance.material as u32),
                 double_sided: material.double_sided,
                 mirrored: instance.transform.determinant() < 0.0,
                 blend: material.alpha_mode == AlphaMode::Blend,
@@ -195,7 +195,7 @@ impl GpuScene {
         let pose = self.rig.pose(animation);
         for draw in &mut self.draws {
             let Some(transform) = pose.transforms.get(draw.instance) else { continue };
-            draw.constants = DrawConstants::new(*transform, draw.constants.material_index);
+            draw.gpu_instance = GpuInstance::new(*transform, draw.gpu_instance.material_index);
             draw.mirrored = transform.determinant() < 0.0;
             draw.world_bounds = draw.local_bounds.transformed(transform);
             draw.center = draw.world_bounds.center();

@@ -145,18 +145,19 @@ impl From<&Material> for GpuMaterial {
     }
 }
 
-/// Push constants `DrawConstants` (std430: a mat3 is three 16-byte columns).
+/// `GpuInstance`: one drawn instance of the forward pass (std430: a mat3 is three 16-byte
+/// columns; the struct is padded to its 16-byte alignment).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
-pub struct DrawConstants {
+pub struct GpuInstance {
     pub model: [[f32; 4]; 4],
     pub normal_matrix: [[f32; 4]; 3],
     pub material_index: u32,
     pub _pad: [u32; 3],
 }
-const _: () = assert!(std::mem::size_of::<DrawConstants>() == 128);
+const _: () = assert!(std::mem::size_of::<GpuInstance>() == 128);
 
-impl DrawConstants {
+impl GpuInstance {
     pub fn new(model: Mat4, material_index: u32) -> Self {
         let normal = Mat3::from_mat4(model).inverse().transpose();
         Self {

@@ -30,8 +30,8 @@ use crate::shader_interface as si;
 pub use environment::Environment;
 use frame_targets::FrameTargets;
 pub use gpu_scene::GpuScene;
-use gpu_types::{FrameUniforms, GpuLight};
-use passes::pbr_forward::{clear_value, PbrForwardPass};
+use gpu_types::{FrameUniforms, GpuInstance, GpuLight};
+use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
@@ -61,14 +61,18 @@ pub struct FrameSettings {
     pub debug_view: crate::settings::DebugView,
     /// Skip the draws whose world bounds lie outside the view (on the CPU, before recording).
     pub frustum_culling: bool,
+    /// Draw runs of consecutive objects with the same mesh and material as one instanced draw.
+    pub instancing: bool,
 }
 
 /// What the last recorded frame drew.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FrameStats {
-    /// Draw calls of the forward pass (the skybox not counted).
-    pub draws: usize,
-    /// Draws left out by frustum culling.
+    /// Draw calls of the forward pass (instanced runs count once; the skybox not counted).
+    pub draw_calls: usize,
+    /// Objects (mesh instances) drawn.
+    pub objects: usize,
+    /// Objects left out by frustum culling.
     pub culled: usize,
 }
 
@@ -86,6 +90,7 @@ impl Default for FrameSettings {
             skybox: None,
             debug_view: crate::settings::DebugView::None,
             frustum_culling: true,
+            instancing: true,
         }
     }
 }
@@ -156,6 +161,7 @@ impl Renderer {
                 (si::BINDING_IRRADIANCE, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
                 (si::BINDING_PREFILTERED, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
                 (si::BINDING_BRDF_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
+                (si::BINDING_INSTANCES, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::VERTEX),
             ],
             "frame set layout",
         )?;
@@ -313,6 +319,15 @@ impl Renderer {
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
         let light_bytes: &[u8] = if gpu_lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(&gpu_lights) };
         let (light_offset, light_size) = slot.ring.push(light_bytes)?;
+        let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
+        let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
+        let instances = plan.instances(scene);
+        let instance_bytes: &[u8] = if instances.is_empty() {
+            &[0u8; std::mem::size_of::<GpuInstance>()]
+        } else {
+            bytemuck::cast_slice(&instances)
+        };
+        let (instance_offset, instance_size) = slot.ring.push(instance_bytes)?;
         let frame_set = slot.descriptors.allocate(&self.frame_layout, "frame set")?;
         write_descriptors(
             &self.device,
@@ -329,6 +344,12 @@ impl Renderer {
                     buffer: &slot.ring.buffer,
                     offset: light_offset,
                     range: light_size,
+                },
+                DescriptorWrite::StorageBuffer {
+                    binding: si::BINDING_INSTANCES,
+                    buffer: &slot.ring.buffer,
+                    offset: instance_offset,
+                    range: instance_size,
                 },
                 DescriptorWrite::SampledImage {
                     binding: si::BINDING_IRRADIANCE,
@@ -353,18 +374,21 @@ impl Renderer {
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         let clear = clear_value(settings.background, settings.exposure);
-        let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
-        let draws = self.forward.record(
+        self.forward.record(
             &ctx,
             targets,
             scene,
             frame_set,
-            (camera.view(), frustum),
+            &plan,
             settings.brdf,
             clear,
             (skybox, self.environment.enabled),
         )?;
-        self.last_frame = FrameStats { draws, culled: scene.draws.len() - draws };
+        self.last_frame = FrameStats {
+            draw_calls: plan.batches.len(),
+            objects: plan.order.len(),
+            culled: scene.draws.len() - plan.order.len(),
+        };
         // Material data views show values as authored: no tone curve.
         let tonemap = if settings.debug_view.is_data() { Tonemap::Linear } else { settings.tonemap };
         if let Some(overlay) = hooks.overlay.as_mut() {

@@ -15,7 +15,7 @@ use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, Verte
 use crate::gpu::{Device, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::GpuScene;
-use crate::render::gpu_types::{DrawConstants, Vertex};
+use crate::render::gpu_types::{GpuInstance, Vertex};
 use crate::render::shaders;
 use crate::scene::frustum::Frustum;
 use crate::settings::BrdfVariant;
@@ -58,11 +58,12 @@ impl PbrForwardPass {
         frame_layout: &DescriptorSetLayout,
         material_layout: &DescriptorSetLayout,
     ) -> Result<Self> {
+        // Per-instance data comes from the frame set's instance buffer: no push constants.
         let layout = PipelineLayout::new(
             device,
             &[frame_layout, material_layout],
-            std::mem::size_of::<DrawConstants>() as u32,
-            vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
+            0,
+            vk::ShaderStageFlags::empty(),
             "pbr_forward layout",
         )?;
         Ok(Self { layout, pipelines: HashMap::new(), device: device.clone() })
@@ -101,8 +102,8 @@ impl PbrForwardPass {
         Ok(raw)
     }
 
-    /// Records the pass. Leaves `targets.hdr` ready for sampling in the fragment shader.
-    /// Draws whose world bounds miss `frustum` are not recorded; returns the draws recorded.
+    /// Records the pass as `plan` says (the frame set's instance buffer holds
+    /// `plan.instances(scene)`). Leaves `targets.hdr` ready for sampling in the fragment shader.
     #[allow(clippy::too_many_arguments)]
     pub fn record(
         &mut self,
@@ -110,11 +111,11 @@ impl PbrForwardPass {
         targets: &FrameTargets,
         scene: &GpuScene,
         frame_set: vk::DescriptorSet,
-        (view, frustum): (Mat4, Option<Frustum>),
+        plan: &DrawPlan,
         brdf: BrdfVariant,
         clear: [f32; 4],
         (skybox, ibl): (bool, bool),
-    ) -> Result<usize> {
+    ) -> Result<()> {
         let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl };
         let opaque = self.pipeline(key)?;
         let blended = self.pipeline(PipelineKey { blend: true, ..key })?;
@@ -163,7 +164,6 @@ impl PbrForwardPass {
             .color_attachments(&color_attachments)
             .depth_attachment(&depth_attachment);
 
-        let order = draw_order(scene, view, frustum.as_ref());
         // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
         // frame's submission completes (owners defer destruction past it).
         unsafe {
@@ -189,8 +189,8 @@ impl PbrForwardPass {
             let mut bound_pipeline = vk::Pipeline::null();
             let mut bound_mesh = usize::MAX;
             let mut bound_material = usize::MAX;
-            for &i in &order {
-                let draw = &scene.draws[i];
+            for batch in &plan.batches {
+                let draw = &scene.draws[plan.order[batch.first as usize]];
                 let pipeline = if draw.blend { blended } else { opaque };
                 if pipeline != bound_pipeline {
                     bind(pipeline);
@@ -224,14 +224,8 @@ impl PbrForwardPass {
                 // glTF 2.0 §3.7.4: a negative-determinant transform reverses the winding.
                 let front = if draw.mirrored { vk::FrontFace::CLOCKWISE } else { vk::FrontFace::COUNTER_CLOCKWISE };
                 device.raw.cmd_set_front_face(cmd, front);
-                device.raw.cmd_push_constants(
-                    cmd,
-                    self.layout.raw(),
-                    vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
-                    0,
-                    bytemuck::bytes_of(&draw.constants),
-                );
-                device.raw.cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, 0);
+                // gl_InstanceIndex = firstInstance + i indexes the batch's instance records.
+                device.raw.cmd_draw_indexed(cmd, mesh.index_count, batch.count, 0, 0, batch.first);
             }
             device.raw.cmd_end_rendering(cmd);
         }
@@ -240,7 +234,59 @@ impl PbrForwardPass {
             cmd,
             &[ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
         );
-        Ok(order.len())
+        Ok(())
+    }
+}
+
+/// A run of consecutive entries of `DrawPlan::order` drawn by one instanced draw call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Batch {
+    /// Index of its first entry in `order`, which is also its first instance record.
+    pub first: u32,
+    pub count: u32,
+}
+
+/// What the forward pass draws this frame: the visible draws in drawing order, grouped into
+/// instanced draw calls.
+#[derive(Clone, Debug, Default)]
+pub struct DrawPlan {
+    pub order: Vec<usize>,
+    pub batches: Vec<Batch>,
+}
+
+impl DrawPlan {
+    /// Opaque and masked draws in scene order, then blended draws farthest first; with a
+    /// frustum, only the draws whose world bounds it intersects. With `instancing`, each run of
+    /// consecutive opaque draws that share mesh, material, facing and winding (and are not
+    /// deformed) becomes one draw call: the same triangles in the same order, so the same image.
+    pub fn new(scene: &GpuScene, view: Mat4, frustum: Option<&Frustum>, instancing: bool) -> Self {
+        let order = draw_order(scene, view, frustum);
+        let mut batches: Vec<Batch> = Vec::new();
+        for (position, &i) in order.iter().enumerate() {
+            let draw = &scene.draws[i];
+            if let Some(last) = batches.last_mut().filter(|_| instancing) {
+                let previous = &scene.draws[order[position - 1]];
+                let same = !draw.blend
+                    && !previous.blend
+                    && draw.deform.is_none()
+                    && previous.deform.is_none()
+                    && draw.mesh == previous.mesh
+                    && draw.material == previous.material
+                    && draw.double_sided == previous.double_sided
+                    && draw.mirrored == previous.mirrored;
+                if same {
+                    last.count += 1;
+                    continue;
+                }
+            }
+            batches.push(Batch { first: position as u32, count: 1 });
+        }
+        Self { order, batches }
+    }
+
+    /// The instance records, in `order`.
+    pub fn instances(&self, scene: &GpuScene) -> Vec<GpuInstance> {
+        self.order.iter().map(|&i| scene.draws[i].gpu_instance).collect()
     }
 }
 

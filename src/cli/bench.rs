@@ -27,6 +27,11 @@ pub struct BenchArgs {
     #[arg(long, value_name = "TARGETS", value_parser = clap::value_parser!(u32).range(1..=1024))]
     pub morph_stress: Option<u32>,
 
+    /// Instead of SCENE, a generated grid of this many small spheres (four materials in runs
+    /// of 64): measures culling and instancing (compare with --no-culling --no-instancing)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1_000_000), conflicts_with = "morph_stress")]
+    pub many: Option<u32>,
+
     #[command(flatten)]
     pub frame: FrameOptions,
 }
@@ -38,7 +43,8 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         inspect: None,
         scene: args
             .morph_stress
-            .map(|n| (glint::scene::demo::morph_stress(n as usize), format!("morph stress ({n} targets)"))),
+            .map(|n| (glint::scene::demo::morph_stress(n as usize), format!("morph stress ({n} targets)")))
+            .or_else(|| args.many.map(|n| (glint::scene::demo::instance_grid(n as usize), format!("{n} objects")))),
     };
     let mut session = setup::start_with(args.scene.scene.as_deref(), &args.frame, start)?;
     let (width, height) = session.size;
@@ -66,6 +72,10 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         gpu_ms.len()
     );
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
+    println!(
+        "  {:<22}{:>10} ({} objects drawn, {} culled)",
+        "draw calls", stats.draw_calls, stats.objects, stats.culled
+    );
     if args.animate {
         println!("  {:<22}{:>10.3} ms  (median, CPU)", "animation update", stats.pose_ms);
     }

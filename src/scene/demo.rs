@@ -73,6 +73,32 @@ pub fn single_sphere(material: Material, lights: Vec<Light>, segments: u32) -> S
     }
 }
 
+/// A benchmark scene of many objects: `count` small spheres (16 × 8 segments) of four
+/// materials, in runs of 64, on a square grid in the XZ plane one metre apart, plus the
+/// demo's lights. Framed from above its centre, about a quarter of the grid is in view.
+pub fn instance_grid(count: usize) -> Scene {
+    let side = (count as f32).sqrt().ceil().max(1.0) as usize;
+    let colors =
+        [Vec3::new(0.8, 0.2, 0.2), Vec3::new(0.2, 0.7, 0.3), Vec3::new(0.2, 0.3, 0.8), Vec3::new(0.8, 0.8, 0.8)];
+    let materials =
+        colors.iter().map(|c| Material { base_color: c.extend(1.0), roughness: 0.4, ..Default::default() }).collect();
+    let instances = (0..count)
+        .map(|i| {
+            let (x, z) = ((i % side) as f32 - side as f32 / 2.0, (i / side) as f32 - side as f32 / 2.0);
+            let transform =
+                Mat4::from_scale_rotation_translation(Vec3::splat(0.4), glam::Quat::IDENTITY, Vec3::new(x, 0.0, z));
+            Instance { mesh: 0, material: (i / 64) % colors.len(), transform }
+        })
+        .collect();
+    Scene {
+        meshes: vec![Mesh::uv_sphere(1.0, 16, 8)],
+        materials,
+        instances,
+        lights: demo_scene().lights,
+        ..Default::default()
+    }
+}
+
 /// A benchmark scene: a 128 × 64 UV sphere (8,385 vertices) with `targets` morph targets
 /// (each pushes a band of latitude outwards) and one looping animation of all their weights.
 pub fn morph_stress(targets: usize) -> Scene {

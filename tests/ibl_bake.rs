@@ -221,17 +221,7 @@ fn prefiltered_levels_match_a_brute_force_ggx_convolution() {
     let cube = bake_environment_cube(&device, &env, 256, Access::COMPUTE_SAMPLED).expect("cube");
     let prefiltered = bake_prefiltered(&device, &cube, Access::FRAGMENT_SAMPLED).expect("prefilter");
     let levels = prefiltered.desc.mip_levels;
-    let (w, h) = (env.width as usize, env.height as usize);
-    let texel_directions: Vec<(glam::DVec3, f64, glam::DVec3)> = (0..h)
-        .flat_map(|y| (0..w).map(move |x| (x, y)))
-        .map(|(x, y)| {
-            let uv = glam::Vec2::new((x as f32 + 0.5) / w as f32, 1.0 - (y as f32 + 0.5) / h as f32);
-            let d = glint::scene::environment::uv_to_direction(uv).as_dvec3();
-            let latitude = (uv.y as f64 - 0.5) * std::f64::consts::PI;
-            let solid_angle = latitude.cos() * (std::f64::consts::TAU / w as f64) * (std::f64::consts::PI / h as f64);
-            (d, solid_angle, Vec3::from(env.pixels[y * w + x]).as_dvec3())
-        })
-        .collect();
+    let texel_directions = panorama_texels(&env);
     let mut rng = common::Rng::new(5);
     for level in [2u32, 4, 6] {
         let roughness = level as f64 / (levels - 1) as f64;

@@ -44,23 +44,23 @@ mod tests {
         Aabb { min: center - Vec3::splat(0.5), max: center + Vec3::splat(0.5) }
     }
 
-    fn frustum(camera: &Camera) -> Frustum {
-        Frustum::from_view_proj(camera.projection(16.0 / 9.0) * camera.view())
-    }
-
-    #[test]
-    fn keeps_what_is_in_view_and_rejects_what_is_not() {
-        // At the origin looking down −Z, 60° vertical field of view, infinite far plane.
+    /// At the origin looking down −Z with a 60° vertical field of view, 16:9.
+    fn frustum(far: Option<f32>) -> Frustum {
         let camera = Camera {
             eye: Vec3::ZERO,
             target: Vec3::NEG_Z,
             up: Vec3::Y,
             fov_y: 60f32.to_radians(),
             near: 0.1,
-            far: None,
+            far,
             orthographic: None,
         };
-        let f = frustum(&camera);
+        Frustum::from_view_proj(camera.projection(16.0 / 9.0) * camera.view())
+    }
+
+    #[test]
+    fn keeps_what_is_in_view_and_rejects_what_is_not() {
+        let f = frustum(None);
         assert!(f.intersects(&unit_box_at(Vec3::new(0.0, 0.0, -5.0))), "straight ahead");
         assert!(f.intersects(&unit_box_at(Vec3::new(0.0, 0.0, -1e6))), "far away (no far plane)");
         assert!(!f.intersects(&unit_box_at(Vec3::new(0.0, 0.0, 5.0))), "behind");
@@ -77,16 +77,7 @@ mod tests {
 
     #[test]
     fn a_finite_far_plane_rejects_beyond_it() {
-        let camera = Camera {
-            eye: Vec3::ZERO,
-            target: Vec3::NEG_Z,
-            up: Vec3::Y,
-            fov_y: 60f32.to_radians(),
-            near: 0.1,
-            far: Some(100.0),
-            orthographic: None,
-        };
-        let f = frustum(&camera);
+        let f = frustum(Some(100.0));
         assert!(f.intersects(&unit_box_at(Vec3::new(0.0, 0.0, -99.0))));
         assert!(!f.intersects(&unit_box_at(Vec3::new(0.0, 0.0, -102.0))));
     }

@@ -63,11 +63,8 @@ pub fn generate_tangents(mut mesh: Mesh, uv_set: u32) -> Mesh {
 mod tests {
     use super::*;
 
-    #[test]
-    fn quad_in_xy_plane_gets_plus_x_tangent_and_green_up() {
-        // u grows along +X and v along −Y (glTF UV origin top-left): tangent +X. A normal map's
-        // green points up the image, towards decreasing v, i.e. +Y here, so the bitangent
-        // cross(N, T)·w must be +Y and w = +1 for N = +Z (glTF 2.0 §3.9.3).
+    /// A unit quad in the XY plane facing +Z with the given corner UVs, tangents generated.
+    fn quad_tangents(uvs: [Vec2; 4]) -> Vec<Vec4> {
         let mesh = Mesh {
             positions: vec![
                 Vec3::new(0.0, 0.0, 0.0),
@@ -76,13 +73,21 @@ mod tests {
                 Vec3::new(0.0, 1.0, 0.0),
             ],
             normals: vec![Vec3::Z; 4],
-            uv0: vec![Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0), Vec2::new(1.0, 0.0), Vec2::new(0.0, 0.0)],
+            uv0: uvs.to_vec(),
             indices: vec![0, 1, 2, 0, 2, 3],
             ..Default::default()
         }
         .unindexed();
-        let mesh = generate_tangents(mesh, 0);
-        for t in &mesh.tangents {
+        generate_tangents(mesh, 0).tangents
+    }
+
+    #[test]
+    fn quad_in_xy_plane_gets_plus_x_tangent_and_green_up() {
+        // u grows along +X and v along −Y (glTF UV origin top-left): tangent +X. A normal map's
+        // green points up the image, towards decreasing v, i.e. +Y here, so the bitangent
+        // cross(N, T)·w must be +Y and w = +1 for N = +Z (glTF 2.0 §3.9.3).
+        let uvs = [Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0), Vec2::new(1.0, 0.0), Vec2::new(0.0, 0.0)];
+        for t in &quad_tangents(uvs) {
             assert!((t.truncate() - Vec3::X).length() < 1e-5, "{t:?}");
             assert_eq!(t.w, 1.0);
             let bitangent = Vec3::Z.cross(t.truncate()) * t.w;
@@ -93,20 +98,8 @@ mod tests {
     #[test]
     fn mirrored_u_flips_the_handedness() {
         // u grows along −X: tangent −X; green still points up the image (+Y), so w = −1.
-        let mesh = Mesh {
-            positions: vec![
-                Vec3::new(0.0, 0.0, 0.0),
-                Vec3::new(1.0, 0.0, 0.0),
-                Vec3::new(1.0, 1.0, 0.0),
-                Vec3::new(0.0, 1.0, 0.0),
-            ],
-            normals: vec![Vec3::Z; 4],
-            uv0: vec![Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0), Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0)],
-            indices: vec![0, 1, 2, 0, 2, 3],
-            ..Default::default()
-        }
-        .unindexed();
-        for t in &generate_tangents(mesh, 0).tangents {
+        let uvs = [Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0), Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0)];
+        for t in &quad_tangents(uvs) {
             assert!((t.truncate() + Vec3::X).length() < 1e-5, "{t:?}");
             assert_eq!(t.w, -1.0);
         }

@@ -12,6 +12,8 @@ pub mod scene;
 pub mod settings;
 pub mod shader_interface;
 
-pub use render::{Environment, FrameHooks, FrameSettings, GpuScene, OffscreenTarget, RenderTarget, Renderer};
+pub use render::{
+    Environment, FrameHooks, FrameSettings, FrameStats, FrameView, GpuScene, OffscreenTarget, RenderTarget, Renderer,
+};
 pub use scene::{Camera, Light, Material, Scene};
 pub use settings::{BrdfVariant, DebugView, Tonemap};

@@ -350,6 +350,11 @@ impl Device {
         &self.instance.raw
     }
 
+    /// The queue family Glint submits to (command pools for `Renderer::record` come from it).
+    pub fn queue_family(&self) -> u32 {
+        self.queue_family
+    }
+
     /// The physical device (for surface and format queries).
     pub fn physical_device(&self) -> vk::PhysicalDevice {
         self.physical

@@ -68,6 +68,18 @@ impl FrameSlot {
         }
     }
 
+    /// Readies the slot for a frame recorded into a command buffer the caller owns: waits only
+    /// for a submission Glint itself made with the slot, and resets the ring and descriptor
+    /// pool (the caller guarantees its own previous frame with this slot has completed).
+    pub fn begin_external(&mut self, device: &Device) -> Result<()> {
+        self.finish(device)?;
+        self.ring.reset();
+        self.timed = false;
+        // SAFETY: Glint's own last submission with the slot is done (finish); the caller
+        // guarantees that for the frames it submitted.
+        unsafe { self.descriptors.reset() }
+    }
+
     /// Waits for the slot's last submission and records its GPU time.
     pub fn finish(&mut self, device: &Device) -> Result<()> {
         if self.submitted != 0 {

@@ -65,6 +65,14 @@ pub struct FrameSettings {
     pub instancing: bool,
 }
 
+/// What one frame shows: the camera, the lights and the per-frame settings.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameView<'a> {
+    pub camera: &'a Camera,
+    pub lights: &'a [Light],
+    pub settings: &'a FrameSettings,
+}
+
 /// What the last recorded frame drew.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FrameStats {
@@ -104,6 +112,8 @@ pub struct Renderer {
     frame_index: usize,
     gpu_times_ms: Vec<f64>,
     last_frame: FrameStats,
+    /// Per slot: frame targets replaced while that slot's frame was recorded.
+    retired: Vec<Vec<FrameTargets>>,
     /// The IBL set the forward pass binds (the black placeholder when there is none).
     environment: Arc<Environment>,
     placeholder_environment: Arc<Environment>,
@@ -192,6 +202,7 @@ impl Renderer {
             frame_index: 0,
             gpu_times_ms: Vec::new(),
             last_frame: FrameStats::default(),
+            retired: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
             environment: placeholder_environment.clone(),
             placeholder_environment,
             uploader: SceneUploader {
@@ -276,20 +287,87 @@ impl Renderer {
         target: &RenderTarget,
         mut hooks: FrameHooks<'_>,
     ) -> Result<u64> {
+        let samples = self.check(lights, settings)?;
+        let (slot_index, cmd) = self.begin_slot()?;
+        let view = FrameView { camera, lights, settings };
+        self.record_passes(cmd, slot_index, scene, &view, target, samples, hooks.overlay.take(), true)?;
+        // The target is first written by the tone-map pass (colour attachment output).
+        let waits: Vec<_> = hooks
+            .wait
+            .iter()
+            .map(|&s| {
+                vk::SemaphoreSubmitInfo::default()
+                    .semaphore(s)
+                    .stage_mask(vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT)
+            })
+            .collect();
+        let signals: Vec<_> = hooks
+            .signal
+            .iter()
+            .map(|&s| vk::SemaphoreSubmitInfo::default().semaphore(s).stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS))
+            .collect();
+        self.submit_slot(slot_index, &waits, &signals)
+    }
+
+    /// Records one frame's passes (deformation, forward, tone mapping) into `cmd`, a command
+    /// buffer the caller owns, begins, ends and submits; nothing is submitted or waited for
+    /// here. The target goes from its `initial_access` to its `final_access`.
+    ///
+    /// `frame` (below `FRAMES_IN_FLIGHT`) picks the per-frame resources (constants ring,
+    /// descriptor sets) this frame uses. The caller guarantees that the GPU has finished the
+    /// frame last recorded with the same `frame` before this call, that frames are submitted
+    /// to the device's queue in the order they were recorded, and that the scene (and any
+    /// environment) outlives the frames that draw it.
+    pub fn record(
+        &mut self,
+        cmd: vk::CommandBuffer,
+        frame: usize,
+        scene: &GpuScene,
+        view: &FrameView<'_>,
+        target: &RenderTarget,
+    ) -> Result<()> {
+        if frame >= FRAMES_IN_FLIGHT {
+            return Err(Error::Unsupported(format!("frame slot {frame} is not below {FRAMES_IN_FLIGHT}")));
+        }
+        let samples = self.check(view.lights, view.settings)?;
+        // A frame Glint itself submitted with this slot is waited for; the caller's are the
+        // caller's to have waited for.
+        self.slots[frame].begin_external(&self.device)?;
+        self.retired[frame].clear();
+        self.record_passes(cmd, frame, scene, view, target, samples, None, false)
+    }
+
+    /// The sample count `settings.msaa` stands for, after checking what a frame cannot draw.
+    fn check(&self, lights: &[Light], settings: &FrameSettings) -> Result<vk::SampleCountFlags> {
         let samples = sample_count_flags(settings.msaa)
             .filter(|s| self.device.info.color_sample_counts.contains(*s))
             .ok_or(Error::UnsupportedSampleCount { requested: settings.msaa })?;
         if lights.len() > si::MAX_LIGHTS as usize {
             return Err(Error::TooManyLights { count: lights.len(), max: si::MAX_LIGHTS as usize });
         }
+        Ok(samples)
+    }
+
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn record_passes<'o>(
+        &mut self,
+        cmd: vk::CommandBuffer,
+        slot_index: usize,
+        scene: &GpuScene,
+        view: &FrameView<'_>,
+        target: &RenderTarget,
+        samples: vk::SampleCountFlags,
+        overlay: Option<&'o mut (dyn FnMut(vk::CommandBuffer, &RenderTarget) -> Result<()> + 'o)>,
+        timed: bool,
+    ) -> Result<()> {
+        let FrameView { camera, lights, settings } = *view;
         if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples)) {
-            // Old targets are dropped into the deletion queue, never waited on here.
-            self.targets = Some(FrameTargets::new(&self.device, target.extent, samples)?);
+            // The old targets may still be read by frames in flight: they are kept until this
+            // slot comes round again (and then destroyed through the deletion queue).
+            let old = self.targets.replace(FrameTargets::new(&self.device, target.extent, samples)?);
+            self.retired[slot_index].extend(old);
         }
-
-        let (slot_index, cmd) = self.begin_slot()?;
         let slot = &mut self.slots[slot_index];
-
         // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
         let view_proj = camera.projection(aspect) * camera.view();
@@ -369,7 +447,9 @@ impl Renderer {
             ],
         );
 
-        slot.time_begin(cmd);
+        if timed {
+            slot.time_begin(cmd);
+        }
         self.deform.record(cmd, slot, &scene.take_deform_jobs())?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
@@ -391,7 +471,7 @@ impl Renderer {
         };
         // Material data views show values as authored: no tone curve.
         let tonemap = if settings.debug_view.is_data() { Tonemap::Linear } else { settings.tonemap };
-        if let Some(overlay) = hooks.overlay.as_mut() {
+        if let Some(overlay) = overlay {
             let drawn = RenderTarget { final_access: Access::COLOR_ATTACHMENT, ..*target };
             self.tonemap.record(&ctx, &targets.hdr, &drawn, tonemap)?;
             overlay(cmd, &drawn)?;
@@ -406,29 +486,17 @@ impl Renderer {
         } else {
             self.tonemap.record(&ctx, &targets.hdr, target, tonemap)?;
         }
-        slot.time_end(cmd);
-        // The target is first written by the tone-map pass (colour attachment output).
-        let waits: Vec<_> = hooks
-            .wait
-            .iter()
-            .map(|&s| {
-                vk::SemaphoreSubmitInfo::default()
-                    .semaphore(s)
-                    .stage_mask(vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT)
-            })
-            .collect();
-        let signals: Vec<_> = hooks
-            .signal
-            .iter()
-            .map(|&s| vk::SemaphoreSubmitInfo::default().semaphore(s).stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS))
-            .collect();
-        self.submit_slot(slot_index, &waits, &signals)
+        if timed {
+            slot.time_end(cmd);
+        }
+        Ok(())
     }
 
     /// Takes the next frame slot (waiting for its previous frame) and starts its command buffer.
     fn begin_slot(&mut self) -> Result<(usize, vk::CommandBuffer)> {
         let index = self.frame_index % FRAMES_IN_FLIGHT;
         self.frame_index += 1;
+        self.retired[index].clear();
         let slot = &mut self.slots[index];
         let cmd = slot.begin(&self.device)?;
         self.gpu_times_ms.extend(slot.last_gpu_ms.take());

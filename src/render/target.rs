@@ -15,6 +15,9 @@ pub struct RenderTarget {
     pub view: vk::ImageView,
     pub format: vk::Format,
     pub extent: vk::Extent2D,
+    /// The state the image arrives in (UNDEFINED: its contents may be discarded). The frame
+    /// overwrites every pixel either way.
+    pub initial_access: Access,
     /// The state the image is left in after the frame (e.g. TRANSFER_SRC, or PRESENT).
     pub final_access: Access,
 }
@@ -27,6 +30,7 @@ impl RenderTarget {
             view: image.view,
             format: image.format,
             extent: image.extent,
+            initial_access: Access::UNDEFINED,
             final_access: crate::gpu::swapchain::PRESENT,
         }
     }
@@ -66,6 +70,7 @@ impl OffscreenTarget {
             view: self.image.view(),
             format: Self::FORMAT,
             extent: self.image.extent(),
+            initial_access: Access::UNDEFINED,
             final_access: Access::TRANSFER_SRC,
         }
     }

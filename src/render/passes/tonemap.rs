@@ -76,7 +76,7 @@ impl TonemapPass {
         let to_attachment = ImageBarrier {
             image: target.image,
             aspect: vk::ImageAspectFlags::COLOR,
-            from: Access::UNDEFINED,
+            from: target.initial_access,
             to: Access::COLOR_ATTACHMENT,
             mips: (0, 1),
         };

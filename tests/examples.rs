@@ -1,0 +1,66 @@
+//! The examples, run as tests. `headless` (its own device, validation off): its PNG shows the
+//! textured model over a transparent background. `embed` (validation on): the engine's own pass
+//! sits on top of Glint's frame, whose other pixels equal `Renderer::render` on Glint's own
+//! device.
+
+mod common;
+
+#[path = "../examples/embed.rs"]
+mod embed;
+#[path = "../examples/headless.rs"]
+mod headless;
+
+use glint::{FrameView, OffscreenTarget, Renderer};
+
+#[test]
+fn headless_example_writes_the_model() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let dir = common::artefact_dir("example-headless");
+    let out = dir.join("box.png");
+    let model = common::assets().join("models/BoxTextured/glTF-Binary/BoxTextured.glb");
+    headless::render_to_png(&model, &out, 128).expect("the example renders");
+    let image = image::open(&out).expect("a PNG").to_rgba8();
+    assert_eq!(image.dimensions(), (128, 128));
+    let covered = image.pixels().filter(|p| p.0[3] == 255).count();
+    let transparent = image.pixels().filter(|p| p.0[3] == 0).count();
+    // The textured cube fills the middle; the corners are background.
+    assert!(covered > 128 * 128 / 5 && transparent > 128 * 128 / 5, "covered {covered}, transparent {transparent}");
+    let distinct: std::collections::HashSet<_> = image.pixels().filter(|p| p.0[3] == 255).map(|p| p.0).collect();
+    assert!(distinct.len() > 100, "only {} colours: the texture is missing", distinct.len());
+}
+
+#[test]
+fn embed_example_draws_the_engines_pass_over_glints_frame() {
+    let Some(own) = common::gpu() else { return };
+    let (camera, lights, settings) = embed::demo_view();
+    let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
+    // Reference: Glint on its own device, submitting itself.
+    let mut renderer = Renderer::new(&own).expect("renderer");
+    let scene = renderer.upload(&glint::scene::demo::demo_scene()).expect("upload");
+    let target = OffscreenTarget::new(&own, embed::SIZE, embed::SIZE).expect("target");
+    renderer.render(&scene, &camera, &lights, &settings, &target.target()).expect("render");
+    let reference = target.read_back(&own).expect("read back");
+    drop((renderer, scene, target, own));
+
+    let engine = embed::Engine::new(true).expect("the engine's Vulkan objects");
+    let device = engine.glint(true).expect("Glint on the engine's device");
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let pixels = embed::engine_frame(&device, &mut renderer, &view).expect("the engine's frame");
+    let (mut block, mut same, mut other) = (0, 0, 0);
+    for (i, (p, r)) in pixels.chunks_exact(4).zip(reference.chunks_exact(4)).enumerate() {
+        let (x, y) = (i as u32 % embed::SIZE, i as u32 / embed::SIZE);
+        if (4..4 + embed::BLOCK).contains(&x) && (4..4 + embed::BLOCK).contains(&y) {
+            block += usize::from(p == embed::MAGENTA);
+        } else {
+            other += 1;
+            same += usize::from(p == r);
+        }
+    }
+    assert_eq!(block, (embed::BLOCK * embed::BLOCK) as usize, "the engine's pass is not on top");
+    assert_eq!(same, other, "Glint's pixels differ from its own device's render");
+    common::assert_validation_clean(&device);
+    drop((renderer, device));
+    engine.destroy();
+}

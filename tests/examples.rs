@@ -64,3 +64,30 @@ fn embed_example_draws_the_engines_pass_over_glints_frame() {
     drop((renderer, device));
     engine.destroy();
 }
+
+#[path = "../examples/dynamic.rs"]
+mod dynamic;
+
+#[test]
+fn dynamic_example_frames_equal_a_scene_uploaded_with_the_final_transforms() {
+    let Some(device) = common::gpu() else { return };
+    let report = dynamic::run(&device, 3000, 12).expect("the example runs");
+    println!(
+        "3000 objects: update {:.3} ms, frame {:.1} ms; {} draw calls, {} drawn, {} culled",
+        report.update_ms, report.frame_ms, report.draw_calls, report.objects, report.culled
+    );
+    assert_eq!(report.objects + report.culled, 3000, "removals and additions keep the count");
+    assert!(report.draw_calls * 10 < report.objects, "{} draw calls for {} objects", report.draw_calls, report.objects);
+    // The same instances, uploaded where the last frame put them, render the same image.
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let scene = renderer.upload(&report.final_scene).expect("upload");
+    let target = OffscreenTarget::new(&device, dynamic::SIZE, dynamic::SIZE).expect("target");
+    let (camera, lights) = dynamic::view();
+    let settings = glint::FrameSettings { msaa: 1, ..Default::default() };
+    renderer.render(&scene, &camera, &lights, &settings, &target.target()).expect("render");
+    assert!(
+        target.read_back(&device).expect("read back") == report.pixels,
+        "the edited scene differs from the uploaded one"
+    );
+    common::assert_validation_clean(&device);
+}

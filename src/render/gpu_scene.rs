@@ -41,6 +41,8 @@ pub(crate) struct Draw {
     pub deform: Option<DeformBuffers>,
     pub skin: Option<usize>,
     pub weights: Vec<f32>,
+    /// Its `InstanceHandle` (index into `GpuScene::handles`).
+    pub handle: u32,
 }
 
 pub struct GpuScene {
@@ -64,6 +66,11 @@ pub struct GpuScene {
     /// brought up to it (the pre-pass then runs once, not every frame).
     posed: Option<Option<(usize, f32)>>,
     deform_pending: std::cell::Cell<bool>,
+    /// Live editing (`scene_edit.rs`): per handle id, the draw it names (None once removed);
+    /// per material, (double-sided, blended); per mesh, its bounds and whether it deforms.
+    pub(crate) handles: Vec<Option<usize>>,
+    pub(crate) material_states: Vec<(bool, bool)>,
+    pub(crate) mesh_info: Vec<(Aabb, bool)>,
     _textures: GpuTextures,
     _materials: Buffer,
     _pool: DescriptorPool,
@@ -118,6 +125,7 @@ impl GpuScene {
                 deform: None,
                 skin: scene.rig.instance_skins.get(instance_index).copied().flatten(),
                 weights: Vec::new(),
+                handle: draws.len() as u32,
             });
             let mesh = &scene.meshes[instance.mesh];
             if mesh.is_deformable() {
@@ -158,7 +166,13 @@ impl GpuScene {
             write_descriptors(device, set, &writes);
             material_sets.push(set);
         }
+        let handles = (0..draws.len()).map(Some).collect();
+        let material_states = materials.iter().map(|m| (m.double_sided, m.alpha_mode == AlphaMode::Blend)).collect();
+        let mesh_info = scene.meshes.iter().map(|m| (m.bounds(), m.is_deformable())).collect();
         let mut gpu_scene = Self {
+            handles,
+            material_states,
+            mesh_info,
             meshes,
             draws,
             material_sets,

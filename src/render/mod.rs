@@ -10,6 +10,7 @@ pub mod gpu_types;
 pub mod ibl;
 pub mod mipmaps;
 pub mod passes;
+pub mod scene_edit;
 pub mod shaders;
 pub mod target;
 pub mod textures;
@@ -34,6 +35,7 @@ use gpu_types::{FrameUniforms, GpuInstance, GpuLight};
 use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
+pub use scene_edit::InstanceHandle;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
 use textures::SceneImages;
 

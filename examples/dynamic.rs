@@ -1,0 +1,122 @@
+//! Many moving objects through the live scene API: `count` instances of a few meshes, all moved
+//! every frame, some removed and others added, drawn with culling and instancing. Prints the
+//! CPU time of the transform updates and of each frame.
+//!     cargo run --release --example dynamic -- 10000 60
+use std::error::Error;
+use std::time::Instant;
+
+use glam::{Mat4, Quat, Vec3};
+use glint::gpu::{Device, DeviceDesc};
+use glint::scene::{Instance, Material, Mesh, Scene};
+use glint::{Camera, FrameSettings, InstanceHandle, Light, OffscreenTarget, Renderer};
+
+/// Medians over the frames, and what the last one looked like.
+pub struct Report {
+    pub update_ms: f64,
+    pub frame_ms: f64,
+    pub draw_calls: usize,
+    pub objects: usize,
+    pub culled: usize,
+    /// The last frame (RGBA8) and, for checking, the scene with every instance where the last
+    /// frame drew it.
+    pub pixels: Vec<u8>,
+    pub final_scene: Scene,
+}
+
+pub const SIZE: u32 = 128;
+
+/// Where object `i` is at frame `frame`: a ring of rings, turning.
+fn place(i: usize, frame: usize) -> Mat4 {
+    let angle = i as f32 * 0.013 + frame as f32 * 0.05;
+    let radius = 5.0 + (i % 97) as f32 * 0.15;
+    let position = Vec3::new(radius * angle.cos(), ((i % 13) as f32 - 6.0) * 0.5, radius * angle.sin());
+    Mat4::from_scale_rotation_translation(Vec3::splat(0.12), Quat::from_rotation_y(angle), position)
+}
+
+/// The camera (looking over the rings from one side, so part of them is out of view) and the light.
+pub fn view() -> (Camera, Vec<Light>) {
+    let camera = Camera {
+        eye: Vec3::new(0.0, 6.0, 14.0),
+        target: Vec3::ZERO,
+        up: Vec3::Y,
+        fov_y: 0.8,
+        near: 0.1,
+        far: None,
+        orthographic: None,
+    };
+    (camera, vec![Light::directional(Vec3::new(-0.3, -1.0, -0.4), Vec3::ONE, 3.0)])
+}
+
+pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Result<Report, Box<dyn Error>> {
+    let meshes = vec![Mesh::uv_sphere(1.0, 12, 6), Mesh::uv_sphere(1.0, 6, 3)];
+    let materials = (0..3)
+        .map(|m| Material { base_color: [0.8, 0.3, 0.2 + 0.3 * m as f32, 1.0].into(), ..Default::default() })
+        .collect();
+    let kind = |i: usize| ((i / 256) % 2, (i / 512) % 3);
+    let instances =
+        (0..count).map(|i| Instance { mesh: kind(i).0, material: kind(i).1, transform: place(i, 0) }).collect();
+    let scene = Scene { meshes, materials, instances, ..Default::default() };
+    let mut renderer = Renderer::new(device)?;
+    let mut live = renderer.upload(&scene)?;
+    // (handle, object id) of every live instance, in drawing order.
+    let mut objects: Vec<(InstanceHandle, usize)> = live.instance_handles().into_iter().zip(0..count).collect();
+    let mut next_id = count;
+    let target = OffscreenTarget::new(device, SIZE, SIZE)?;
+    let (camera, lights) = view();
+    let settings = FrameSettings { msaa: 1, ..Default::default() };
+    let (mut update_ms, mut frame_ms) = (Vec::new(), Vec::new());
+    for frame in 1..=frames {
+        let start = Instant::now();
+        // Every tenth frame: the first 1 % go, as many new ones come.
+        if frame % 10 == 0 {
+            let gone = (objects.len() / 100).max(1);
+            for (handle, _) in objects.drain(..gone) {
+                live.remove_instance(handle);
+            }
+            for _ in 0..gone {
+                let handle = live.add_instance(kind(next_id).0, kind(next_id).1, place(next_id, frame))?;
+                objects.push((handle, next_id));
+                next_id += 1;
+            }
+        }
+        for &(handle, id) in &objects {
+            live.set_instance_transform(handle, place(id, frame));
+        }
+        update_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        let start = Instant::now();
+        renderer.render(&live, &camera, &lights, &settings, &target.target())?;
+        frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
+    }
+    let stats = renderer.frame_stats();
+    let pixels = target.read_back(device)?;
+    let instances = objects
+        .iter()
+        .map(|&(_, id)| Instance { mesh: kind(id).0, material: kind(id).1, transform: place(id, frames) })
+        .collect();
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied().unwrap_or(0.0)
+    };
+    Ok(Report {
+        update_ms: median(update_ms),
+        frame_ms: median(frame_ms),
+        draw_calls: stats.draw_calls,
+        objects: stats.objects,
+        culled: stats.culled,
+        pixels,
+        final_scene: Scene { instances, ..scene },
+    })
+}
+
+#[allow(dead_code)] // the tests call run directly
+fn main() -> Result<(), Box<dyn Error>> {
+    let args: Vec<usize> = std::env::args().skip(1).map(|a| a.parse()).collect::<Result<_, _>>()?;
+    let (count, frames) = (args.first().copied().unwrap_or(10_000), args.get(1).copied().unwrap_or(60));
+    let device = Device::new(&DeviceDesc::default())?;
+    let report = run(&device, count, frames)?;
+    println!(
+        "{count} objects, {frames} frames: update {:.3} ms, frame {:.1} ms (CPU, median); last frame {} draw calls, {} objects drawn, {} culled",
+        report.update_ms, report.frame_ms, report.draw_calls, report.objects, report.culled
+    );
+    Ok(())
+}

@@ -13,6 +13,8 @@ use glint::{Camera, FrameSettings, InstanceHandle, Light, OffscreenTarget, Rende
 /// Medians over the frames, and what the last one looked like.
 pub struct Report {
     pub update_ms: f64,
+    /// Recording the frame (culling, batching, constants, commands), without the GPU wait.
+    pub record_ms: f64,
     pub frame_ms: f64,
     pub draw_calls: usize,
     pub objects: usize,
@@ -64,7 +66,7 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
     let target = OffscreenTarget::new(device, SIZE, SIZE)?;
     let (camera, lights) = view();
     let settings = FrameSettings { msaa: 1, ..Default::default() };
-    let (mut update_ms, mut frame_ms) = (Vec::new(), Vec::new());
+    let (mut update_ms, mut record_ms, mut frame_ms) = (Vec::new(), Vec::new(), Vec::new());
     for frame in 1..=frames {
         let start = Instant::now();
         // Every tenth frame: the first 1 % go, as many new ones come.
@@ -86,6 +88,7 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
         let start = Instant::now();
         renderer.render(&live, &camera, &lights, &settings, &target.target())?;
         frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        record_ms.push(renderer.last_record_ms());
     }
     let stats = renderer.frame_stats();
     let pixels = target.read_back(device)?;
@@ -99,6 +102,7 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
     };
     Ok(Report {
         update_ms: median(update_ms),
+        record_ms: median(record_ms),
         frame_ms: median(frame_ms),
         draw_calls: stats.draw_calls,
         objects: stats.objects,
@@ -115,8 +119,8 @@ fn main() -> Result<(), Box<dyn Error>> {
     let device = Device::new(&DeviceDesc::default())?;
     let report = run(&device, count, frames)?;
     println!(
-        "{count} objects, {frames} frames: update {:.3} ms, frame {:.1} ms (CPU, median); last frame {} draw calls, {} objects drawn, {} culled",
-        report.update_ms, report.frame_ms, report.draw_calls, report.objects, report.culled
+        "{count} objects, {frames} frames: update {:.3} ms, record {:.3} ms, frame {:.1} ms (CPU, median); last frame {} draw calls, {} objects drawn, {} culled",
+        report.update_ms, report.record_ms, report.frame_ms, report.draw_calls, report.objects, report.culled
     );
     Ok(())
 }

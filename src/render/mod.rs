@@ -114,6 +114,8 @@ pub struct Renderer {
     frame_index: usize,
     gpu_times_ms: Vec<f64>,
     last_frame: FrameStats,
+    /// CPU milliseconds the last frame's recording took (planning, constants, commands).
+    last_record_ms: f64,
     /// Per slot: frame targets replaced while that slot's frame was recorded.
     retired: Vec<Vec<FrameTargets>>,
     /// The IBL set the forward pass binds (the black placeholder when there is none).
@@ -204,6 +206,7 @@ impl Renderer {
             frame_index: 0,
             gpu_times_ms: Vec::new(),
             last_frame: FrameStats::default(),
+            last_record_ms: 0.0,
             retired: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
             environment: placeholder_environment.clone(),
             placeholder_environment,
@@ -362,6 +365,7 @@ impl Renderer {
         overlay: Option<&'o mut (dyn FnMut(vk::CommandBuffer, &RenderTarget) -> Result<()> + 'o)>,
         timed: bool,
     ) -> Result<()> {
+        let started = std::time::Instant::now();
         let FrameView { camera, lights, settings } = *view;
         if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples)) {
             // The old targets may still be read by frames in flight: they are kept until this
@@ -491,6 +495,7 @@ impl Renderer {
         if timed {
             slot.time_end(cmd);
         }
+        self.last_record_ms = started.elapsed().as_secs_f64() * 1e3;
         Ok(())
     }
 
@@ -521,6 +526,12 @@ impl Renderer {
     /// Draw calls and culled draws of the last frame recorded.
     pub fn frame_stats(&self) -> FrameStats {
         self.last_frame
+    }
+
+    /// CPU time of recording the last frame, ms: culling, batching, per-frame constants and
+    /// command recording, without waiting for the GPU or submitting.
+    pub fn last_record_ms(&self) -> f64 {
+        self.last_record_ms
     }
 
     /// GPU times (ms) of the frames that completed since the last call, without waiting.

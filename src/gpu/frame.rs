@@ -137,16 +137,24 @@ impl FrameRing {
 
     /// Copies `bytes` into the ring and returns (offset, size).
     pub fn push(&mut self, bytes: &[u8]) -> Result<(u64, u64)> {
+        let (offset, size, destination) = self.reserve(bytes.len())?;
+        destination[..bytes.len()].copy_from_slice(bytes);
+        Ok((offset, size))
+    }
+
+    /// Reserves `len` bytes (at least 16) for the caller to write in place; returns (offset,
+    /// size, the mapped bytes).
+    pub fn reserve(&mut self, len: usize) -> Result<(u64, u64, &mut [u8])> {
         let offset = self.cursor.div_ceil(self.alignment) * self.alignment;
-        let size = (bytes.len() as u64).max(16);
+        let size = (len as u64).max(16);
         if offset + size > self.buffer.desc.size {
             return Err(Error::Unsupported(format!(
                 "per-frame data of {} bytes exceeds the {RING_BYTES}-byte frame ring",
                 offset + size
             )));
         }
-        self.buffer.write(offset as usize, bytes);
         self.cursor = offset + size;
-        Ok((offset, size))
+        let mapped = self.buffer.mapped_mut().expect("the frame ring is host-visible");
+        Ok((offset, size, &mut mapped[offset as usize..(offset + size) as usize]))
     }
 }

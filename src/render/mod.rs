@@ -405,13 +405,12 @@ impl Renderer {
         let (light_offset, light_size) = slot.ring.push(light_bytes)?;
         let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
         let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
-        let instances = plan.instances(scene);
-        let instance_bytes: &[u8] = if instances.is_empty() {
-            &[0u8; std::mem::size_of::<GpuInstance>()]
-        } else {
-            bytemuck::cast_slice(&instances)
-        };
-        let (instance_offset, instance_size) = slot.ring.push(instance_bytes)?;
+        // The visible instances' records, written straight into the mapped ring.
+        let record_size = std::mem::size_of::<GpuInstance>();
+        let (instance_offset, instance_size, destination) = slot.ring.reserve(plan.order.len().max(1) * record_size)?;
+        for (chunk, &i) in destination.chunks_exact_mut(record_size).zip(&plan.order) {
+            chunk.copy_from_slice(bytemuck::bytes_of(&scene.draws[i].gpu_instance));
+        }
         let frame_set = slot.descriptors.allocate(&self.frame_layout, "frame set")?;
         write_descriptors(
             &self.device,

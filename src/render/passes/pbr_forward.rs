@@ -15,7 +15,7 @@ use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, Verte
 use crate::gpu::{Device, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::GpuScene;
-use crate::render::gpu_types::{GpuInstance, Vertex};
+use crate::render::gpu_types::Vertex;
 use crate::render::shaders;
 use crate::scene::frustum::Frustum;
 use crate::settings::BrdfVariant;
@@ -102,8 +102,8 @@ impl PbrForwardPass {
         Ok(raw)
     }
 
-    /// Records the pass as `plan` says (the frame set's instance buffer holds
-    /// `plan.instances(scene)`). Leaves `targets.hdr` ready for sampling in the fragment shader.
+    /// Records the pass as `plan` says (the frame set's instance buffer holds the records of
+    /// `plan.order`, in that order). Leaves `targets.hdr` ready for sampling in the fragment shader.
     #[allow(clippy::too_many_arguments)]
     pub fn record(
         &mut self,
@@ -282,11 +282,6 @@ impl DrawPlan {
             batches.push(Batch { first: position as u32, count: 1 });
         }
         Self { order, batches }
-    }
-
-    /// The instance records, in `order`.
-    pub fn instances(&self, scene: &GpuScene) -> Vec<GpuInstance> {
-        self.order.iter().map(|&i| scene.draws[i].gpu_instance).collect()
     }
 }
 

@@ -1,7 +1,7 @@
 //! Editing an uploaded scene through handles equals uploading the edited scene: OrientationTest
-//! (a glTF with 30-odd instances) with one instance moved, one removed and one added, and a
-//! light left out, renders byte-identically to the same file's scene with those edits made
-//! before upload.
+//! (a glTF with 30-odd instances) with one instance moved, one removed and one added, a
+//! material's factors changed and a light left out, renders byte-identically to the same file's
+//! scene with those edits made before upload.
 
 mod common;
 
@@ -27,6 +27,18 @@ fn handle_edits_render_like_the_edited_scene() {
     let copied = baked.instances[0].clone();
     baked.instances.push(Instance { transform: added, ..copied });
     baked.instances.remove(5);
+    let recoloured = glint::MaterialFactors {
+        base_color: glam::Vec4::new(0.1, 0.8, 0.2, 1.0),
+        metallic: 1.0,
+        roughness: 0.3,
+        emissive: Vec3::new(0.0, 0.0, 0.2),
+    };
+    let edited_material = 1;
+    let users = baked.instances.iter().filter(|i| i.material == edited_material).count();
+    assert!(users > 0, "no instance uses material {edited_material}");
+    let m = &mut baked.materials[edited_material];
+    (m.base_color, m.metallic, m.roughness, m.emissive) =
+        (recoloured.base_color, recoloured.metallic, recoloured.roughness, recoloured.emissive);
 
     let mut renderer = Renderer::new(&device).expect("renderer");
     let mut live = renderer.upload(&scene).expect("upload");
@@ -38,6 +50,8 @@ fn handle_edits_render_like_the_edited_scene() {
     assert!(!live.set_instance_transform(handles[5], moved));
     assert_eq!(live.instance_count(), baked.instances.len());
     assert!(live.add_instance(999, 0, added).is_err(), "an unknown mesh is refused");
+    live.set_material_factors(edited_material, recoloured).expect("set factors");
+    assert!(live.set_material_factors(999, recoloured).is_err(), "an unknown material is refused");
     let baked_gpu = renderer.upload(&baked).expect("upload the baked scene");
     let unedited_gpu = renderer.upload(&scene).expect("upload");
 

@@ -123,7 +123,9 @@ impl FrameRing {
             device,
             BufferDesc::host_to_gpu(
                 RING_BYTES,
-                vk::BufferUsageFlags::UNIFORM_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
+                vk::BufferUsageFlags::UNIFORM_BUFFER
+                    | vk::BufferUsageFlags::STORAGE_BUFFER
+                    | vk::BufferUsageFlags::TRANSFER_SRC,
             ),
             name,
         )?;

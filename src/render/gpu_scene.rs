@@ -71,8 +71,12 @@ pub struct GpuScene {
     pub(crate) handles: Vec<Option<usize>>,
     pub(crate) material_states: Vec<(bool, bool)>,
     pub(crate) mesh_info: Vec<(Aabb, bool)>,
+    /// The material table as on the GPU, and whether an edit has to be copied there by the
+    /// next frame.
+    pub(crate) material_table: Vec<GpuMaterial>,
+    pub(crate) materials_dirty: std::cell::Cell<bool>,
     _textures: GpuTextures,
-    _materials: Buffer,
+    pub(crate) material_buffer: Buffer,
     _pool: DescriptorPool,
 }
 
@@ -173,6 +177,8 @@ impl GpuScene {
             handles,
             material_states,
             mesh_info,
+            material_table: gpu_materials,
+            materials_dirty: std::cell::Cell::new(false),
             meshes,
             draws,
             material_sets,
@@ -188,7 +194,7 @@ impl GpuScene {
             posed: None,
             deform_pending: std::cell::Cell::new(true),
             _textures: textures,
-            _materials: material_buffer,
+            material_buffer,
             _pool: pool,
         };
         gpu_scene.pose(None);

@@ -35,7 +35,7 @@ use gpu_types::{FrameUniforms, GpuInstance, GpuLight};
 use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
-pub use scene_edit::InstanceHandle;
+pub use scene_edit::{InstanceHandle, MaterialFactors};
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
 use textures::SceneImages;
 
@@ -454,6 +454,31 @@ impl Renderer {
 
         if timed {
             slot.time_begin(cmd);
+        }
+        if scene.materials_dirty.replace(false) {
+            // Edited material factors: the whole table (a few hundred bytes per material) goes
+            // from the ring to the material buffer. The first barrier orders the copy after
+            // every earlier frame's fragment reads on this queue, the second makes it visible.
+            let (offset, size) = slot.ring.push(bytemuck::cast_slice(&scene.material_table))?;
+            let bytes = std::mem::size_of_val(scene.material_table.as_slice()) as u64;
+            let copy = vk::BufferCopy { src_offset: offset, dst_offset: 0, size: bytes.min(size) };
+            crate::gpu::barrier::memory_barrier(
+                &self.device,
+                cmd,
+                (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ),
+                (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE),
+            );
+            // SAFETY: cmd is recording; both buffers outlive the frame (the scene by the
+            // caller's contract, the ring by the slot).
+            unsafe {
+                self.device.raw.cmd_copy_buffer(cmd, slot.ring.buffer.raw(), scene.material_buffer.raw(), &[copy])
+            };
+            crate::gpu::barrier::memory_barrier(
+                &self.device,
+                cmd,
+                (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE),
+                (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ),
+            );
         }
         self.deform.record(cmd, slot, &scene.take_deform_jobs())?;
         let targets = self.targets.as_ref().expect("frame targets were created above");

@@ -3,11 +3,22 @@
 //! Only CPU-side draw records change; each frame writes the visible instances' records into
 //! its ring anyway, so an edit costs no GPU upload and cannot race a frame in flight.
 
-use glam::Mat4;
+use glam::{Mat4, Vec3, Vec4};
 
 use super::gpu_scene::{Draw, GpuScene};
 use super::gpu_types::GpuInstance;
 use crate::gpu::{Error, Result};
+
+/// The factors of a metallic-roughness material that can change after upload (they multiply
+/// its textures, glTF 2.0 §3.9.2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialFactors {
+    pub base_color: Vec4,
+    pub metallic: f32,
+    pub roughness: f32,
+    /// Emitted radiance (emissiveFactor × KHR_materials_emissive_strength).
+    pub emissive: Vec3,
+}
 
 /// One instance of a `GpuScene`: stable across other instances' additions and removals.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -80,6 +91,22 @@ impl GpuScene {
             }
         }
         true
+    }
+
+    /// Changes material `material`'s factors (its textures stay). The next frame copies the
+    /// material table to the GPU inside its own command buffer, after every earlier frame's
+    /// reads (a pipeline barrier), so frames in flight keep the old values.
+    pub fn set_material_factors(&mut self, material: usize, factors: MaterialFactors) -> Result<()> {
+        let count = self.material_table.len();
+        let entry = self.material_table.get_mut(material).ok_or_else(|| {
+            Error::Unsupported(format!("material {material} is not in the scene ({count} materials)"))
+        })?;
+        entry.base_color = factors.base_color.to_array();
+        entry.metallic = factors.metallic;
+        entry.roughness = factors.roughness;
+        entry.emissive = factors.emissive.to_array();
+        self.materials_dirty.set(true);
+        Ok(())
     }
 
     /// Moves an instance. An instance placed by an animated node is moved again by the next

@@ -157,6 +157,22 @@ pub fn engine_frame(
     Ok(read_back_image(device, &image, Access::TRANSFER_SRC)?)
 }
 
+/// Checks an engine frame against Glint's own `render` of the same view: (block pixels that are
+/// the engine's magenta, other pixels equal to `reference`, other pixels).
+pub fn compare(pixels: &[u8], reference: &[u8]) -> (usize, usize, usize) {
+    let (mut block, mut same, mut other) = (0, 0, 0);
+    for (i, (p, r)) in pixels.chunks_exact(4).zip(reference.chunks_exact(4)).enumerate() {
+        let (x, y) = (i as u32 % SIZE, i as u32 / SIZE);
+        if (4..4 + BLOCK).contains(&x) && (4..4 + BLOCK).contains(&y) {
+            block += usize::from(p == MAGENTA);
+        } else {
+            other += 1;
+            same += usize::from(p == r);
+        }
+    }
+    (block, same, other)
+}
+
 /// The view both the engine frame and a plain `render` use.
 pub fn demo_view() -> (Camera, Vec<Light>, FrameSettings) {
     let scene = glint::scene::demo::demo_scene();

@@ -48,16 +48,7 @@ fn embed_example_draws_the_engines_pass_over_glints_frame() {
     let device = engine.glint(true).expect("Glint on the engine's device");
     let mut renderer = Renderer::new(&device).expect("renderer");
     let pixels = embed::engine_frame(&device, &mut renderer, &view).expect("the engine's frame");
-    let (mut block, mut same, mut other) = (0, 0, 0);
-    for (i, (p, r)) in pixels.chunks_exact(4).zip(reference.chunks_exact(4)).enumerate() {
-        let (x, y) = (i as u32 % embed::SIZE, i as u32 / embed::SIZE);
-        if (4..4 + embed::BLOCK).contains(&x) && (4..4 + embed::BLOCK).contains(&y) {
-            block += usize::from(p == embed::MAGENTA);
-        } else {
-            other += 1;
-            same += usize::from(p == r);
-        }
-    }
+    let (block, same, other) = embed::compare(&pixels, &reference);
     assert_eq!(block, (embed::BLOCK * embed::BLOCK) as usize, "the engine's pass is not on top");
     assert_eq!(same, other, "Glint's pixels differ from its own device's render");
     common::assert_validation_clean(&device);

@@ -4,6 +4,7 @@
 
 pub mod deform;
 pub mod environment;
+pub mod frame_settings;
 pub mod frame_targets;
 pub mod gpu_scene;
 pub mod gpu_types;
@@ -14,11 +15,11 @@ pub mod scene_edit;
 pub mod shaders;
 pub mod target;
 pub mod textures;
+pub mod uploader;
 
 use std::sync::Arc;
 
 use ash::vk;
-use glam::Vec3;
 
 use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::format::sample_count_flags;
@@ -26,9 +27,10 @@ use crate::gpu::upload::{read_back_image, Uploader};
 use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, FRAMES_IN_FLIGHT};
 use crate::scene::frustum::Frustum;
 use crate::scene::{Camera, Light, Scene};
-use crate::settings::{BrdfVariant, Tonemap};
+use crate::settings::Tonemap;
 use crate::shader_interface as si;
 pub use environment::Environment;
+pub use frame_settings::{FrameSettings, FrameStats, FrameView};
 use frame_targets::FrameTargets;
 pub use gpu_scene::GpuScene;
 use gpu_types::{FrameUniforms, GpuInstance, GpuLight};
@@ -37,73 +39,7 @@ use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
 pub use scene_edit::{InstanceHandle, MaterialFactors};
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
-use textures::SceneImages;
-
-/// Per-frame choices that are not part of the scene.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FrameSettings {
-    pub brdf: BrdfVariant,
-    pub tonemap: Tonemap,
-    /// Linear multiplier applied to radiance before tone mapping.
-    pub exposure: f32,
-    /// Background radiance (linear); `None` is transparent (alpha = coverage).
-    pub background: Option<Vec3>,
-    /// Samples per pixel; must be one `Renderer::supported_sample_count` accepts.
-    pub msaa: u32,
-    /// Scale of the image-based lighting (when an environment is set).
-    pub environment_intensity: f32,
-    /// Fdez-Agüera multiple-scattering energy compensation for the IBL specular term.
-    pub multiscatter: bool,
-    /// Rotation of the environment about +Y, degrees.
-    pub environment_rotation_deg: f32,
-    /// Draw the environment as the background, blurred to this roughness (0 = sharp); `None`
-    /// uses `background`. Ignored without an environment.
-    pub skybox: Option<f32>,
-    /// Show one shading term instead of the final image.
-    pub debug_view: crate::settings::DebugView,
-    /// Skip the draws whose world bounds lie outside the view (on the CPU, before recording).
-    pub frustum_culling: bool,
-    /// Draw runs of consecutive objects with the same mesh and material as one instanced draw.
-    pub instancing: bool,
-}
-
-/// What one frame shows: the camera, the lights and the per-frame settings.
-#[derive(Clone, Copy, Debug)]
-pub struct FrameView<'a> {
-    pub camera: &'a Camera,
-    pub lights: &'a [Light],
-    pub settings: &'a FrameSettings,
-}
-
-/// What the last recorded frame drew.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct FrameStats {
-    /// Draw calls of the forward pass (instanced runs count once; the skybox not counted).
-    pub draw_calls: usize,
-    /// Objects (mesh instances) drawn.
-    pub objects: usize,
-    /// Objects left out by frustum culling.
-    pub culled: usize,
-}
-
-impl Default for FrameSettings {
-    fn default() -> Self {
-        Self {
-            brdf: BrdfVariant::Khronos,
-            tonemap: Tonemap::Neutral,
-            exposure: 1.0,
-            background: None,
-            msaa: 4,
-            environment_intensity: 1.0,
-            multiscatter: true,
-            environment_rotation_deg: 0.0,
-            skybox: None,
-            debug_view: crate::settings::DebugView::None,
-            frustum_culling: true,
-            instancing: true,
-        }
-    }
-}
+pub use uploader::SceneUploader;
 
 pub struct Renderer {
     deform: deform::DeformPass,
@@ -124,41 +60,6 @@ pub struct Renderer {
     uploader: SceneUploader,
     frame_layout: DescriptorSetLayout,
     device: Arc<Device>,
-}
-
-/// Uploads scenes for a `Renderer`; cloneable and `Send`, so a loader thread can upload while
-/// the renderer keeps drawing (submissions share the device's locked queue).
-#[derive(Clone)]
-pub struct SceneUploader {
-    scene_layout: Arc<DescriptorSetLayout>,
-    /// Built on the first upload that has textures.
-    mipgen: Arc<std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>>,
-    device: Arc<Device>,
-}
-
-impl SceneUploader {
-    /// Uploads a scene (vertex/index buffers, textures, the material table); waits for it.
-    pub fn upload(&self, scene: &Scene) -> Result<GpuScene> {
-        self.upload_with(scene, SceneImages::Borrowed(&scene.images))
-    }
-
-    /// Like `upload`, but consumes the scene so each decoded image is freed as soon as it is on
-    /// the GPU (lower peak memory for one-shot renders).
-    pub fn upload_consuming(&self, mut scene: Scene) -> Result<GpuScene> {
-        let mut images = std::mem::take(&mut scene.images);
-        self.upload_with(&scene, SceneImages::Consumed(&mut images))
-    }
-
-    fn upload_with(&self, scene: &Scene, images: SceneImages<'_>) -> Result<GpuScene> {
-        let mipgen = || -> Result<Arc<mipmaps::MipGenerator>> {
-            let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
-            if slot.is_none() {
-                *slot = Some(Arc::new(mipmaps::MipGenerator::new(&self.device)?));
-            }
-            Ok(slot.clone().expect("set above"))
-        };
-        GpuScene::upload(&self.device, scene, images, &self.scene_layout, &mipgen)
-    }
 }
 
 impl Renderer {
@@ -455,31 +356,7 @@ impl Renderer {
         if timed {
             slot.time_begin(cmd);
         }
-        if scene.materials_dirty.replace(false) {
-            // Edited material factors: the whole table (a few hundred bytes per material) goes
-            // from the ring to the material buffer. The first barrier orders the copy after
-            // every earlier frame's fragment reads on this queue, the second makes it visible.
-            let (offset, size) = slot.ring.push(bytemuck::cast_slice(&scene.material_table))?;
-            let bytes = std::mem::size_of_val(scene.material_table.as_slice()) as u64;
-            let copy = vk::BufferCopy { src_offset: offset, dst_offset: 0, size: bytes.min(size) };
-            crate::gpu::barrier::memory_barrier(
-                &self.device,
-                cmd,
-                (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ),
-                (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE),
-            );
-            // SAFETY: cmd is recording; both buffers outlive the frame (the scene by the
-            // caller's contract, the ring by the slot).
-            unsafe {
-                self.device.raw.cmd_copy_buffer(cmd, slot.ring.buffer.raw(), scene.material_buffer.raw(), &[copy])
-            };
-            crate::gpu::barrier::memory_barrier(
-                &self.device,
-                cmd,
-                (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE),
-                (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ),
-            );
-        }
+        scene.record_material_update(&self.device, cmd, &mut slot.ring)?;
         self.deform.record(cmd, slot, &scene.take_deform_jobs())?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };

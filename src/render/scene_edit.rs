@@ -3,11 +3,14 @@
 //! Only CPU-side draw records change; each frame writes the visible instances' records into
 //! its ring anyway, so an edit costs no GPU upload and cannot race a frame in flight.
 
+use ash::vk;
 use glam::{Mat4, Vec3, Vec4};
 
 use super::gpu_scene::{Draw, GpuScene};
 use super::gpu_types::GpuInstance;
-use crate::gpu::{Error, Result};
+use crate::gpu::barrier::memory_barrier;
+use crate::gpu::frame::FrameRing;
+use crate::gpu::{Device, Error, Result};
 
 /// The factors of a metallic-roughness material that can change after upload (they multiply
 /// its textures, glTF 2.0 §3.9.2).
@@ -106,6 +109,32 @@ impl GpuScene {
         entry.roughness = factors.roughness;
         entry.emissive = factors.emissive.to_array();
         self.materials_dirty.set(true);
+        Ok(())
+    }
+
+    /// Records the copy of an edited material table (`set_material_factors`) into the frame's
+    /// `cmd`: the whole table, a few hundred bytes per material, from the frame's ring. The
+    /// first barrier orders the copy after every earlier frame's fragment reads on the queue,
+    /// the second makes it visible to this frame's.
+    pub(crate) fn record_material_update(
+        &self,
+        device: &Device,
+        cmd: vk::CommandBuffer,
+        ring: &mut FrameRing,
+    ) -> Result<()> {
+        if !self.materials_dirty.replace(false) {
+            return Ok(());
+        }
+        let table: &[u8] = bytemuck::cast_slice(&self.material_table);
+        let (offset, _) = ring.push(table)?;
+        let copy = vk::BufferCopy { src_offset: offset, dst_offset: 0, size: table.len() as u64 };
+        let fragment_read = (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ);
+        let copy_write = (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE);
+        memory_barrier(device, cmd, fragment_read, copy_write);
+        // SAFETY: cmd is recording; both buffers outlive the frame (the scene by the caller's
+        // contract, the ring by its slot).
+        unsafe { device.raw.cmd_copy_buffer(cmd, ring.buffer.raw(), self.material_buffer.raw(), &[copy]) };
+        memory_barrier(device, cmd, copy_write, fragment_read);
         Ok(())
     }
 

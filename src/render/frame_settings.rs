@@ -1,0 +1,73 @@
+//! What the caller chooses per frame (`FrameSettings`, `FrameView`) and what a frame reports
+//! back (`FrameStats`).
+
+use glam::Vec3;
+
+use crate::scene::{Camera, Light};
+use crate::settings::{BrdfVariant, Tonemap};
+
+/// Per-frame choices that are not part of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameSettings {
+    pub brdf: BrdfVariant,
+    pub tonemap: Tonemap,
+    /// Linear multiplier applied to radiance before tone mapping.
+    pub exposure: f32,
+    /// Background radiance (linear); `None` is transparent (alpha = coverage).
+    pub background: Option<Vec3>,
+    /// Samples per pixel; must be one `Renderer::supported_sample_count` accepts.
+    pub msaa: u32,
+    /// Scale of the image-based lighting (when an environment is set).
+    pub environment_intensity: f32,
+    /// Fdez-Agüera multiple-scattering energy compensation for the IBL specular term.
+    pub multiscatter: bool,
+    /// Rotation of the environment about +Y, degrees.
+    pub environment_rotation_deg: f32,
+    /// Draw the environment as the background, blurred to this roughness (0 = sharp); `None`
+    /// uses `background`. Ignored without an environment.
+    pub skybox: Option<f32>,
+    /// Show one shading term instead of the final image.
+    pub debug_view: crate::settings::DebugView,
+    /// Skip the draws whose world bounds lie outside the view (on the CPU, before recording).
+    pub frustum_culling: bool,
+    /// Draw runs of consecutive objects with the same mesh and material as one instanced draw.
+    pub instancing: bool,
+}
+
+/// What one frame shows: the camera, the lights and the per-frame settings.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameView<'a> {
+    pub camera: &'a Camera,
+    pub lights: &'a [Light],
+    pub settings: &'a FrameSettings,
+}
+
+/// What the last recorded frame drew.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameStats {
+    /// Draw calls of the forward pass (instanced runs count once; the skybox not counted).
+    pub draw_calls: usize,
+    /// Objects (mesh instances) drawn.
+    pub objects: usize,
+    /// Objects left out by frustum culling.
+    pub culled: usize,
+}
+
+impl Default for FrameSettings {
+    fn default() -> Self {
+        Self {
+            brdf: BrdfVariant::Khronos,
+            tonemap: Tonemap::Neutral,
+            exposure: 1.0,
+            background: None,
+            msaa: 4,
+            environment_intensity: 1.0,
+            multiscatter: true,
+            environment_rotation_deg: 0.0,
+            skybox: None,
+            debug_view: crate::settings::DebugView::None,
+            frustum_culling: true,
+            instancing: true,
+        }
+    }
+}

@@ -1,6 +1,7 @@
-//! Many moving objects through the live scene API: `count` instances of a few meshes, all moved
-//! every frame, some removed and others added, drawn with culling and instancing. Prints the
-//! CPU time of the transform updates and of each frame.
+//! Many moving objects through the live scene API: a scene built from handles (two meshes,
+//! three materials, `count` instances, a light), every instance moved every frame, some removed
+//! and others added, drawn with culling and instancing. Prints the CPU time of the transform
+//! updates and of recording each frame.
 //!     cargo run --release --example dynamic -- 10000 60
 use std::error::Error;
 use std::time::Instant;
@@ -51,20 +52,25 @@ pub fn view() -> (Camera, Vec<Light>) {
 
 pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Result<Report, Box<dyn Error>> {
     let meshes = vec![Mesh::uv_sphere(1.0, 12, 6), Mesh::uv_sphere(1.0, 6, 3)];
-    let materials = (0..3)
+    let materials: Vec<Material> = (0..3)
         .map(|m| Material { base_color: [0.8, 0.3, 0.2 + 0.3 * m as f32, 1.0].into(), ..Default::default() })
         .collect();
     let kind = |i: usize| ((i / 256) % 2, (i / 512) % 3);
-    let instances =
-        (0..count).map(|i| Instance { mesh: kind(i).0, material: kind(i).1, transform: place(i, 0) }).collect();
-    let scene = Scene { meshes, materials, instances, ..Default::default() };
     let mut renderer = Renderer::new(device)?;
-    let mut live = renderer.upload(&scene)?;
+    let mut live = renderer.create_scene()?;
+    let mesh_handles = meshes.iter().map(|m| live.add_mesh(m)).collect::<Result<Vec<_>, _>>()?;
+    let material_handles = materials.iter().map(|m| live.add_material(m)).collect::<Result<Vec<_>, _>>()?;
+    let handles = |i: usize| (mesh_handles[kind(i).0], material_handles[kind(i).1]);
+    let (camera, lights) = view();
+    live.add_light(lights[0]);
     // (handle, object id) of every live instance, in drawing order.
-    let mut objects: Vec<(InstanceHandle, usize)> = live.instance_handles().into_iter().zip(0..count).collect();
+    let mut objects: Vec<(InstanceHandle, usize)> = Vec::with_capacity(count);
+    for id in 0..count {
+        let (mesh, material) = handles(id);
+        objects.push((live.add_instance(mesh, material, place(id, 0))?, id));
+    }
     let mut next_id = count;
     let target = OffscreenTarget::new(device, SIZE, SIZE)?;
-    let (camera, lights) = view();
     let settings = FrameSettings { msaa: 1, ..Default::default() };
     let (mut update_ms, mut record_ms, mut frame_ms) = (Vec::new(), Vec::new(), Vec::new());
     for frame in 1..=frames {
@@ -76,7 +82,8 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
                 live.remove_instance(handle);
             }
             for _ in 0..gone {
-                let handle = live.add_instance(kind(next_id).0, kind(next_id).1, place(next_id, frame))?;
+                let (mesh, material) = handles(next_id);
+                let handle = live.add_instance(mesh, material, place(next_id, frame))?;
                 objects.push((handle, next_id));
                 next_id += 1;
             }
@@ -86,7 +93,7 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
         }
         update_ms.push(start.elapsed().as_secs_f64() * 1e3);
         let start = Instant::now();
-        renderer.render(&live, &camera, &lights, &settings, &target.target())?;
+        renderer.render(&live, &camera, live.lights(), &settings, &target.target())?;
         frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
         record_ms.push(renderer.last_record_ms());
     }
@@ -108,7 +115,7 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
         objects: stats.objects,
         culled: stats.culled,
         pixels,
-        final_scene: Scene { instances, ..scene },
+        final_scene: Scene { meshes, materials, instances, lights, ..Default::default() },
     })
 }
 

@@ -17,7 +17,7 @@ pub fn render_to_png(model: &Path, out: &Path, size: u32) -> Result<(), Box<dyn 
     renderer.set_environment(Some(std::sync::Arc::new(environment)));
     let camera = Camera::framing(&import.scene.bounds(), 30.0, 70.0, 45f32.to_radians(), 1.0);
     let target = OffscreenTarget::new(&device, size, size)?;
-    renderer.render(&scene, &camera, &scene.lights, &FrameSettings::default(), &target.target())?;
+    renderer.render(&scene, &camera, scene.lights(), &FrameSettings::default(), &target.target())?;
     let pixels = target.read_back(&device)?;
     image::save_buffer(out, &pixels, size, size, image::ExtendedColorType::Rgba8)?;
     Ok(())

@@ -13,8 +13,8 @@ pub mod settings;
 pub mod shader_interface;
 
 pub use render::{
-    Environment, FrameHooks, FrameSettings, FrameStats, FrameView, GpuScene, InstanceHandle, MaterialFactors,
-    OffscreenTarget, RenderTarget, Renderer,
+    ColorSpace, Environment, FrameHooks, FrameSettings, FrameStats, FrameView, GpuScene, InstanceHandle, LightHandle,
+    MaterialFactors, MaterialHandle, MeshHandle, OffscreenTarget, RenderTarget, Renderer, TextureHandle,
 };
 pub use scene::{Camera, Light, Material, Scene};
 pub use settings::{BrdfVariant, DebugView, Tonemap};

@@ -30,7 +30,8 @@ pub const SPEC_TONEMAP_OPERATOR: u32 = 0;
 /// uniform, because llvmpipe runs both sides of a uniform branch under an execution mask.
 pub const SPEC_IBL: u32 = 1;
 
-/// Descriptor sets and bindings. Set 0: per-frame data; set 1: one material (table + textures).
+/// Descriptor sets and bindings. Set 0: per-frame data and the scene's material table; set 1:
+/// one material's textures.
 pub const SET_FRAME: u32 = 0;
 pub const BINDING_FRAME_UNIFORMS: u32 = 0;
 pub const BINDING_LIGHTS: u32 = 1;
@@ -43,8 +44,12 @@ pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
 pub const IBL_ENABLED: u32 = 1;
 pub const IBL_MULTISCATTER: u32 = 2;
+/// The scene's material table (`GpuMaterial` per material handle) in set 0: growing it
+/// replaces one frame-set binding, not every material's set.
+pub const BINDING_MATERIALS: u32 = 6;
 pub const SET_MATERIAL: u32 = 1;
-pub const BINDING_MATERIALS: u32 = 0;
+/// Textures in each material's set.
+pub const MATERIAL_TEXTURE_COUNT: u32 = 5;
 /// Material textures in set 1; every binding always holds a texture (a neutral 1×1 fallback
 /// when the material has none), so the shader samples unconditionally.
 pub const BINDING_BASE_COLOR_TEXTURE: u32 = 1;

@@ -48,7 +48,7 @@ fn gpu_deformation_matches_the_f64_oracle() {
                 let mut weights: Vec<f64> = cpu_pose.weights[instance].iter().map(|w| *w as f64).collect();
                 weights.resize(mesh.targets.len(), 0.0);
                 let expected = deform_positions(mesh, joints.as_deref(), &weights);
-                let got = gpu.read_back_deformed_positions(&device, k).expect("read back");
+                let got = gpu.read_back_deformed_positions(k).expect("read back");
                 assert_eq!(got.len(), expected.len(), "{model}: vertex count");
                 for (g, e) in got.iter().zip(&expected) {
                     worst = worst.max((g.as_dvec3() - *e).length());

@@ -16,7 +16,7 @@ layout(set = SET_FRAME, binding = BINDING_IRRADIANCE) uniform samplerCube irradi
 layout(set = SET_FRAME, binding = BINDING_PREFILTERED) uniform samplerCube prefiltered_map;
 layout(set = SET_FRAME, binding = BINDING_BRDF_LUT) uniform sampler2D brdf_lut;
 
-layout(set = SET_MATERIAL, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
+layout(set = SET_FRAME, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
 };
 layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D base_color_texture;

@@ -55,7 +55,7 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     println!(
         "glint bench: {} scene ({} triangles, {} lights), {width}x{height}, msaa {}, brdf {:?}, on '{}'",
         session.scene_name,
-        session.scene.triangle_count,
+        session.scene.triangle_count(),
         session.lights.len(),
         session.settings.msaa,
         session.settings.brdf,

@@ -98,6 +98,57 @@ impl Drop for DescriptorPool {
     }
 }
 
+/// Long-lived sets of one layout, from pools of `chunk` sets each: a pool is added when the
+/// last one is full, so a live scene can add materials without knowing their number up front.
+/// Sets are freed with their pools.
+pub struct GrowingDescriptorPool {
+    pools: Vec<DescriptorPool>,
+    left_in_last: u32,
+    chunk: u32,
+    /// Descriptors of each type in one set.
+    per_set: Vec<(vk::DescriptorType, u32)>,
+    name: String,
+    device: Arc<Device>,
+}
+
+impl GrowingDescriptorPool {
+    pub fn new(device: &Arc<Device>, chunk: u32, per_set: &[(vk::DescriptorType, u32)], name: &str) -> Self {
+        Self {
+            pools: Vec::new(),
+            left_in_last: 0,
+            chunk: chunk.max(1),
+            per_set: per_set.to_vec(),
+            name: name.to_owned(),
+            device: device.clone(),
+        }
+    }
+
+    /// Makes room for `count` more sets in one pool (a batch of materials: one pool, not many).
+    pub fn reserve(&mut self, count: u32) -> Result<()> {
+        if count > self.left_in_last {
+            self.add_pool(count.max(self.chunk))?;
+        }
+        Ok(())
+    }
+
+    pub fn allocate(&mut self, layout: &DescriptorSetLayout, name: &str) -> Result<vk::DescriptorSet> {
+        if self.left_in_last == 0 {
+            self.add_pool(self.chunk)?;
+        }
+        let set = self.pools.last().expect("a pool was added above").allocate(layout, name)?;
+        self.left_in_last -= 1;
+        Ok(set)
+    }
+
+    fn add_pool(&mut self, sets: u32) -> Result<()> {
+        let sizes: Vec<_> = self.per_set.iter().map(|&(ty, n)| (ty, n * sets)).collect();
+        let name = format!("{} {}", self.name, self.pools.len());
+        self.pools.push(DescriptorPool::new(&self.device, sets, &sizes, &name)?);
+        self.left_in_last = sets;
+        Ok(())
+    }
+}
+
 /// One write into a descriptor set.
 pub enum DescriptorWrite<'a> {
     UniformBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },

@@ -36,6 +36,12 @@ pub enum Error {
     UnsupportedSampleCount { requested: u32 },
     #[error("{count} lights exceed the limit of {max} per frame")]
     TooManyLights { count: usize, max: usize },
+    /// A handle of a live scene that names nothing in it (removed, or from another scene).
+    #[error("the {kind} handle names nothing in this scene (removed, or from another scene)")]
+    InvalidHandle { kind: &'static str },
+    /// Removing a mesh, material or texture that instances or materials still use.
+    #[error("the {kind} is still used by {users} {user_kind}(s)")]
+    InUse { kind: &'static str, users: usize, user_kind: &'static str },
     #[error("{0}")]
     Unsupported(String),
 }

@@ -1,25 +1,44 @@
-//! `GpuScene`: a `scene::Scene` uploaded into vertex/index buffers, textures, a material table
-//! and one descriptor set per material.
+//! `GpuScene`: a live scene on the GPU. Meshes, textures, materials, instances and lights are
+//! added and removed through handles (`scene_assets.rs`, `scene_edit.rs`); uploading a glTF
+//! `Scene` (`upload` below) is one client of those calls, batched into one transfer.
 
+use std::cell::{Cell, RefCell};
+use std::collections::HashMap;
 use std::sync::Arc;
 
 use ash::vk;
-use glam::Vec3;
+use glam::{Mat4, Vec3};
 
 use super::deform::{DeformBuffers, DeformJob};
-use super::gpu_types::{GpuInstance, GpuMaterial, Vertex};
-use super::mipmaps::MipGenerator;
-use super::textures::{Fallback, GpuTextures, SceneImages};
-use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
+use super::gpu_types::GpuInstance;
+use super::handles::{LightHandle, MaterialHandle, MeshHandle, TextureHandle};
+use super::material_table::MaterialTable;
+use super::retired::Retired;
+use super::textures::{upload_image, GpuTexture, SceneImages, TextureStore};
+use super::uploader::SceneUploader;
+use crate::gpu::descriptors::GrowingDescriptorPool;
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Buffer, Device, Result};
-use crate::scene::{Aabb, AlphaMode, Camera, Light, Material, Mesh, Scene};
+use crate::scene::{Aabb, Camera, Light, Material, Scene, TextureRef};
 use crate::shader_interface as si;
 
 pub(crate) struct GpuMesh {
     pub vertices: Buffer,
     pub indices: Buffer,
     pub index_count: u32,
+    /// Object-space bounds, for culling and sorting its instances.
+    pub bounds: Aabb,
+    /// Skinned or morphed: each instance has its own posed copy (`DeformBuffers`).
+    pub deformable: bool,
+}
+
+/// A material's descriptor set (its five textures) and what its instances' draws need to know.
+pub(crate) struct MaterialSlot {
+    pub set: vk::DescriptorSet,
+    pub double_sided: bool,
+    pub blend: bool,
+    /// The texture indices its set binds (for `remove_texture`'s use check).
+    pub textures: Vec<usize>,
 }
 
 pub(crate) struct Draw {
@@ -34,7 +53,8 @@ pub(crate) struct Draw {
     pub center: Vec3,
     /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.
     pub world_bounds: Aabb,
-    /// The `Scene::instances` entry it draws, and its mesh's local bounds (for posing).
+    /// The `Scene::instances` entry (node of the rig) that places it; `usize::MAX` for added
+    /// instances, which no pose moves.
     pub instance: usize,
     pub local_bounds: Aabb,
     /// Skinned or morphed: the posed vertex buffer and the current pose's inputs.
@@ -45,19 +65,38 @@ pub(crate) struct Draw {
     pub handle: u32,
 }
 
+impl Draw {
+    /// Places the draw at `transform` (world from object).
+    pub fn place(&mut self, transform: Mat4) {
+        self.gpu_instance = GpuInstance::new(transform, self.gpu_instance.material_index);
+        self.mirrored = transform.determinant() < 0.0;
+        self.world_bounds = self.local_bounds.transformed(&transform);
+        self.center = self.world_bounds.center();
+    }
+}
+
+/// A scene on the GPU, edited through handles between frames. Drawn by one `Renderer`; it must
+/// outlive the frames that draw it.
 pub struct GpuScene {
-    pub(crate) meshes: Vec<GpuMesh>,
+    /// By `MeshHandle` / `MaterialHandle` index; `None` once removed.
+    pub(crate) meshes: Vec<Option<GpuMesh>>,
+    pub(crate) materials: Vec<Option<MaterialSlot>>,
+    pub(crate) textures: TextureStore,
+    pub(crate) material_table: MaterialTable,
+    pub(crate) material_sets: GrowingDescriptorPool,
+    /// Drawn instances in drawing order, and per `InstanceHandle` the draw it names.
     pub(crate) draws: Vec<Draw>,
-    pub(crate) material_sets: Vec<vk::DescriptorSet>,
-    /// The scene's own lights (the caller decides whether to use them).
-    pub lights: Vec<Light>,
+    pub(crate) handles: Vec<Option<usize>>,
+    /// The scene's punctual lights and, in the same order, their handles' numbers.
+    pub(crate) lights: Vec<Light>,
+    pub(crate) light_ids: Vec<u32>,
+    pub(crate) next_light_id: u32,
+    /// The glTF file's cameras (the caller picks one, or frames the bounds).
     pub cameras: Vec<Camera>,
-    pub bounds: Aabb,
     pub background: Option<Vec3>,
-    pub triangle_count: usize,
     /// Problems found while uploading (downscaled textures, skipped instances).
     pub warnings: Vec<String>,
-    /// The node hierarchy and animations that pose the draws (`pose`).
+    /// The node hierarchy and animations that pose the uploaded instances (`pose`).
     pub rig: crate::scene::animation::Rig,
     pub animations: Vec<crate::scene::animation::Animation>,
     /// Per skin, the current pose's joint matrices.
@@ -65,146 +104,190 @@ pub struct GpuScene {
     /// The pose last applied, and whether the deformed vertex buffers still have to be
     /// brought up to it (the pre-pass then runs once, not every frame).
     posed: Option<Option<(usize, f32)>>,
-    deform_pending: std::cell::Cell<bool>,
-    /// Live editing (`scene_edit.rs`): per handle id, the draw it names (None once removed);
-    /// per material, (double-sided, blended); per mesh, its bounds and whether it deforms.
-    pub(crate) handles: Vec<Option<usize>>,
-    pub(crate) material_states: Vec<(bool, bool)>,
-    pub(crate) mesh_info: Vec<(Aabb, bool)>,
-    /// The material table as on the GPU, and whether an edit has to be copied there by the
-    /// next frame.
-    pub(crate) material_table: Vec<GpuMaterial>,
-    pub(crate) materials_dirty: std::cell::Cell<bool>,
-    _textures: GpuTextures,
-    pub(crate) material_buffer: Buffer,
-    _pool: DescriptorPool,
+    deform_pending: Cell<bool>,
+    /// Replaced and removed resources, kept until no frame in flight can read them.
+    pub(crate) retired: RefCell<Retired>,
+    pub(crate) uploader: SceneUploader,
 }
 
 impl GpuScene {
-    pub(crate) fn upload(
-        device: &Arc<Device>,
-        scene: &Scene,
-        mut images: SceneImages<'_>,
-        material_layout: &DescriptorSetLayout,
-        mipgen: &dyn Fn() -> Result<Arc<MipGenerator>>,
-    ) -> Result<Self> {
-        let mut uploader = Uploader::new(device);
-        let mut meshes = Vec::with_capacity(scene.meshes.len());
-        for (i, mesh) in scene.meshes.iter().enumerate() {
-            meshes.push(upload_mesh(&mut uploader, mesh, i)?);
-        }
-        let mut materials: Vec<Material> = scene.materials.clone();
-        if materials.is_empty() {
-            materials.push(Material::default());
-        }
-        let gpu_materials: Vec<GpuMaterial> = materials.iter().map(GpuMaterial::from).collect();
-        let material_buffer = uploader.buffer(
-            vk::BufferUsageFlags::STORAGE_BUFFER,
-            bytemuck::cast_slice(&gpu_materials),
-            "material table",
-        )?;
-        let textures = GpuTextures::upload(device, scene, &mut images, &mut uploader, mipgen)?;
-        let mut warnings = textures.warnings.clone();
+    /// A scene with nothing in it, to be filled through handles.
+    pub(crate) fn empty(uploader: &SceneUploader) -> Result<Self> {
+        let device = &uploader.device;
+        let sampled = (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, si::MATERIAL_TEXTURE_COUNT);
+        Ok(Self {
+            meshes: Vec::new(),
+            materials: Vec::new(),
+            textures: TextureStore::new(device)?,
+            material_table: MaterialTable::new(device)?,
+            material_sets: GrowingDescriptorPool::new(device, 64, &[sampled], "material descriptors"),
+            draws: Vec::new(),
+            handles: Vec::new(),
+            lights: Vec::new(),
+            light_ids: Vec::new(),
+            next_light_id: 0,
+            cameras: Vec::new(),
+            background: None,
+            warnings: Vec::new(),
+            rig: Default::default(),
+            animations: Vec::new(),
+            joint_matrices: Vec::new(),
+            posed: None,
+            deform_pending: Cell::new(true),
+            retired: Default::default(),
+            uploader: uploader.clone(),
+        })
+    }
 
-        let mut draws = Vec::with_capacity(scene.instances.len());
+    /// Uploads a `Scene` through the live-scene calls: its textures (one per texture and colour
+    /// space its materials use), materials, meshes, instances and lights, in that order, so
+    /// that mesh `i` of the scene gets `MeshHandle` index `i`, and likewise materials and
+    /// instances. Vertex and index data go in one transfer.
+    pub(crate) fn upload(uploader: &SceneUploader, scene: &Scene, mut images: SceneImages<'_>) -> Result<Self> {
+        let device = uploader.device.clone();
+        let mut gpu = Self::empty(uploader)?;
+
+        // Textures, in image order so each decoded image is freed after its last upload.
+        let mut wanted: Vec<(usize, bool, usize)> = Vec::new(); // (image, sRGB, texture)
+        for m in &scene.materials {
+            for (slot, srgb) in material_slots(m) {
+                if let Some(t) = slot.and_then(|r| scene.textures.get(r.texture).map(|t| (t.image, r.texture))) {
+                    wanted.push((t.0, srgb, t.1));
+                }
+            }
+        }
+        wanted.sort_unstable();
+        wanted.dedup();
+        let mut by_texture: HashMap<(usize, bool), usize> = HashMap::new();
+        let mut uploaded: Option<((usize, bool), Arc<crate::gpu::Image>)> = None;
+        for (k, &(image_index, srgb, texture)) in wanted.iter().enumerate() {
+            let Some(source) = images.get(image_index) else { continue };
+            let image = match &uploaded {
+                Some((key, image)) if *key == (image_index, srgb) => image.clone(),
+                _ => {
+                    let (image, warning) = upload_image(&device, source, srgb, &|| uploader.mipgen())?;
+                    gpu.warnings.extend(warning);
+                    let image = Arc::new(image);
+                    uploaded = Some(((image_index, srgb), image.clone()));
+                    image
+                }
+            };
+            let sampler = gpu.textures.sampler(&device, scene.textures[texture].sampler)?;
+            by_texture.insert((texture, srgb), gpu.textures.push(GpuTexture { image, sampler, srgb }));
+            if wanted.get(k + 1).is_none_or(|next| next.0 != image_index) {
+                images.release(image_index);
+            }
+        }
+
+        let default_material = [Material::default()];
+        let materials = if scene.materials.is_empty() { &default_material[..] } else { &scene.materials };
+        gpu.material_table.reserve(materials.len(), &mut gpu.retired.borrow_mut())?;
+        gpu.material_sets.reserve(materials.len() as u32)?;
+        for m in materials {
+            // Texture references re-pointed from the scene's textures to the handles made above.
+            let mut live = m.clone();
+            for (slot, srgb) in material_slots_mut(&mut live) {
+                *slot = slot.and_then(|r| {
+                    let texture = *by_texture.get(&(r.texture, srgb))?;
+                    Some(TextureRef { texture, ..r })
+                });
+            }
+            gpu.add_material(&live)?;
+        }
+
+        let mut batch = Uploader::new(&device);
+        for (i, mesh) in scene.meshes.iter().enumerate() {
+            gpu.push_mesh(&mut batch, mesh, &format!("mesh {i}"))?;
+        }
         for (instance_index, instance) in scene.instances.iter().enumerate() {
-            let in_range = instance.mesh < meshes.len() && instance.material < materials.len();
-            if !in_range || meshes[instance.mesh].index_count == 0 {
-                warnings
+            let mesh = MeshHandle(instance.mesh as u32);
+            let material = MaterialHandle(instance.material as u32);
+            let usable = gpu.mesh(instance.mesh).is_some_and(|m| m.index_count > 0)
+                && gpu.materials.get(instance.material).is_some();
+            if !usable {
+                gpu.warnings
                     .push(format!("skipped an instance of mesh {} / material {}", instance.mesh, instance.material));
                 continue;
             }
-            let material = &materials[instance.material];
-            draws.push(Draw {
-                mesh: instance.mesh,
-                material: instance.material,
-                gpu_instance: GpuInstance::new(instance.transform, instance.material as u32),
-                double_sided: material.double_sided,
-                mirrored: instance.transform.determinant() < 0.0,
-                blend: material.alpha_mode == AlphaMode::Blend,
-                center: scene.meshes[instance.mesh].bounds().transformed(&instance.transform).center(),
-                world_bounds: scene.meshes[instance.mesh].bounds().transformed(&instance.transform),
-                instance: instance_index,
-                local_bounds: scene.meshes[instance.mesh].bounds(),
-                deform: None,
-                skin: scene.rig.instance_skins.get(instance_index).copied().flatten(),
-                weights: Vec::new(),
-                handle: draws.len() as u32,
-            });
-            let mesh = &scene.meshes[instance.mesh];
-            if mesh.is_deformable() {
-                let name = format!("draw {} (mesh {})", draws.len() - 1, instance.mesh);
-                let buffers = DeformBuffers::new(&mut uploader, device, mesh, &name)?;
-                draws.last_mut().expect("pushed above").deform = Some(buffers);
+            let handle = gpu.push_draw(mesh, material, instance.transform, instance_index)?;
+            let draw_index = gpu.handles[handle.index()].expect("just added");
+            let source = &scene.meshes[instance.mesh];
+            if source.is_deformable() {
+                let name = format!("draw {draw_index} (mesh {})", instance.mesh);
+                let draw = &mut gpu.draws[draw_index];
+                draw.deform = Some(DeformBuffers::new(&mut batch, &device, source, &name)?);
+                draw.skin = scene.rig.instance_skins.get(instance_index).copied().flatten();
             }
         }
-        uploader.finish()?;
+        batch.finish()?;
+        gpu.material_table.upload_all(gpu.retired.get_mut())?;
 
-        let count = materials.len() as u32;
-        let pool = DescriptorPool::new(
-            device,
-            count,
-            &[(vk::DescriptorType::STORAGE_BUFFER, count), (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 5 * count)],
-            "material descriptors",
-        )?;
-        let mut material_sets = Vec::with_capacity(materials.len());
-        for (i, m) in materials.iter().enumerate() {
-            let set = pool.allocate(material_layout, &format!("material set {i} '{}'", m.name))?;
-            let slots = [
-                (si::BINDING_BASE_COLOR_TEXTURE, m.base_color_texture, true, Fallback::White),
-                (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, m.metallic_roughness_texture, false, Fallback::White),
-                (si::BINDING_NORMAL_TEXTURE, m.normal_texture, false, Fallback::FlatNormal),
-                (si::BINDING_OCCLUSION_TEXTURE, m.occlusion_texture, false, Fallback::White),
-                (si::BINDING_EMISSIVE_TEXTURE, m.emissive_texture, true, Fallback::White),
-            ];
-            let mut writes = vec![DescriptorWrite::StorageBuffer {
-                binding: si::BINDING_MATERIALS,
-                buffer: &material_buffer,
-                offset: 0,
-                range: vk::WHOLE_SIZE,
-            }];
-            for (binding, slot, srgb, fallback) in slots {
-                let (image, sampler) = textures.resolve(scene, slot, srgb, fallback);
-                writes.push(DescriptorWrite::SampledImage { binding, image, sampler });
-            }
-            write_descriptors(device, set, &writes);
-            material_sets.push(set);
+        for light in &scene.lights {
+            gpu.add_light(*light);
         }
-        let handles = (0..draws.len()).map(Some).collect();
-        let material_states = materials.iter().map(|m| (m.double_sided, m.alpha_mode == AlphaMode::Blend)).collect();
-        let mesh_info = scene.meshes.iter().map(|m| (m.bounds(), m.is_deformable())).collect();
-        let mut gpu_scene = Self {
-            handles,
-            material_states,
-            mesh_info,
-            material_table: gpu_materials,
-            materials_dirty: std::cell::Cell::new(false),
-            meshes,
-            draws,
-            material_sets,
-            lights: scene.lights.clone(),
-            cameras: scene.cameras.clone(),
-            bounds: scene.bounds(),
-            background: scene.background,
-            triangle_count: scene.triangle_count(),
-            warnings,
-            rig: scene.rig.clone(),
-            animations: scene.animations.clone(),
-            joint_matrices: Vec::new(),
-            posed: None,
-            deform_pending: std::cell::Cell::new(true),
-            _textures: textures,
-            material_buffer,
-            _pool: pool,
-        };
-        gpu_scene.pose(None);
-        Ok(gpu_scene)
+        gpu.cameras = scene.cameras.clone();
+        gpu.background = scene.background;
+        gpu.rig = scene.rig.clone();
+        gpu.animations = scene.animations.clone();
+        gpu.pose(None);
+        Ok(gpu)
+    }
+
+    pub(crate) fn mesh(&self, index: usize) -> Option<&GpuMesh> {
+        self.meshes.get(index).and_then(Option::as_ref)
+    }
+
+    /// The descriptor set of a material some draw uses (so not removed).
+    pub(crate) fn material_set(&self, index: usize) -> vk::DescriptorSet {
+        self.materials[index].as_ref().expect("a drawn material is not removed").set
+    }
+
+    pub(crate) fn device(&self) -> &Arc<Device> {
+        &self.uploader.device
+    }
+
+    /// A frame is being recorded with frame slot `slot`: resources retired before frames that
+    /// have now finished are released.
+    pub(crate) fn begin_frame(&self, slot: usize) {
+        self.retired.borrow_mut().begin_frame(slot);
+    }
+
+    /// World-space bounds of everything drawn (at rest for skinned and morphed instances).
+    pub fn bounds(&self) -> Aabb {
+        self.draws.iter().fold(Aabb::EMPTY, |b, d| b.union(&d.world_bounds))
+    }
+
+    /// Triangles of one frame (every instance counted).
+    pub fn triangle_count(&self) -> usize {
+        self.draws.iter().map(|d| self.meshes[d.mesh].as_ref().map_or(0, |m| m.index_count as usize / 3)).sum()
     }
 }
 
+/// A material's texture slots with the colour space each is decoded in (glTF 2.0 §3.9:
+/// base colour and emissive are sRGB, the rest linear), in `si::BINDING_*_TEXTURE` order.
+pub(crate) fn material_slots(m: &Material) -> [(Option<TextureRef>, bool); 5] {
+    [
+        (m.base_color_texture, true),
+        (m.metallic_roughness_texture, false),
+        (m.normal_texture, false),
+        (m.occlusion_texture, false),
+        (m.emissive_texture, true),
+    ]
+}
+
+fn material_slots_mut(m: &mut Material) -> [(&mut Option<TextureRef>, bool); 5] {
+    [
+        (&mut m.base_color_texture, true),
+        (&mut m.metallic_roughness_texture, false),
+        (&mut m.normal_texture, false),
+        (&mut m.occlusion_texture, false),
+        (&mut m.emissive_texture, true),
+    ]
+}
+
 impl GpuScene {
-    /// Poses the draws: animation `index` at `time` seconds, or the rest pose with `None`.
-    /// Only CPU-side draw constants change (they are pushed per draw), so this is cheap.
+    /// Poses the uploaded instances: animation `index` at `time` seconds, or the rest pose with
+    /// `None`. The animated nodes move their instances as `set_instance_transform` does.
     pub fn pose(&mut self, animation: Option<(usize, f32)>) {
         if self.rig.instance_nodes.is_empty() || self.posed == Some(animation) {
             return; // built in code (no hierarchy), or already in this pose
@@ -215,10 +298,7 @@ impl GpuScene {
         let pose = self.rig.pose(animation);
         for draw in &mut self.draws {
             let Some(transform) = pose.transforms.get(draw.instance) else { continue };
-            draw.gpu_instance = GpuInstance::new(*transform, draw.gpu_instance.material_index);
-            draw.mirrored = transform.determinant() < 0.0;
-            draw.world_bounds = draw.local_bounds.transformed(transform);
-            draw.center = draw.world_bounds.center();
+            draw.place(*transform);
             if let Some(deform) = &draw.deform {
                 let mut weights = pose.weights.get(draw.instance).cloned().unwrap_or_default();
                 weights.resize(deform.target_count as usize, 0.0);
@@ -239,7 +319,7 @@ impl GpuScene {
             .filter_map(|draw| {
                 let buffers = draw.deform.as_ref()?;
                 Some(DeformJob {
-                    rest: &self.meshes[draw.mesh].vertices,
+                    rest: &self.mesh(draw.mesh)?.vertices,
                     buffers,
                     joints: draw.skin.and_then(|s| self.joint_matrices.get(s)).map(Vec::as_slice),
                     weights: &draw.weights,
@@ -255,37 +335,38 @@ impl GpuScene {
 
     /// Reads back the posed vertex positions of the `k`-th deformed draw (what the last
     /// rendered frame rasterized). For tests; waits for the GPU.
-    pub fn read_back_deformed_positions(&self, device: &Arc<Device>, k: usize) -> Result<Vec<Vec3>> {
+    pub fn read_back_deformed_positions(&self, k: usize) -> Result<Vec<Vec3>> {
         let Some(deform) = self.draws.iter().filter_map(|d| d.deform.as_ref()).nth(k) else {
             return Ok(Vec::new());
         };
-        let bytes = crate::gpu::upload::read_back_buffer(device, &deform.output)?;
+        let bytes = crate::gpu::upload::read_back_buffer(self.device(), &deform.output)?;
         let floats: &[f32] = bytemuck::cast_slice(&bytes);
         Ok(floats.chunks_exact(si::VERTEX_FLOATS as usize).map(|v| Vec3::new(v[0], v[1], v[2])).collect())
     }
+
+    /// The handles of the lights, in `lights()` order.
+    pub fn light_handles(&self) -> Vec<LightHandle> {
+        self.light_ids.iter().map(|&id| LightHandle(id)).collect()
+    }
+
+    /// The handles of the textures (uploaded ones: one per texture and colour space in use).
+    pub fn texture_handles(&self) -> Vec<TextureHandle> {
+        (0..self.textures.textures.len())
+            .filter(|&i| self.textures.textures[i].is_some())
+            .map(|i| TextureHandle(i as u32))
+            .collect()
+    }
 }
 
-fn upload_mesh(uploader: &mut Uploader, mesh: &Mesh, index: usize) -> Result<GpuMesh> {
-    let vertices: Vec<Vertex> = (0..mesh.positions.len())
-        .map(|i| Vertex {
-            position: mesh.positions[i].to_array(),
-            normal: mesh.normals.get(i).copied().unwrap_or(Vec3::Z).to_array(),
-            tangent: mesh.tangents.get(i).copied().unwrap_or(glam::Vec4::ZERO).to_array(),
-            uv0: mesh.uv0.get(i).copied().unwrap_or_default().to_array(),
-            uv1: mesh.uv1.get(i).copied().unwrap_or_default().to_array(),
-            color: mesh.colors.get(i).copied().unwrap_or(glam::Vec4::ONE).to_array(),
-        })
-        .collect();
-    let vertex_buffer = uploader.buffer(
-        // STORAGE: the deformation pre-pass reads skinned and morphed meshes' rest vertices.
-        vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
-        bytemuck::cast_slice(&vertices),
-        &format!("mesh {index} vertices"),
-    )?;
-    let index_buffer = uploader.buffer(
-        vk::BufferUsageFlags::INDEX_BUFFER,
-        bytemuck::cast_slice(&mesh.indices),
-        &format!("mesh {index} indices"),
-    )?;
-    Ok(GpuMesh { vertices: vertex_buffer, indices: index_buffer, index_count: mesh.indices.len() as u32 })
+impl GpuScene {
+    /// Bytes the next frame copies to the GPU for this scene's edits (the changed rows of the
+    /// material table); 0 when nothing changed.
+    pub fn pending_update_bytes(&self) -> usize {
+        self.material_table.pending_bytes()
+    }
+
+    /// Removed or replaced GPU resources kept alive for frames that may still read them.
+    pub fn retired_resources(&self) -> usize {
+        self.retired.borrow().pending()
+    }
 }

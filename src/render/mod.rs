@@ -8,9 +8,13 @@ pub mod frame_settings;
 pub mod frame_targets;
 pub mod gpu_scene;
 pub mod gpu_types;
+pub mod handles;
 pub mod ibl;
+pub(crate) mod material_table;
 pub mod mipmaps;
 pub mod passes;
+pub(crate) mod retired;
+pub mod scene_assets;
 pub mod scene_edit;
 pub mod shaders;
 pub mod target;
@@ -34,10 +38,11 @@ pub use frame_settings::{FrameSettings, FrameStats, FrameView};
 use frame_targets::FrameTargets;
 pub use gpu_scene::GpuScene;
 use gpu_types::{FrameUniforms, GpuInstance, GpuLight};
+pub use handles::{ColorSpace, InstanceHandle, LightHandle, MaterialHandle, MeshHandle, TextureHandle};
 use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
-pub use scene_edit::{InstanceHandle, MaterialFactors};
+pub use scene_edit::MaterialFactors;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
 pub use uploader::SceneUploader;
 
@@ -77,6 +82,7 @@ impl Renderer {
                 (si::BINDING_PREFILTERED, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
                 (si::BINDING_BRDF_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
                 (si::BINDING_INSTANCES, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::VERTEX),
+                (si::BINDING_MATERIALS, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::FRAGMENT),
             ],
             "frame set layout",
         )?;
@@ -85,7 +91,6 @@ impl Renderer {
         let scene_layout = DescriptorSetLayout::new(
             device,
             &[
-                (si::BINDING_MATERIALS, vk::DescriptorType::STORAGE_BUFFER, fragment),
                 (si::BINDING_BASE_COLOR_TEXTURE, sampled, fragment),
                 (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, sampled, fragment),
                 (si::BINDING_NORMAL_TEXTURE, sampled, fragment),
@@ -152,6 +157,12 @@ impl Renderer {
             }
         }
         best
+    }
+
+    /// An empty live scene, filled through `GpuScene::add_mesh`, `add_material`,
+    /// `add_instance`, … .
+    pub fn create_scene(&self) -> Result<GpuScene> {
+        GpuScene::empty(&self.uploader)
     }
 
     /// Uploads a scene (vertex/index buffers, textures, the material table); waits for it.
@@ -274,6 +285,7 @@ impl Renderer {
             let old = self.targets.replace(FrameTargets::new(&self.device, target.extent, samples)?);
             self.retired[slot_index].extend(old);
         }
+        scene.begin_frame(slot_index);
         let slot = &mut self.slots[slot_index];
         // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
@@ -335,6 +347,12 @@ impl Renderer {
                     offset: instance_offset,
                     range: instance_size,
                 },
+                DescriptorWrite::StorageBuffer {
+                    binding: si::BINDING_MATERIALS,
+                    buffer: scene.material_table.buffer(),
+                    offset: 0,
+                    range: vk::WHOLE_SIZE,
+                },
                 DescriptorWrite::SampledImage {
                     binding: si::BINDING_IRRADIANCE,
                     image: &self.environment.irradiance,
@@ -356,7 +374,7 @@ impl Renderer {
         if timed {
             slot.time_begin(cmd);
         }
-        scene.record_material_update(&self.device, cmd, &mut slot.ring)?;
+        scene.material_table.record_update(cmd, &mut slot.ring)?;
         self.deform.record(cmd, slot, &scene.take_deform_jobs())?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };

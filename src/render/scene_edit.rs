@@ -1,16 +1,18 @@
-//! Editing an uploaded scene through handles: instances of its meshes with its materials are
-//! added, removed and moved between frames (kajiya's `add_instance` / `set_instance_transform`).
-//! Only CPU-side draw records change; each frame writes the visible instances' records into
-//! its ring anyway, so an edit costs no GPU upload and cannot race a frame in flight.
+//! Editing a live scene between frames: instances are added, removed and moved (kajiya's
+//! `add_instance` / `set_instance_transform`), material factors and lights changed.
+//!
+//! Instance and light edits change CPU-side records only: each frame writes its visible
+//! instances' records and its lights into its own ring (the visible set changes with the
+//! camera anyway), so an edit costs no GPU transfer and cannot race a frame in flight. Material
+//! factors live in a persistent table: the next frame copies the changed rows.
 
-use ash::vk;
 use glam::{Mat4, Vec3, Vec4};
 
 use super::gpu_scene::{Draw, GpuScene};
 use super::gpu_types::GpuInstance;
-use crate::gpu::barrier::memory_barrier;
-use crate::gpu::frame::FrameRing;
-use crate::gpu::{Device, Error, Result};
+use super::handles::{InstanceHandle, LightHandle, MaterialHandle, MeshHandle};
+use crate::gpu::{Error, Result};
+use crate::scene::Light;
 
 /// The factors of a metallic-roughness material that can change after upload (they multiply
 /// its textures, glTF 2.0 §3.9.2).
@@ -22,10 +24,6 @@ pub struct MaterialFactors {
     /// Emitted radiance (emissiveFactor × KHR_materials_emissive_strength).
     pub emissive: Vec3,
 }
-
-/// One instance of a `GpuScene`: stable across other instances' additions and removals.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct InstanceHandle(u32);
 
 impl GpuScene {
     /// The handles of the instances as uploaded, in `Scene::instances` order (instances the
@@ -39,38 +37,51 @@ impl GpuScene {
         self.draws.len()
     }
 
-    /// Adds an instance of mesh `mesh` with material `material` (indices of the uploaded
-    /// `Scene`), drawn after every existing one. Skinned or morphed meshes cannot be added
-    /// (their deformed vertex buffers belong to the instances they were uploaded for).
-    pub fn add_instance(&mut self, mesh: usize, material: usize, transform: Mat4) -> Result<InstanceHandle> {
-        let Some(&(local_bounds, deformable)) = self.mesh_info.get(mesh) else {
+    /// Adds an instance of `mesh` with `material`, drawn after every existing one. Skinned or
+    /// morphed meshes cannot be instanced again (their posed vertex buffers belong to the
+    /// instances they were uploaded for).
+    pub fn add_instance(
+        &mut self,
+        mesh: MeshHandle,
+        material: MaterialHandle,
+        transform: Mat4,
+    ) -> Result<InstanceHandle> {
+        self.push_draw(mesh, material, transform, usize::MAX)
+    }
+
+    /// Adds a draw placed by rig node `instance` (`usize::MAX`: none).
+    pub(crate) fn push_draw(
+        &mut self,
+        mesh: MeshHandle,
+        material: MaterialHandle,
+        transform: Mat4,
+        instance: usize,
+    ) -> Result<InstanceHandle> {
+        let gpu_mesh = self.mesh(mesh.index()).ok_or(Error::InvalidHandle { kind: "mesh" })?;
+        let (local_bounds, deformable) = (gpu_mesh.bounds, gpu_mesh.deformable);
+        let slot = self
+            .materials
+            .get(material.index())
+            .and_then(Option::as_ref)
+            .ok_or(Error::InvalidHandle { kind: "material" })?;
+        if deformable && instance == usize::MAX {
             return Err(Error::Unsupported(format!(
-                "mesh {mesh} is not in the scene ({} meshes)",
-                self.mesh_info.len()
+                "mesh {} is skinned or morphed and cannot be instanced again",
+                mesh.index()
             )));
-        };
-        let Some(&(double_sided, blend)) = self.material_states.get(material) else {
-            return Err(Error::Unsupported(format!(
-                "material {material} is not in the scene ({} materials)",
-                self.material_states.len()
-            )));
-        };
-        if deformable {
-            return Err(Error::Unsupported(format!("mesh {mesh} is skinned or morphed and cannot be instanced again")));
         }
         let handle = self.handles.len() as u32;
         let world_bounds = local_bounds.transformed(&transform);
         self.draws.push(Draw {
-            mesh,
-            material,
-            gpu_instance: GpuInstance::new(transform, material as u32),
-            double_sided,
+            mesh: mesh.index(),
+            material: material.index(),
+            gpu_instance: GpuInstance::new(transform, material.0),
+            double_sided: slot.double_sided,
             mirrored: transform.determinant() < 0.0,
-            blend,
+            blend: slot.blend,
             center: world_bounds.center(),
             world_bounds,
-            // Not a node of the rig: posing leaves it where it is put.
-            instance: usize::MAX,
+            instance,
             local_bounds,
             deform: None,
             skin: None,
@@ -87,7 +98,10 @@ impl GpuScene {
         let Some(index) = self.handles.get_mut(handle.0 as usize).and_then(Option::take) else {
             return false;
         };
-        self.draws.remove(index);
+        let removed = self.draws.remove(index);
+        if let Some(deform) = removed.deform {
+            self.retired.get_mut().retire(deform);
+        }
         for draw in &self.draws[index..] {
             if let Some(slot) = self.handles[draw.handle as usize].as_mut() {
                 *slot -= 1;
@@ -96,45 +110,18 @@ impl GpuScene {
         true
     }
 
-    /// Changes material `material`'s factors (its textures stay). The next frame copies the
+    /// Changes a material's factors (its textures stay). The next frame copies its row of the
     /// material table to the GPU inside its own command buffer, after every earlier frame's
-    /// reads (a pipeline barrier), so frames in flight keep the old values.
-    pub fn set_material_factors(&mut self, material: usize, factors: MaterialFactors) -> Result<()> {
-        let count = self.material_table.len();
-        let entry = self.material_table.get_mut(material).ok_or_else(|| {
-            Error::Unsupported(format!("material {material} is not in the scene ({count} materials)"))
-        })?;
+    /// reads, so frames in flight keep the old values.
+    pub fn set_material_factors(&mut self, material: MaterialHandle, factors: MaterialFactors) -> Result<()> {
+        if self.materials.get(material.index()).is_none_or(Option::is_none) {
+            return Err(Error::InvalidHandle { kind: "material" });
+        }
+        let entry = self.material_table.get_mut(material.index()).expect("every material has a table row");
         entry.base_color = factors.base_color.to_array();
         entry.metallic = factors.metallic;
         entry.roughness = factors.roughness;
         entry.emissive = factors.emissive.to_array();
-        self.materials_dirty.set(true);
-        Ok(())
-    }
-
-    /// Records the copy of an edited material table (`set_material_factors`) into the frame's
-    /// `cmd`: the whole table, a few hundred bytes per material, from the frame's ring. The
-    /// first barrier orders the copy after every earlier frame's fragment reads on the queue,
-    /// the second makes it visible to this frame's.
-    pub(crate) fn record_material_update(
-        &self,
-        device: &Device,
-        cmd: vk::CommandBuffer,
-        ring: &mut FrameRing,
-    ) -> Result<()> {
-        if !self.materials_dirty.replace(false) {
-            return Ok(());
-        }
-        let table: &[u8] = bytemuck::cast_slice(&self.material_table);
-        let (offset, _) = ring.push(table)?;
-        let copy = vk::BufferCopy { src_offset: offset, dst_offset: 0, size: table.len() as u64 };
-        let fragment_read = (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ);
-        let copy_write = (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE);
-        memory_barrier(device, cmd, fragment_read, copy_write);
-        // SAFETY: cmd is recording; both buffers outlive the frame (the scene by the caller's
-        // contract, the ring by its slot).
-        unsafe { device.raw.cmd_copy_buffer(cmd, ring.buffer.raw(), self.material_buffer.raw(), &[copy]) };
-        memory_barrier(device, cmd, copy_write, fragment_read);
         Ok(())
     }
 
@@ -144,11 +131,37 @@ impl GpuScene {
         let Some(&Some(index)) = self.handles.get(handle.0 as usize) else {
             return false;
         };
-        let draw = &mut self.draws[index];
-        draw.gpu_instance = GpuInstance::new(transform, draw.gpu_instance.material_index);
-        draw.mirrored = transform.determinant() < 0.0;
-        draw.world_bounds = draw.local_bounds.transformed(&transform);
-        draw.center = draw.world_bounds.center();
+        self.draws[index].place(transform);
+        true
+    }
+
+    /// The scene's lights, in the order they were added (a glTF file's first); pass them, or
+    /// any other list, as a frame's `FrameView::lights`.
+    pub fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    /// Adds a light after the others.
+    pub fn add_light(&mut self, light: Light) -> LightHandle {
+        let id = self.next_light_id;
+        self.next_light_id += 1;
+        self.lights.push(light);
+        self.light_ids.push(id);
+        LightHandle(id)
+    }
+
+    /// Changes a light (colour, intensity, position, kind). Returns false for a removed handle.
+    pub fn set_light(&mut self, handle: LightHandle, light: Light) -> bool {
+        let Some(i) = self.light_ids.iter().position(|&id| id == handle.0) else { return false };
+        self.lights[i] = light;
+        true
+    }
+
+    /// Removes a light; the others keep their order. Returns false for a removed handle.
+    pub fn remove_light(&mut self, handle: LightHandle) -> bool {
+        let Some(i) = self.light_ids.iter().position(|&id| id == handle.0) else { return false };
+        self.lights.remove(i);
+        self.light_ids.remove(i);
         true
     }
 }

@@ -13,10 +13,10 @@ use crate::scene::Scene;
 /// the renderer keeps drawing (submissions share the device's locked queue).
 #[derive(Clone)]
 pub struct SceneUploader {
-    pub(super) scene_layout: Arc<DescriptorSetLayout>,
+    pub(crate) scene_layout: Arc<DescriptorSetLayout>,
     /// Built on the first upload that has textures.
-    pub(super) mipgen: Arc<std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>>,
-    pub(super) device: Arc<Device>,
+    pub(crate) mipgen: Arc<std::sync::Mutex<Option<Arc<mipmaps::MipGenerator>>>>,
+    pub(crate) device: Arc<Device>,
 }
 
 impl SceneUploader {
@@ -33,13 +33,15 @@ impl SceneUploader {
     }
 
     fn upload_with(&self, scene: &Scene, images: SceneImages<'_>) -> Result<GpuScene> {
-        let mipgen = || -> Result<Arc<mipmaps::MipGenerator>> {
-            let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
-            if slot.is_none() {
-                *slot = Some(Arc::new(mipmaps::MipGenerator::new(&self.device)?));
-            }
-            Ok(slot.clone().expect("set above"))
-        };
-        GpuScene::upload(&self.device, scene, images, &self.scene_layout, &mipgen)
+        GpuScene::upload(self, scene, images)
+    }
+
+    /// The mip generator, built on first use.
+    pub(crate) fn mipgen(&self) -> Result<Arc<mipmaps::MipGenerator>> {
+        let mut slot = self.mipgen.lock().expect("mipgen mutex is never poisoned");
+        if slot.is_none() {
+            *slot = Some(Arc::new(mipmaps::MipGenerator::new(&self.device)?));
+        }
+        Ok(slot.clone().expect("set above"))
     }
 }

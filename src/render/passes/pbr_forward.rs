@@ -203,12 +203,12 @@ impl PbrForwardPass {
                         vk::PipelineBindPoint::GRAPHICS,
                         self.layout.raw(),
                         si::SET_MATERIAL,
-                        &[scene.material_sets[draw.material]],
+                        &[scene.material_set(draw.material)],
                         &[],
                     );
                     bound_material = draw.material;
                 }
-                let mesh = &scene.meshes[draw.mesh];
+                let mesh = scene.mesh(draw.mesh).expect("a drawn mesh is not removed");
                 if let Some(deform) = &draw.deform {
                     // Posed vertices from the deformation pre-pass, private to this draw.
                     device.raw.cmd_bind_vertex_buffers(cmd, 0, &[deform.output.raw()], &[0]);

@@ -1,0 +1,186 @@
+//! Adding and removing a live scene's meshes, textures and materials. Each addition uploads
+//! only its own data (and waits for that transfer); a removal is refused while something still
+//! uses the object, and otherwise keeps its GPU memory until no frame in flight can read it.
+
+use ash::vk;
+
+use super::gpu_scene::{material_slots, GpuMesh, GpuScene, MaterialSlot};
+use super::gpu_types::{GpuMaterial, Vertex};
+use super::handles::{ColorSpace, MaterialHandle, MeshHandle, TextureHandle};
+use super::textures::{upload_image, Fallback, GpuTexture};
+use crate::gpu::descriptors::{write_descriptors, DescriptorWrite};
+use crate::gpu::upload::Uploader;
+use crate::gpu::{Error, Result};
+use crate::scene::texture::SamplerInfo;
+use crate::scene::{AlphaMode, Image as SceneImage, Material, Mesh};
+use crate::shader_interface as si;
+
+impl GpuScene {
+    /// Uploads a static mesh (positions, normals, tangents, UVs, colours, indices); waits for
+    /// the transfer. Skinned and morphed meshes come with the rig that poses them, so they are
+    /// uploaded as part of a `Scene` (`Renderer::upload`), not on their own.
+    pub fn add_mesh(&mut self, mesh: &Mesh) -> Result<MeshHandle> {
+        if mesh.is_deformable() {
+            return Err(Error::Unsupported(
+                "a skinned or morphed mesh is uploaded with the scene whose rig poses it".into(),
+            ));
+        }
+        let mut uploader = Uploader::new(self.device());
+        let handle = self.push_mesh(&mut uploader, mesh, &format!("mesh {}", self.meshes.len()))?;
+        uploader.finish()?;
+        Ok(handle)
+    }
+
+    /// Records a mesh's upload into `uploader` (valid once it finishes).
+    pub(crate) fn push_mesh(&mut self, uploader: &mut Uploader, mesh: &Mesh, name: &str) -> Result<MeshHandle> {
+        let vertices: Vec<Vertex> = (0..mesh.positions.len())
+            .map(|i| Vertex {
+                position: mesh.positions[i].to_array(),
+                normal: mesh.normals.get(i).copied().unwrap_or(glam::Vec3::Z).to_array(),
+                tangent: mesh.tangents.get(i).copied().unwrap_or(glam::Vec4::ZERO).to_array(),
+                uv0: mesh.uv0.get(i).copied().unwrap_or_default().to_array(),
+                uv1: mesh.uv1.get(i).copied().unwrap_or_default().to_array(),
+                color: mesh.colors.get(i).copied().unwrap_or(glam::Vec4::ONE).to_array(),
+            })
+            .collect();
+        // Vulkan buffers cannot be empty; an empty mesh keeps a placeholder and draws nothing.
+        let vertex_bytes: &[u8] = if vertices.is_empty() { &[0; 4] } else { bytemuck::cast_slice(&vertices) };
+        let index_bytes: &[u8] = if mesh.indices.is_empty() { &[0; 4] } else { bytemuck::cast_slice(&mesh.indices) };
+        let gpu_mesh = GpuMesh {
+            // STORAGE: the deformation pre-pass reads skinned and morphed meshes' rest vertices.
+            vertices: uploader.buffer(
+                vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
+                vertex_bytes,
+                &format!("{name} vertices"),
+            )?,
+            indices: uploader.buffer(vk::BufferUsageFlags::INDEX_BUFFER, index_bytes, &format!("{name} indices"))?,
+            index_count: mesh.indices.len() as u32,
+            bounds: mesh.bounds(),
+            deformable: mesh.is_deformable(),
+        };
+        self.meshes.push(Some(gpu_mesh));
+        Ok(MeshHandle(self.meshes.len() as u32 - 1))
+    }
+
+    /// Removes a mesh no instance uses any more.
+    pub fn remove_mesh(&mut self, mesh: MeshHandle) -> Result<()> {
+        if self.mesh(mesh.index()).is_none() {
+            return Err(Error::InvalidHandle { kind: "mesh" });
+        }
+        let users = self.draws.iter().filter(|d| d.mesh == mesh.index()).count();
+        if users > 0 {
+            return Err(Error::InUse { kind: "mesh", users, user_kind: "instance" });
+        }
+        let removed = self.meshes[mesh.index()].take();
+        self.retired.get_mut().retire(removed);
+        Ok(())
+    }
+
+    /// Uploads an image with its full mip chain (generated on the GPU), decoded as `color`
+    /// says, sampled as `sampler` says; waits for the transfer.
+    pub fn add_texture(
+        &mut self,
+        image: &SceneImage,
+        sampler: SamplerInfo,
+        color: ColorSpace,
+    ) -> Result<TextureHandle> {
+        let srgb = color == ColorSpace::Srgb;
+        let uploader = self.uploader.clone();
+        let (gpu_image, warning) = upload_image(self.device(), image, srgb, &|| uploader.mipgen())?;
+        if let Some(warning) = warning {
+            log::warn!("{warning}");
+            self.warnings.push(warning);
+        }
+        let sampler = self.textures.sampler(&uploader.device, sampler)?;
+        let index = self.textures.push(GpuTexture { image: std::sync::Arc::new(gpu_image), sampler, srgb });
+        Ok(TextureHandle(index as u32))
+    }
+
+    /// Removes a texture no material uses any more.
+    pub fn remove_texture(&mut self, texture: TextureHandle) -> Result<()> {
+        if self.textures.textures.get(texture.index()).is_none_or(Option::is_none) {
+            return Err(Error::InvalidHandle { kind: "texture" });
+        }
+        let users = self.materials.iter().flatten().filter(|m| m.textures.contains(&texture.index())).count();
+        if users > 0 {
+            return Err(Error::InUse { kind: "texture", users, user_kind: "material" });
+        }
+        let removed = self.textures.textures[texture.index()].take();
+        self.retired.get_mut().retire(removed);
+        Ok(())
+    }
+
+    /// Adds a material. Its `TextureRef::texture`s are texture handles' indices
+    /// (`TextureHandle::index`); base colour and emissive textures must be sRGB, the others
+    /// linear. Its factors reach the GPU with the next frame.
+    pub fn add_material(&mut self, material: &Material) -> Result<MaterialHandle> {
+        const SLOTS: [(u32, &str, Fallback); 5] = [
+            (si::BINDING_BASE_COLOR_TEXTURE, "base colour", Fallback::White),
+            (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, "metallic-roughness", Fallback::White),
+            (si::BINDING_NORMAL_TEXTURE, "normal", Fallback::FlatNormal),
+            (si::BINDING_OCCLUSION_TEXTURE, "occlusion", Fallback::White),
+            (si::BINDING_EMISSIVE_TEXTURE, "emissive", Fallback::White),
+        ];
+        let mut used = Vec::new();
+        for ((slot, srgb), (_, what, _)) in material_slots(material).into_iter().zip(SLOTS) {
+            let Some(r) = slot else { continue };
+            let Some(texture) = self.textures.textures.get(r.texture).and_then(Option::as_ref) else {
+                return Err(Error::InvalidHandle { kind: "texture" });
+            };
+            if texture.srgb != srgb {
+                let (has, wants) = if srgb { ("linear", "sRGB") } else { ("sRGB", "linear") };
+                return Err(Error::Unsupported(format!(
+                    "material '{}': its {what} texture is {has}, and that slot is read as {wants}",
+                    material.name
+                )));
+            }
+            used.push(r.texture);
+        }
+        let index = self.materials.len();
+        let layout = self.uploader.scene_layout.clone();
+        let set = self.material_sets.allocate(&layout, &format!("material set {index} '{}'", material.name))?;
+        let writes: Vec<DescriptorWrite<'_>> = material_slots(material)
+            .into_iter()
+            .zip(SLOTS)
+            .map(|((slot, _), (binding, _, fallback))| {
+                let (image, sampler) = self.textures.resolve(slot.map(|r| r.texture), fallback);
+                DescriptorWrite::SampledImage { binding, image, sampler }
+            })
+            .collect();
+        write_descriptors(self.device(), set, &writes);
+        let row = self.material_table.push(GpuMaterial::from(material), &mut self.retired.borrow_mut())?;
+        debug_assert_eq!(row, index, "material slots and table rows stay in step");
+        self.materials.push(Some(MaterialSlot {
+            set,
+            double_sided: material.double_sided,
+            blend: material.alpha_mode == AlphaMode::Blend,
+            textures: used,
+        }));
+        Ok(MaterialHandle(index as u32))
+    }
+
+    /// Removes a material no instance uses any more. Its descriptor set stays allocated (in
+    /// the scene's pool) until the scene is dropped.
+    pub fn remove_material(&mut self, material: MaterialHandle) -> Result<()> {
+        if self.materials.get(material.index()).is_none_or(Option::is_none) {
+            return Err(Error::InvalidHandle { kind: "material" });
+        }
+        let users = self.draws.iter().filter(|d| d.material == material.index()).count();
+        if users > 0 {
+            return Err(Error::InUse { kind: "material", users, user_kind: "instance" });
+        }
+        self.materials[material.index()] = None;
+        Ok(())
+    }
+
+    /// The handles of the meshes, in `Scene::meshes` order for an uploaded scene.
+    pub fn mesh_handles(&self) -> Vec<MeshHandle> {
+        (0..self.meshes.len()).filter(|&i| self.meshes[i].is_some()).map(|i| MeshHandle(i as u32)).collect()
+    }
+
+    /// The handles of the materials, in `Scene::materials` order for an uploaded scene (one
+    /// default material when the scene has none).
+    pub fn material_handles(&self) -> Vec<MaterialHandle> {
+        (0..self.materials.len()).filter(|&i| self.materials[i].is_some()).map(|i| MaterialHandle(i as u32)).collect()
+    }
+}

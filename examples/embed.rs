@@ -1,7 +1,8 @@
 //! Glint inside an engine that owns Vulkan: the engine creates the instance, device, command
 //! pool, image and fence with ash, hands the device to Glint (`Device::from_raw`), records
 //! Glint's frame into its own command buffer (`Renderer::record`), records its own pass after
-//! it (here: an 8×8 block copied into the image), submits, and reads the image back.
+//! it (here: an 8×8 block copied into the image), submits, and reads the image back, with the
+//! scene's depth Glint left in the engine's depth image (for the engine's depth-tested passes).
 //!     cargo run --example embed
 use std::error::Error;
 use std::sync::Arc;
@@ -11,7 +12,7 @@ use glam::Vec3;
 use glint::gpu::barrier::{image_barriers, ImageBarrier};
 use glint::gpu::upload::read_back_image;
 use glint::gpu::{Access, Buffer, BufferDesc, Device, ExternalDevice, Image, ImageDesc};
-use glint::{Camera, FrameSettings, FrameView, Light, OffscreenTarget, RenderTarget, Renderer};
+use glint::{Camera, FrameSettings, FrameView, Light, OffscreenTarget, RenderTarget, Renderer, SharedDepth};
 
 pub const SIZE: u32 = 64;
 /// The engine's block: 8×8 pixels at (4, 4).
@@ -99,19 +100,26 @@ impl Engine {
     }
 }
 
-/// One engine frame: Glint's passes, then the engine's block, submitted by the engine. Returns
-/// the image as RGBA8.
+/// What an engine frame leaves: the image (RGBA8) and the depth Glint shared (reverse Z).
+pub struct EngineFrame {
+    pub pixels: Vec<u8>,
+    pub depth: Vec<f32>,
+}
+
+/// One engine frame: Glint's passes, then the engine's block, submitted by the engine.
 pub fn engine_frame(
     device: &Arc<Device>,
     renderer: &mut Renderer,
     view: &FrameView<'_>,
-) -> Result<Vec<u8>, Box<dyn Error>> {
+) -> Result<EngineFrame, Box<dyn Error>> {
     let scene = glint::scene::demo::demo_scene();
     let gpu_scene = renderer.upload(&scene)?;
     let ash = device.ash_device();
     let usage =
         vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC | vk::ImageUsageFlags::TRANSFER_DST;
     let image = Image::new(device, ImageDesc::d2(SIZE, SIZE, OffscreenTarget::FORMAT).usage(usage), "engine image")?;
+    let depth_usage = vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC;
+    let depth = Image::new(device, ImageDesc::d2(SIZE, SIZE, SharedDepth::FORMAT).usage(depth_usage), "engine depth")?;
     let block = MAGENTA.repeat((BLOCK * BLOCK) as usize);
     let mut staging =
         Buffer::new(device, BufferDesc::host_to_gpu(block.len() as u64, vk::BufferUsageFlags::TRANSFER_SRC), "block")?;
@@ -134,6 +142,13 @@ pub fn engine_frame(
         extent: image.extent(),
         initial_access: Access::UNDEFINED,
         final_access: Access::TRANSFER_DST,
+        // Left as a depth attachment, where the engine's next pass would test against it.
+        depth: Some(SharedDepth {
+            image: depth.raw(),
+            view: depth.view(),
+            initial_access: Access::UNDEFINED,
+            final_access: Access::DEPTH_ATTACHMENT,
+        }),
     };
     // SAFETY: cmd is recorded here and submitted once; every object it uses outlives the wait.
     unsafe {
@@ -154,7 +169,10 @@ pub fn engine_frame(
         ash.destroy_fence(fence, None);
         ash.destroy_command_pool(pool, None);
     }
-    Ok(read_back_image(device, &image, Access::TRANSFER_SRC)?)
+    let pixels = read_back_image(device, &image, Access::TRANSFER_SRC)?;
+    let depth = read_back_image(device, &depth, Access::DEPTH_ATTACHMENT)?;
+    let depth = depth.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
+    Ok(EngineFrame { pixels, depth })
 }
 
 /// Checks an engine frame against Glint's own `render` of the same view: (block pixels that are
@@ -190,10 +208,16 @@ fn main() -> Result<(), Box<dyn Error>> {
     let device = engine.glint(false)?;
     let mut renderer = Renderer::new(&device)?;
     let (camera, lights, settings) = demo_view();
-    let pixels =
+    let frame =
         engine_frame(&device, &mut renderer, &FrameView { camera: &camera, lights: &lights, settings: &settings })?;
-    let at = |x: u32, y: u32| &pixels[((y * SIZE + x) * 4) as usize..][..4];
-    println!("engine block pixel {:?}, Glint pixel at the centre {:?}", at(5, 5), at(SIZE / 2, SIZE / 2));
+    let at = |x: u32, y: u32| &frame.pixels[((y * SIZE + x) * 4) as usize..][..4];
+    let centre = (SIZE / 2 * SIZE + SIZE / 2) as usize;
+    println!(
+        "engine block pixel {:?}, Glint pixel at the centre {:?}, depth there {:.5}",
+        at(5, 5),
+        at(SIZE / 2, SIZE / 2),
+        frame.depth[centre]
+    );
     drop((renderer, device));
     engine.destroy();
     Ok(())

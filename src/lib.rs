@@ -14,7 +14,7 @@ pub mod shader_interface;
 
 pub use render::{
     ColorSpace, Environment, FrameHooks, FrameSettings, FrameStats, FrameView, GpuScene, InstanceHandle, LightHandle,
-    MaterialFactors, MaterialHandle, MeshHandle, OffscreenTarget, RenderTarget, Renderer, TextureHandle,
+    MaterialFactors, MaterialHandle, MeshHandle, OffscreenTarget, RenderTarget, Renderer, SharedDepth, TextureHandle,
 };
 pub use scene::{Camera, Light, Material, Scene};
 pub use settings::{BrdfVariant, DebugView, Tonemap};

@@ -47,7 +47,8 @@ fn embed_example_draws_the_engines_pass_over_glints_frame() {
     let engine = embed::Engine::new(true).expect("the engine's Vulkan objects");
     let device = engine.glint(true).expect("Glint on the engine's device");
     let mut renderer = Renderer::new(&device).expect("renderer");
-    let pixels = embed::engine_frame(&device, &mut renderer, &view).expect("the engine's frame");
+    let frame = embed::engine_frame(&device, &mut renderer, &view).expect("the engine's frame");
+    let pixels = frame.pixels;
     let (block, same, other) = embed::compare(&pixels, &reference);
     assert_eq!(block, (embed::BLOCK * embed::BLOCK) as usize, "the engine's pass is not on top");
     assert_eq!(same, other, "Glint's pixels differ from its own device's render");

@@ -26,7 +26,8 @@ fn glint_records_into_the_callers_command_buffer_and_the_caller_draws_after_it()
     }
     let reference = reference_target.read_back(&device).expect("read back");
 
-    let pixels = embed::engine_frame(&device, &mut renderer, &view).expect("the caller's frame");
+    let frame = embed::engine_frame(&device, &mut renderer, &view).expect("the caller's frame");
+    let pixels = frame.pixels;
     let (inside, outside_equal, outside) = embed::compare(&pixels, &reference);
     println!(
         "caller's block: {inside} of {} pixels; Glint's pixels equal render(): {outside_equal} of {outside}",

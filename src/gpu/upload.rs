@@ -285,7 +285,7 @@ fn image_region(extent: vk::Extent2D, layers: u32) -> vk::BufferImageCopy {
         .image_extent(vk::Extent3D { width: extent.width, height: extent.height, depth: 1 })
 }
 
-/// Copies mip 0 of a colour image into host memory (tightly packed rows). The image is in
+/// Copies mip 0 of a colour (or depth) image into host memory (tightly packed rows). The image is in
 /// `current` before and after.
 pub fn read_back_image(device: &Arc<Device>, image: &Image, current: Access) -> Result<Vec<u8>> {
     read_back_subresource(device, image, 0, 0, current)
@@ -308,7 +308,7 @@ pub fn read_back_subresource(
     let region = vk::BufferImageCopy::default()
         .image_subresource(
             vk::ImageSubresourceLayers::default()
-                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .aspect_mask(image.desc.aspect())
                 .mip_level(level)
                 .base_array_layer(layer)
                 .layer_count(1),

@@ -43,7 +43,7 @@ use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
 pub use scene_edit::MaterialFactors;
-pub use target::{FrameHooks, OffscreenTarget, RenderTarget};
+pub use target::{FrameHooks, OffscreenTarget, RenderTarget, SharedDepth};
 pub use uploader::SceneUploader;
 
 pub struct Renderer {
@@ -382,6 +382,7 @@ impl Renderer {
         self.forward.record(
             &ctx,
             targets,
+            target.depth.as_ref(),
             scene,
             frame_set,
             &plan,

@@ -20,6 +20,29 @@ pub struct RenderTarget {
     pub initial_access: Access,
     /// The state the image is left in after the frame (e.g. TRANSFER_SRC, or PRESENT).
     pub final_access: Access,
+    /// A depth image of the caller's that the frame leaves the scene's depth in, so the
+    /// caller's own passes after it can depth-test against Glint's geometry.
+    pub depth: Option<SharedDepth>,
+}
+
+/// The caller's depth image for a frame (`RenderTarget::depth`). Preconditions: format
+/// `SharedDepth::FORMAT` (D32_SFLOAT), one sample, the target's extent, usage including
+/// DEPTH_STENCIL_ATTACHMENT. After the frame it holds, per pixel, the depth of the nearest
+/// opaque or masked surface (blended surfaces do not write depth) in Glint's convention:
+/// reverse Z, 1 at the near plane, 0 at infinity (`Camera::projection`), so the caller's
+/// passes test with GREATER_OR_EQUAL. With MSAA it is the depth of each pixel's sample 0.
+#[derive(Clone, Copy, Debug)]
+pub struct SharedDepth {
+    pub image: vk::Image,
+    pub view: vk::ImageView,
+    /// The state the image arrives in (UNDEFINED: its contents are discarded; it is cleared).
+    pub initial_access: Access,
+    /// The state the image is left in (e.g. DEPTH_ATTACHMENT for a pass after Glint's).
+    pub final_access: Access,
+}
+
+impl SharedDepth {
+    pub const FORMAT: vk::Format = super::frame_targets::DEPTH_FORMAT;
 }
 
 impl RenderTarget {
@@ -32,6 +55,7 @@ impl RenderTarget {
             extent: image.extent,
             initial_access: Access::UNDEFINED,
             final_access: crate::gpu::swapchain::PRESENT,
+            depth: None,
         }
     }
 }
@@ -72,6 +96,7 @@ impl OffscreenTarget {
             extent: self.image.extent(),
             initial_access: Access::UNDEFINED,
             final_access: Access::TRANSFER_SRC,
+            depth: None,
         }
     }
 

@@ -17,9 +17,18 @@ use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::GpuScene;
 use crate::render::gpu_types::Vertex;
 use crate::render::shaders;
+use crate::render::target::SharedDepth;
 use crate::scene::frustum::Frustum;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
+
+/// A depth resolve target: resolves run in the colour-attachment-output stage with colour
+/// attachment accesses (Vulkan 1.3 §8.9, "Multisample Resolve Operations").
+const DEPTH_RESOLVE: Access = Access {
+    stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+    access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+    layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct PipelineKey {
@@ -109,6 +118,7 @@ impl PbrForwardPass {
         &mut self,
         ctx: &FrameCtx<'_>,
         targets: &FrameTargets,
+        shared_depth: Option<&SharedDepth>,
         scene: &GpuScene,
         frame_set: vk::DescriptorSet,
         plan: &DrawPlan,
@@ -123,10 +133,29 @@ impl PbrForwardPass {
         let device = &self.device;
         let cmd = ctx.cmd;
 
-        let mut barriers = vec![
-            ImageBarrier::new(&targets.hdr, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
-            ImageBarrier::new(&targets.depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT),
-        ];
+        // The caller's depth image is the depth attachment at one sample per pixel, and the
+        // resolve target of the multisampled one otherwise.
+        let multisampled = targets.msaa_color.is_some();
+        let shared_access = if multisampled { DEPTH_RESOLVE } else { Access::DEPTH_ATTACHMENT };
+        let shared_barrier = |depth: &SharedDepth, from: Access, to: Access| ImageBarrier {
+            image: depth.image,
+            aspect: vk::ImageAspectFlags::DEPTH,
+            from,
+            to,
+            mips: (0, 1),
+        };
+        let mut barriers = vec![ImageBarrier::new(&targets.hdr, Access::UNDEFINED, Access::COLOR_ATTACHMENT)];
+        if shared_depth.is_none() || multisampled {
+            barriers.push(ImageBarrier::new(&targets.depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT));
+        }
+        if let Some(depth) = shared_depth {
+            // Cleared or resolved over: what it held before is not needed.
+            barriers.push(shared_barrier(
+                depth,
+                Access { layout: vk::ImageLayout::UNDEFINED, ..depth.initial_access },
+                shared_access,
+            ));
+        }
         if let Some(msaa) = &targets.msaa_color {
             barriers.push(ImageBarrier::new(msaa, Access::UNDEFINED, Access::COLOR_ATTACHMENT));
         }
@@ -151,12 +180,25 @@ impl PbrForwardPass {
                 .clear_value(clear_color),
         };
         // Reverse-Z: clear to 0 (infinitely far).
-        let depth_attachment = vk::RenderingAttachmentInfo::default()
+        let mut depth_attachment = vk::RenderingAttachmentInfo::default()
             .image_view(targets.depth.view())
             .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
             .load_op(vk::AttachmentLoadOp::CLEAR)
             .store_op(vk::AttachmentStoreOp::DONT_CARE)
             .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 0.0, stencil: 0 } });
+        match shared_depth {
+            // SAMPLE_ZERO: the one depth resolve mode every Vulkan 1.2 device supports.
+            Some(depth) if multisampled => {
+                depth_attachment = depth_attachment
+                    .resolve_mode(vk::ResolveModeFlags::SAMPLE_ZERO)
+                    .resolve_image_view(depth.view)
+                    .resolve_image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL);
+            }
+            Some(depth) => {
+                depth_attachment = depth_attachment.image_view(depth.view).store_op(vk::AttachmentStoreOp::STORE);
+            }
+            None => {}
+        }
         let color_attachments = [color_attachment];
         let rendering = vk::RenderingInfo::default()
             .render_area(full_scissor(ctx.extent))
@@ -229,11 +271,11 @@ impl PbrForwardPass {
             }
             device.raw.cmd_end_rendering(cmd);
         }
-        image_barriers(
-            device,
-            cmd,
-            &[ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
-        );
+        let mut barriers = vec![ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)];
+        if let Some(depth) = shared_depth {
+            barriers.push(shared_barrier(depth, shared_access, depth.final_access));
+        }
+        image_barriers(device, cmd, &barriers);
         Ok(())
     }
 }

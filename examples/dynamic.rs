@@ -13,6 +13,8 @@ use glint::{Camera, FrameSettings, InstanceHandle, Light, OffscreenTarget, Rende
 
 /// Medians over the frames, and what the last one looked like.
 pub struct Report {
+    /// Glint's part of moving the objects: the `set_instance_transform` calls (and the
+    /// removals and additions), not computing where the objects go.
     pub update_ms: f64,
     /// Recording the frame (culling, batching, constants, commands), without the GPU wait.
     pub record_ms: f64,
@@ -74,6 +76,8 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
     let settings = FrameSettings { msaa: 1, ..Default::default() };
     let (mut update_ms, mut record_ms, mut frame_ms) = (Vec::new(), Vec::new(), Vec::new());
     for frame in 1..=frames {
+        // The engine's simulation (not Glint's time): where everything is this frame.
+        let mut transforms: Vec<Mat4> = objects.iter().map(|&(_, id)| place(id, frame)).collect();
         let start = Instant::now();
         // Every tenth frame: the first 1 % go, as many new ones come.
         if frame % 10 == 0 {
@@ -81,15 +85,17 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
             for (handle, _) in objects.drain(..gone) {
                 live.remove_instance(handle);
             }
+            transforms.drain(..gone);
             for _ in 0..gone {
                 let (mesh, material) = handles(next_id);
                 let handle = live.add_instance(mesh, material, place(next_id, frame))?;
                 objects.push((handle, next_id));
+                transforms.push(place(next_id, frame));
                 next_id += 1;
             }
         }
-        for &(handle, id) in &objects {
-            live.set_instance_transform(handle, place(id, frame));
+        for (&(handle, _), transform) in objects.iter().zip(&transforms) {
+            live.set_instance_transform(handle, *transform);
         }
         update_ms.push(start.elapsed().as_secs_f64() * 1e3);
         let start = Instant::now();

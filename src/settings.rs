@@ -13,6 +13,7 @@ pub enum BrdfVariant {
 }
 
 impl BrdfVariant {
+    /// The value of the `SPEC_BRDF_VARIANT` specialization constant.
     pub fn shader_id(self) -> u32 {
         match self {
             BrdfVariant::Khronos => si::BRDF_KHRONOS,
@@ -24,17 +25,22 @@ impl BrdfVariant {
 /// Display transform applied after exposure (DESIGN.md, "Conventions").
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Tonemap {
+    /// Stephen Hill's fit of the ACES RRT + ODT (as three.js and model-viewer apply it).
     Aces,
+    /// Khronos PBR Neutral: base colours reproduce unchanged up to its compression knee.
     #[default]
     Neutral,
+    /// Blender's AgX (minimal AgX with the Filament look-up, as three.js implements it).
     Agx,
     /// Clamp only.
     Linear,
 }
 
 impl Tonemap {
+    /// Every tone mapper, in the order the command line and viewer list them.
     pub const ALL: [Tonemap; 4] = [Tonemap::Aces, Tonemap::Neutral, Tonemap::Agx, Tonemap::Linear];
 
+    /// The value of the tone-map pass's `SPEC_TONEMAP_OPERATOR` specialization constant.
     pub fn shader_id(self) -> u32 {
         match self {
             Tonemap::Aces => si::TONEMAP_ACES,
@@ -59,16 +65,23 @@ pub enum DebugView {
     Lights,
     /// Image-based lighting only.
     Ibl,
-    /// Material inputs as data (tone-mapped with `linear`, no exposure).
+    /// Material inputs as data (tone-mapped with `linear`, no exposure): the base colour
+    /// (factor × texture × vertex colour, linear).
     BaseColor,
+    /// The shading normal (after normal mapping), world space, mapped from [−1, 1] to [0, 1].
     Normal,
+    /// Metalness (factor × texture blue channel).
     Metallic,
+    /// Perceptual roughness (factor × texture green channel).
     Roughness,
+    /// Ambient occlusion (texture red channel, by strength).
     Occlusion,
+    /// Emitted radiance (factor × texture × strength).
     Emissive,
 }
 
 impl DebugView {
+    /// The value of `FrameUniforms::debug_view`.
     pub fn shader_id(self) -> u32 {
         match self {
             DebugView::None => si::DEBUG_VIEW_NONE,

@@ -9,8 +9,11 @@ use super::image::full_range;
 /// How an image is used on one side of a barrier.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Access {
+    /// The pipeline stages that use the image: waited for as `from`, made to wait as `to`.
     pub stage: vk::PipelineStageFlags2,
+    /// The memory accesses those stages make (made available as `from`, visible as `to`).
     pub access: vk::AccessFlags2,
+    /// The layout the image must be in for this use.
     pub layout: vk::ImageLayout,
 }
 
@@ -21,6 +24,7 @@ impl Access {
         access: vk::AccessFlags2::empty(),
         layout: vk::ImageLayout::UNDEFINED,
     };
+    /// Rendered to as a colour attachment (written, and read for blending), in `COLOR_ATTACHMENT_OPTIMAL`.
     pub const COLOR_ATTACHMENT: Self = Self {
         stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
         access: vk::AccessFlags2::from_raw(
@@ -28,6 +32,8 @@ impl Access {
         ),
         layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
     };
+    /// Depth-tested and written in the early/late fragment tests, in `DEPTH_ATTACHMENT_OPTIMAL` (depth-only
+    /// formats such as D32_SFLOAT).
     pub const DEPTH_ATTACHMENT: Self = Self {
         stage: vk::PipelineStageFlags2::from_raw(
             vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
@@ -39,6 +45,8 @@ impl Access {
         ),
         layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
     };
+    /// Sampled by a fragment shader, in `SHADER_READ_ONLY_OPTIMAL`: the final state of textures and of
+    /// targets a later pass reads.
     pub const FRAGMENT_SAMPLED: Self = Self {
         stage: vk::PipelineStageFlags2::FRAGMENT_SHADER,
         access: vk::AccessFlags2::SHADER_SAMPLED_READ,
@@ -56,13 +64,18 @@ impl Access {
         access: vk::AccessFlags2::SHADER_STORAGE_WRITE,
         layout: vk::ImageLayout::GENERAL,
     };
+    /// Read by a transfer command (copies and mip-chain blits, read-backs), in
+    /// `TRANSFER_SRC_OPTIMAL`. The stage is ALL_TRANSFER: in synchronization2, COPY does not
+    /// cover vkCmdBlitImage (BLIT is its own stage).
     pub const TRANSFER_SRC: Self = Self {
-        stage: vk::PipelineStageFlags2::COPY,
+        stage: vk::PipelineStageFlags2::ALL_TRANSFER,
         access: vk::AccessFlags2::TRANSFER_READ,
         layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
     };
+    /// Written by a transfer command (copies, blits), in `TRANSFER_DST_OPTIMAL`; ALL_TRANSFER
+    /// for the same reason as `TRANSFER_SRC`.
     pub const TRANSFER_DST: Self = Self {
-        stage: vk::PipelineStageFlags2::COPY,
+        stage: vk::PipelineStageFlags2::ALL_TRANSFER,
         access: vk::AccessFlags2::TRANSFER_WRITE,
         layout: vk::ImageLayout::TRANSFER_DST_OPTIMAL,
     };
@@ -71,15 +84,20 @@ impl Access {
 /// One image transition.
 #[derive(Clone, Copy, Debug)]
 pub struct ImageBarrier {
+    /// The image to transition; it must stay alive until the command buffer has executed.
     pub image: vk::Image,
+    /// The aspects transitioned (`ImageDesc::aspect` of the image).
     pub aspect: vk::ImageAspectFlags,
+    /// How the image was last used: its layout before, and the work the barrier waits for.
     pub from: Access,
+    /// How the image is used next: its layout after, and the work that waits for the barrier.
     pub to: Access,
     /// First mip level and level count (all levels by default).
     pub mips: (u32, u32),
 }
 
 impl ImageBarrier {
+    /// Transitions every mip level and layer of `image` from `from` to `to`.
     pub fn new(image: &super::Image, from: Access, to: Access) -> Self {
         Self { image: image.raw, aspect: image.desc.aspect(), from, to, mips: (0, vk::REMAINING_MIP_LEVELS) }
     }
@@ -91,6 +109,7 @@ impl ImageBarrier {
     }
 }
 
+/// Records `barriers` into the recording `cmd` as one `vkCmdPipelineBarrier2` (no queue family transfer).
 pub fn image_barriers(device: &Device, cmd: vk::CommandBuffer, barriers: &[ImageBarrier]) {
     let raw: Vec<_> = barriers
         .iter()

@@ -10,10 +10,14 @@ use super::deletion::Garbage;
 use super::device::{Device, ObjectKind};
 use super::error::{Error, Result, VkContext};
 
+/// What a `Buffer` is created with: its size, usage and the kind of memory it lives in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct BufferDesc {
+    /// Size in bytes (a zero size still creates a one-byte VkBuffer).
     pub size: u64,
+    /// The Vulkan usage flags the buffer is created with.
     pub usage: vk::BufferUsageFlags,
+    /// Where gpu-allocator places the memory: device-local, CPU-to-GPU or GPU-to-CPU (host-visible).
     pub location: MemoryLocation,
 }
 
@@ -32,14 +36,18 @@ impl BufferDesc {
     }
 }
 
+/// A VkBuffer bound to its own gpu-allocator memory. Dropping it hands both to the device's deletion
+/// queue, which destroys them once the GPU has finished every submission made before the drop.
 pub struct Buffer {
     pub(crate) raw: vk::Buffer,
     allocation: Option<Allocation>,
+    /// The description the buffer was created with.
     pub desc: BufferDesc,
     device: Arc<Device>,
 }
 
 impl Buffer {
+    /// Creates the buffer and binds memory to it; `name` labels it in debug tools and in `Error::Allocation`.
     pub fn new(device: &Arc<Device>, desc: BufferDesc, name: &str) -> Result<Self> {
         let info = vk::BufferCreateInfo::default()
             .size(desc.size.max(1))
@@ -71,6 +79,7 @@ impl Buffer {
         Ok(Self { raw, allocation: Some(allocation), desc, device: device.clone() })
     }
 
+    /// The VkBuffer handle, owned by this `Buffer`: never destroy it yourself.
     pub fn raw(&self) -> vk::Buffer {
         self.raw
     }
@@ -80,6 +89,8 @@ impl Buffer {
         self.allocation.as_ref()?.mapped_slice()
     }
 
+    /// The mapped bytes of a host-visible buffer, for writing (`None` when its memory is not host-visible); they
+    /// span the whole allocation, which may be larger than `desc.size`.
     pub fn mapped_mut(&mut self) -> Option<&mut [u8]> {
         self.allocation.as_mut()?.mapped_slice_mut()
     }

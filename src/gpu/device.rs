@@ -28,13 +28,21 @@ pub struct DeviceDesc {
 /// What the renderer needs to know about the chosen device.
 #[derive(Clone, Debug)]
 pub struct DeviceInfo {
+    /// The device name the driver reports (`VkPhysicalDeviceProperties::deviceName`).
     pub name: String,
+    /// Discrete, integrated, virtual or CPU (lavapipe) device.
     pub device_type: vk::PhysicalDeviceType,
+    /// Nanoseconds per timestamp-query tick (`timestampPeriod`).
     pub timestamp_period_ns: f32,
+    /// Glint's queue family writes timestamps (nonzero `timestampValidBits`), so GPU pass times can be measured.
     pub timestamps_supported: bool,
+    /// The largest width or height of a 2D image (`maxImageDimension2D`).
     pub max_image_dimension_2d: u32,
+    /// MSAA sample counts supported by both colour and depth framebuffer attachments.
     pub color_sample_counts: vk::SampleCountFlags,
+    /// Required alignment in bytes of uniform-buffer binding offsets (`minUniformBufferOffsetAlignment`).
     pub min_uniform_offset_alignment: u64,
+    /// Required alignment in bytes of storage-buffer binding offsets (`minStorageBufferOffsetAlignment`).
     pub min_storage_offset_alignment: u64,
     /// Maximum sampler anisotropy, 0 when the feature is off.
     pub max_anisotropy: u32,
@@ -56,6 +64,9 @@ pub(crate) enum ObjectKind {
 }
 const OBJECT_KINDS: usize = 10;
 
+/// The logical device with its one graphics+compute queue, memory allocator, submission timeline and deletion
+/// queue, shared as `Arc<Device>`. Dropping the last `Arc` waits for the GPU (for Glint's own submissions only on
+/// a caller's device), destroys the remaining garbage and, if Glint created it, the device.
 pub struct Device {
     pub(crate) raw: ash::Device,
     physical: vk::PhysicalDevice,
@@ -68,6 +79,7 @@ pub struct Device {
     deletion: Mutex<DeletionQueue>,
     debug_utils: Option<ext::debug_utils::Device>,
     live: [AtomicI64; OBJECT_KINDS],
+    /// What the renderer needs to know about the device, queried when it was set up.
     pub info: DeviceInfo,
     /// Glint created the logical device (`new`) and destroys it; false for `from_raw`.
     owned: bool,
@@ -95,6 +107,8 @@ struct Candidate {
 }
 
 impl Device {
+    /// Creates an instance and a logical device on the highest-ranked (or `desc.preferred_name`) Vulkan 1.3 device.
+    /// Its setup errors are `Error::Loader`, `ValidationLayerMissing`, `NoSuitableDevice` and `DeviceNotFound`.
     pub fn new(desc: &DeviceDesc) -> Result<Arc<Self>> {
         let surface_extensions = match desc.display {
             Some(display) => ash_window::enumerate_required_extensions(display)
@@ -204,6 +218,8 @@ impl Device {
         Ok(device)
     }
 
+    /// Whether validation messages are counted: `DeviceDesc::validation`, or for a caller's device
+    /// `ExternalDevice::count_validation_messages` with `debug_utils`.
     pub fn validation_enabled(&self) -> bool {
         self.instance.validation_enabled
     }
@@ -266,10 +282,12 @@ impl Device {
         f(*self.queue.lock().expect("queue mutex is never poisoned"))
     }
 
+    /// The timeline value of the latest submission (0 before the first); `wait_for` it to wait for all work.
     pub fn last_submitted(&self) -> u64 {
         self.last_submitted.load(Ordering::Acquire)
     }
 
+    /// The timeline value the GPU has reached: every submission with a value up to it has finished.
     pub fn completed_value(&self) -> Result<u64> {
         // SAFETY: timeline is a valid timeline semaphore of this device.
         unsafe { self.raw.get_semaphore_counter_value(self.timeline) }.context("vkGetSemaphoreCounterValue")
@@ -346,6 +364,7 @@ impl Device {
         &self.raw
     }
 
+    /// The ash instance the device was created from, for the same uses as `ash_device`; never destroy it.
     pub fn ash_instance(&self) -> &ash::Instance {
         &self.instance.raw
     }

@@ -13,8 +13,11 @@ use super::instance::Instance;
 pub struct ExternalDevice {
     /// The loader entry the instance was created from.
     pub entry: ash::Entry,
+    /// The caller's instance (API version 1.3 or later), created from `entry`; Glint never destroys it.
     pub instance: ash::Instance,
+    /// The Vulkan 1.3 physical device `device` was created on.
     pub physical_device: vk::PhysicalDevice,
+    /// The caller's logical device, with the features `Device::from_raw` requires; Glint never destroys it.
     pub device: ash::Device,
     /// A family with GRAPHICS and COMPUTE (transfers go through it too).
     pub queue_family: u32,

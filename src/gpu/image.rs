@@ -11,12 +11,18 @@ use super::device::{Device, ObjectKind};
 use super::error::{Error, Result, VkContext};
 use super::format::aspect_of;
 
+/// What an `Image` is created with: size, format, usage, sample and mip counts, and whether it is a cube map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct ImageDesc {
+    /// Width and height of mip level 0, in texels.
     pub extent: vk::Extent2D,
+    /// The texel format; it also decides the aspect (`aspect`).
     pub format: vk::Format,
+    /// The Vulkan usage flags (empty from `d2` and `cube`: set them with `usage`).
     pub usage: vk::ImageUsageFlags,
+    /// Samples per texel: `TYPE_1` unless the image is a multisampled attachment (which has one mip level).
     pub samples: vk::SampleCountFlags,
+    /// The number of mip levels (1 from `d2` and `cube`; `full_mips` for a full chain).
     pub mip_levels: u32,
     /// Also viewable as a storage image in the format's UNORM twin (MUTABLE_FORMAT |
     /// EXTENDED_USAGE), so an sRGB image can be written by compute shaders.
@@ -26,6 +32,7 @@ pub struct ImageDesc {
 }
 
 impl ImageDesc {
+    /// A single-sampled `width` × `height` 2D image with one mip level and no usage yet.
     pub fn d2(width: u32, height: u32, format: vk::Format) -> Self {
         Self {
             extent: vk::Extent2D { width, height },
@@ -41,6 +48,7 @@ impl ImageDesc {
     pub fn cube(size: u32, format: vk::Format) -> Self {
         Self { cube: true, ..Self::d2(size, size, format) }
     }
+    /// The number of array layers: 6 for a cube map, otherwise 1.
     pub fn layers(&self) -> u32 {
         if self.cube {
             6
@@ -48,10 +56,12 @@ impl ImageDesc {
             1
         }
     }
+    /// Sets `mutable_format`, so the image can also be viewed as a storage image in its format's UNORM twin.
     pub fn mutable_format(mut self) -> Self {
         self.mutable_format = true;
         self
     }
+    /// Replaces the usage flags with `usage`.
     pub fn usage(mut self, usage: vk::ImageUsageFlags) -> Self {
         self.usage = usage;
         self
@@ -61,24 +71,32 @@ impl ImageDesc {
         self.mip_levels = 32 - self.extent.width.max(self.extent.height).max(1).leading_zeros();
         self
     }
+    /// Sets the sample count; a multisampled image must keep a single mip level.
     pub fn samples(mut self, samples: vk::SampleCountFlags) -> Self {
         self.samples = samples;
         self
     }
+    /// The format's aspects: DEPTH (and STENCIL) for depth formats, COLOR otherwise.
     pub fn aspect(&self) -> vk::ImageAspectFlags {
         aspect_of(self.format)
     }
 }
 
+/// A 2D or cube VkImage in device-local memory with its default view, created in `VK_IMAGE_LAYOUT_UNDEFINED`;
+/// callers track its layout (`Access`). Dropping it hands view, image and memory to the device's deletion
+/// queue, which destroys them once the GPU has finished every submission made before the drop.
 pub struct Image {
     pub(crate) raw: vk::Image,
     pub(crate) view: vk::ImageView,
     allocation: Option<Allocation>,
+    /// The description the image was created with.
     pub desc: ImageDesc,
     device: Arc<Device>,
 }
 
 impl Image {
+    /// Creates the image, its memory (a dedicated allocation for attachments) and its default view; `name`
+    /// labels them in debug tools and in `Error::Allocation`.
     pub fn new(device: &Arc<Device>, desc: ImageDesc, name: &str) -> Result<Self> {
         let mut flags = if desc.mutable_format {
             vk::ImageCreateFlags::MUTABLE_FORMAT | vk::ImageCreateFlags::EXTENDED_USAGE
@@ -149,17 +167,22 @@ impl Image {
         Ok(Self { raw, view, allocation: Some(allocation), desc, device: device.clone() })
     }
 
+    /// The VkImage handle, owned by this `Image`: never destroy it yourself.
     pub fn raw(&self) -> vk::Image {
         self.raw
     }
+    /// The default view: every mip level and layer in the image's own format, of type 2D or CUBE. On a
+    /// mutable-format image it has no STORAGE usage (it is for sampling); it is owned by this `Image`.
     pub fn view(&self) -> vk::ImageView {
         self.view
     }
+    /// The size of mip level 0.
     pub fn extent(&self) -> vk::Extent2D {
         self.desc.extent
     }
 }
 
+/// The subresource range of `aspect` over the first `mip_levels` levels and every array layer.
 pub fn full_range(aspect: vk::ImageAspectFlags, mip_levels: u32) -> vk::ImageSubresourceRange {
     vk::ImageSubresourceRange::default()
         .aspect_mask(aspect)
@@ -185,6 +208,8 @@ pub struct ImageView {
 }
 
 impl ImageView {
+    /// A view of `mip_count` levels from `base_mip` of `image`, in `format` (its own, or for a mutable-format
+    /// image a compatible one) with `usage`, a subset of the image's. `image` must stay alive while the view is used.
     pub fn new(
         device: &Arc<Device>,
         image: &Image,
@@ -207,6 +232,7 @@ impl ImageView {
         Ok(Self { raw, device: device.clone() })
     }
 
+    /// The VkImageView handle, owned by this `ImageView`: never destroy it yourself.
     pub fn raw(&self) -> vk::ImageView {
         self.raw
     }

@@ -2,19 +2,28 @@
 
 pub mod barrier;
 pub mod buffer;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod command;
 mod deletion;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod descriptors;
 pub mod device;
 pub mod error;
 pub mod external;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod format;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod frame;
 pub mod image;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod instance;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod pipeline;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod query;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod sampler;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod shader;
 pub mod swapchain;
 pub mod upload;
@@ -25,7 +34,11 @@ pub use buffer::{Buffer, BufferDesc};
 pub use device::{Device, DeviceDesc, DeviceInfo};
 pub use error::{Error, Result};
 pub use external::ExternalDevice;
-pub use frame::{FrameSlot, FRAMES_IN_FLIGHT};
+#[doc(hidden)]
+pub use frame::FrameSlot;
+pub use frame::FRAMES_IN_FLIGHT;
 pub use image::{Image, ImageDesc};
+#[doc(hidden)]
 pub use sampler::{Sampler, SamplerDesc};
+#[doc(hidden)]
 pub use shader::ShaderSource;

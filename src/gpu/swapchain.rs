@@ -29,6 +29,8 @@ pub const PRESENT: Access = Access {
 /// Formats the tone-map pass can write: UNORM, because it encodes sRGB itself (exact OETF).
 const PREFERRED_FORMATS: [vk::Format; 2] = [vk::Format::B8G8R8A8_UNORM, vk::Format::R8G8B8A8_UNORM];
 
+/// A window's VkSurfaceKHR, checked to be presentable from Glint's queue family; destroyed on drop, after the
+/// `Swapchain` that owns it has destroyed its swapchain.
 pub struct Surface {
     loader: khr::surface::Instance,
     raw: vk::SurfaceKHR,
@@ -75,13 +77,20 @@ impl Drop for Surface {
 /// One swapchain image as raw handles (owned by the swapchain).
 #[derive(Clone, Copy, Debug)]
 pub struct SwapchainImage {
+    /// The swapchain's VkImage; valid until the swapchain is recreated or dropped.
     pub image: vk::Image,
+    /// A 2D colour view of all of `image`, with the same lifetime.
     pub view: vk::ImageView,
+    /// The swapchain's format (a UNORM format: the tone-map pass encodes sRGB itself).
     pub format: vk::Format,
+    /// The image's size in pixels.
     pub extent: vk::Extent2D,
 }
 
+/// An image taken from `Swapchain::acquire`: render into it (waiting on `ready`, signalling `rendered`),
+/// then give it back to `Swapchain::present`.
 pub struct AcquiredImage {
+    /// The image's index in the swapchain (`vkAcquireNextImageKHR`'s result).
     pub index: u32,
     /// Signalled when the image may be written; the frame's submission waits on it.
     pub ready: vk::Semaphore,
@@ -92,6 +101,8 @@ pub struct AcquiredImage {
     acquire_slot: usize,
 }
 
+/// A VkSwapchainKHR on its `Surface`, with one acquire semaphore per frame in flight and one render-finished
+/// semaphore per image; `recreate` it when `acquire` or `present` reports it out of date or suboptimal.
 pub struct Swapchain {
     loader: khr::swapchain::Device,
     raw: vk::SwapchainKHR,
@@ -102,8 +113,11 @@ pub struct Swapchain {
     /// Timeline value of the submission that last waited on each acquire semaphore.
     acquire_used_by: [u64; FRAMES_IN_FLIGHT],
     next_acquire: usize,
+    /// The images' format: B8G8R8A8_UNORM or R8G8B8A8_UNORM with sRGB non-linear colour space.
     pub format: vk::Format,
+    /// The images' size in pixels, chosen when the swapchain was (re)built.
     pub extent: vk::Extent2D,
+    /// FIFO with vsync; without, MAILBOX or else IMMEDIATE where the surface offers them (FIFO otherwise).
     pub present_mode: vk::PresentModeKHR,
     vsync: bool,
     // Last: the surface outlives the swapchain made from it.

@@ -46,6 +46,7 @@ pub struct Uploader {
 }
 
 impl Uploader {
+    /// An empty batch for `device`.
     pub fn new(device: &Arc<Device>) -> Self {
         Self { device: device.clone(), staging: Vec::new(), copies: Vec::new() }
     }
@@ -112,6 +113,8 @@ impl Uploader {
         Ok(())
     }
 
+    /// Records every queued copy into one command buffer, submits it and waits for it, then drops the staging
+    /// buffers (through the deletion queue); returns at once when nothing was queued.
     pub fn finish(self) -> Result<()> {
         if self.copies.is_empty() {
             return Ok(());

@@ -5,7 +5,7 @@ use glam::{DMat4, DVec3};
 
 use crate::scene::Mesh;
 
-/// Posed positions: p + Σ_t w_t Δp_t, then Σ_k weight_k · joint[joint_k] applied to it.
+/// Posed positions: p + Σ_t w_t Δp_t, then Σ_k weight_k · `joint[joint_k]` applied to it.
 pub fn deform_positions(mesh: &Mesh, joints: Option<&[DMat4]>, weights: &[f64]) -> Vec<DVec3> {
     (0..mesh.positions.len())
         .map(|v| {

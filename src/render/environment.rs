@@ -14,8 +14,14 @@ use crate::scene::environment::EnvironmentImage;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
 
+/// A baked image-based lighting set (Karis 2013, "Real Shading in Unreal Engine 4"): what
+/// `Renderer::bake_environment` makes from a panorama and `Renderer::set_environment` lights
+/// frames with. Shared between renderers of one device through an `Arc`.
 pub struct Environment {
+    /// Cosine-convolved radiance (diffuse irradiance / π) per direction, a small cube.
     pub irradiance: Image,
+    /// Radiance prefiltered with the GGX lobe, one roughness per mip level (perceptual roughness
+    /// = level / (levels − 1)).
     pub prefiltered: Image,
     luts: [Image; 2],
     pub(crate) cube_sampler: Sampler,
@@ -142,6 +148,7 @@ impl Environment {
         Ok((irradiance::cube_sampler(device)?, lut))
     }
 
+    /// The split-sum BRDF look-up table (scale, bias of F0 by NdotV × roughness) for `variant`.
     pub fn lut(&self, variant: BrdfVariant) -> &Image {
         match variant {
             BrdfVariant::Khronos => &self.luts[0],

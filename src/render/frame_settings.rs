@@ -9,7 +9,9 @@ use crate::settings::{BrdfVariant, Tonemap};
 /// Per-frame choices that are not part of the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrameSettings {
+    /// The BRDF the forward pass evaluates.
     pub brdf: BrdfVariant,
+    /// The display transform after exposure.
     pub tonemap: Tonemap,
     /// Linear multiplier applied to radiance before tone mapping.
     pub exposure: f32,
@@ -37,8 +39,11 @@ pub struct FrameSettings {
 /// What one frame shows: the camera, the lights and the per-frame settings.
 #[derive(Clone, Copy, Debug)]
 pub struct FrameView<'a> {
+    /// Where the frame is seen from (its aspect ratio comes from the target).
     pub camera: &'a Camera,
+    /// The punctual lights of the frame (at most `MAX_LIGHTS`), e.g. `GpuScene::lights()`.
     pub lights: &'a [Light],
+    /// Everything else the caller chooses per frame.
     pub settings: &'a FrameSettings,
 }
 

@@ -10,7 +10,6 @@ use ash::vk;
 use glam::{Mat4, Vec3};
 
 use super::deform::{DeformBuffers, DeformJob};
-use super::gpu_types::GpuInstance;
 use super::handles::{LightHandle, MaterialHandle, MeshHandle, TextureHandle};
 use super::material_table::MaterialTable;
 use super::retired::Retired;
@@ -44,7 +43,9 @@ pub(crate) struct MaterialSlot {
 pub(crate) struct Draw {
     pub mesh: usize,
     pub material: usize,
-    pub gpu_instance: GpuInstance,
+    /// World from object. The GPU record (with its normal matrix) is made when a frame draws
+    /// it, so moving an instance the camera does not see costs no matrix inverse.
+    pub transform: Mat4,
     pub double_sided: bool,
     /// A mirroring transform (negative determinant) reverses the winding.
     pub mirrored: bool,
@@ -68,7 +69,7 @@ pub(crate) struct Draw {
 impl Draw {
     /// Places the draw at `transform` (world from object).
     pub fn place(&mut self, transform: Mat4) {
-        self.gpu_instance = GpuInstance::new(transform, self.gpu_instance.material_index);
+        self.transform = transform;
         self.mirrored = transform.determinant() < 0.0;
         self.world_bounds = self.local_bounds.transformed(&transform);
         self.center = self.world_bounds.center();
@@ -93,11 +94,13 @@ pub struct GpuScene {
     pub(crate) next_light_id: u32,
     /// The glTF file's cameras (the caller picks one, or frames the bounds).
     pub cameras: Vec<Camera>,
+    /// The background the file asks for (linear radiance), if any.
     pub background: Option<Vec3>,
     /// Problems found while uploading (downscaled textures, skipped instances).
     pub warnings: Vec<String>,
     /// The node hierarchy and animations that pose the uploaded instances (`pose`).
     pub rig: crate::scene::animation::Rig,
+    /// The file's animations, by index as `pose` takes them.
     pub animations: Vec<crate::scene::animation::Animation>,
     /// Per skin, the current pose's joint matrices.
     joint_matrices: Vec<Vec<glam::Mat4>>,

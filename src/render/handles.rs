@@ -43,6 +43,8 @@ handle!(
 /// glTF (§3.9.2), data (metallic-roughness, normal, occlusion) is linear.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ColorSpace {
+    /// sRGB-encoded 8-bit texels, decoded to linear by the sampler.
     Srgb,
+    /// Texels used as stored.
     Linear,
 }

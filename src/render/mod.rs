@@ -2,23 +2,26 @@
 //! `RenderTarget` the caller owns: deform (skinning/morphs, when the pose changed) →
 //! pbr_forward → tonemap → the caller's overlay (`FrameHooks`), in that fixed order.
 
-pub mod deform;
+pub(crate) mod deform;
 pub mod environment;
 pub mod frame_settings;
-pub mod frame_targets;
+pub(crate) mod frame_targets;
 pub mod gpu_scene;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod gpu_types;
 pub mod handles;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod ibl;
 pub(crate) mod material_table;
-pub mod mipmaps;
-pub mod passes;
+pub(crate) mod mipmaps;
+pub(crate) mod passes;
 pub(crate) mod retired;
-pub mod scene_assets;
-pub mod scene_edit;
+mod scene_assets;
+mod scene_edit;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod shaders;
 pub mod target;
-pub mod textures;
+pub(crate) mod textures;
 pub mod uploader;
 
 use std::sync::Arc;
@@ -46,6 +49,10 @@ pub use scene_edit::MaterialFactors;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget, SharedDepth};
 pub use uploader::SceneUploader;
 
+/// Draws `GpuScene`s into caller-owned targets: either submitting itself (`render`, for
+/// headless use and simple programs) or recording into the caller's command buffer (`record`,
+/// for engines that own the frame). Owns the pipelines, per-frame resources for
+/// `FRAMES_IN_FLIGHT` frame slots and the environment lighting frames use.
 pub struct Renderer {
     deform: deform::DeformPass,
     forward: PbrForwardPass,
@@ -68,6 +75,8 @@ pub struct Renderer {
 }
 
 impl Renderer {
+    /// A renderer on `device`. Pipelines are compiled on first use (one per sample count,
+    /// BRDF and blend state), so the first frame of each kind takes longer.
     pub fn new(device: &Arc<Device>) -> Result<Self> {
         let frame_layout = DescriptorSetLayout::new(
             device,
@@ -126,6 +135,7 @@ impl Renderer {
         })
     }
 
+    /// The device it renders on.
     pub fn device(&self) -> &Arc<Device> {
         &self.device
     }
@@ -322,7 +332,8 @@ impl Renderer {
         let record_size = std::mem::size_of::<GpuInstance>();
         let (instance_offset, instance_size, destination) = slot.ring.reserve(plan.order.len().max(1) * record_size)?;
         for (chunk, &i) in destination.chunks_exact_mut(record_size).zip(&plan.order) {
-            chunk.copy_from_slice(bytemuck::bytes_of(&scene.draws[i].gpu_instance));
+            let draw = &scene.draws[i];
+            chunk.copy_from_slice(bytemuck::bytes_of(&GpuInstance::new(draw.transform, draw.material as u32)));
         }
         let frame_set = slot.descriptors.allocate(&self.frame_layout, "frame set")?;
         write_descriptors(

@@ -9,7 +9,6 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use super::gpu_scene::{Draw, GpuScene};
-use super::gpu_types::GpuInstance;
 use super::handles::{InstanceHandle, LightHandle, MaterialHandle, MeshHandle};
 use crate::gpu::{Error, Result};
 use crate::scene::Light;
@@ -18,8 +17,11 @@ use crate::scene::Light;
 /// its textures, glTF 2.0 §3.9.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MaterialFactors {
+    /// Linear RGBA base colour factor (`baseColorFactor`).
     pub base_color: Vec4,
+    /// Metalness factor, 0 (dielectric) to 1 (metal).
     pub metallic: f32,
+    /// Perceptual roughness factor (the GGX α is its square).
     pub roughness: f32,
     /// Emitted radiance (emissiveFactor × KHR_materials_emissive_strength).
     pub emissive: Vec3,
@@ -75,7 +77,7 @@ impl GpuScene {
         self.draws.push(Draw {
             mesh: mesh.index(),
             material: material.index(),
-            gpu_instance: GpuInstance::new(transform, material.0),
+            transform,
             double_sided: slot.double_sided,
             mirrored: transform.determinant() < 0.0,
             blend: slot.blend,

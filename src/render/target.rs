@@ -11,9 +11,13 @@ use crate::gpu::{Access, Device, Image, ImageDesc, Result};
 /// The final, display-referred image of a frame.
 #[derive(Clone, Copy, Debug)]
 pub struct RenderTarget {
+    /// The caller's image: one sample, one mip, usage including COLOR_ATTACHMENT.
     pub image: vk::Image,
+    /// A 2D colour view of `image`.
     pub view: vk::ImageView,
+    /// An 8-bit UNORM colour format: the tone-map pass writes sRGB-encoded display values itself.
     pub format: vk::Format,
+    /// The size of `image` and of the frame.
     pub extent: vk::Extent2D,
     /// The state the image arrives in (UNDEFINED: its contents may be discarded). The frame
     /// overwrites every pixel either way.
@@ -33,7 +37,9 @@ pub struct RenderTarget {
 /// passes test with GREATER_OR_EQUAL. With MSAA it is the depth of each pixel's sample 0.
 #[derive(Clone, Copy, Debug)]
 pub struct SharedDepth {
+    /// The caller's depth image.
     pub image: vk::Image,
+    /// A 2D depth-aspect view of `image`.
     pub view: vk::ImageView,
     /// The state the image arrives in (UNDEFINED: its contents are discarded; it is cleared).
     pub initial_access: Access,
@@ -42,6 +48,7 @@ pub struct SharedDepth {
 }
 
 impl SharedDepth {
+    /// The one depth format frames are drawn with.
     pub const FORMAT: vk::Format = super::frame_targets::DEPTH_FORMAT;
 }
 
@@ -76,18 +83,22 @@ pub struct FrameHooks<'a> {
 
 /// An RGBA8 image for headless rendering, read back after the frame.
 pub struct OffscreenTarget {
+    /// The RGBA8 image, owned by the target.
     pub image: Image,
 }
 
 impl OffscreenTarget {
+    /// RGBA8, display-referred values as written (the tone-map pass applies the sRGB curve).
     pub const FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 
+    /// A `width` × `height` image to render into and read back.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self> {
         let desc = ImageDesc::d2(width, height, Self::FORMAT)
             .usage(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC);
         Ok(Self { image: Image::new(device, desc, "offscreen target")? })
     }
 
+    /// The target a frame draws into: discarded on arrival, left ready for `read_back`.
     pub fn target(&self) -> RenderTarget {
         RenderTarget {
             image: self.image.raw(),

@@ -7,17 +7,25 @@
 
 use glam::{Mat4, Quat, Vec3, Vec4};
 
+/// How a sampler interpolates between keys (glTF 2.0 §3.11, `animation.sampler.interpolation`; Appendix C).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Interpolation {
+    /// STEP: the previous key's value, held until the next key.
     Step,
+    /// LINEAR: straight-line interpolation; spherical linear (slerp) for rotations.
     Linear,
+    /// CUBICSPLINE: a cubic Hermite spline through the keys, with per-key in- and out-tangents.
     CubicSpline,
 }
 
+/// The node property an animation channel drives (glTF 2.0 §3.11, `channel.target.path`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Property {
+    /// The node's translation (3 floats per key).
     Translation,
+    /// The node's rotation, a unit quaternion in (x, y, z, w) order (4 floats per key).
     Rotation,
+    /// The node's scale (3 floats per key).
     Scale,
     /// Morph target weights of the node's mesh (one value per target).
     Weights,
@@ -27,21 +35,31 @@ pub enum Property {
 /// (in-tangent, value, out-tangent) triple for CUBICSPLINE.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sampler {
+    /// How values between keys are computed.
     pub interpolation: Interpolation,
+    /// Key times in seconds (the sampler's input accessor).
     pub times: Vec<f32>,
+    /// Key values, flattened (the output accessor); each CUBICSPLINE key is in-tangent, value, out-tangent.
     pub values: Vec<f32>,
 }
 
+/// One animated property of one node: a glTF animation channel with its sampler (glTF 2.0 §3.11).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Channel {
+    /// The target node: index into `Rig::nodes` (the glTF node index).
     pub node: usize,
+    /// Which of the node's properties the sampler drives.
     pub property: Property,
+    /// The keyframes, copied into the channel (glTF lets channels share a sampler by index).
     pub sampler: Sampler,
 }
 
+/// A glTF animation: channels that play together on one timeline (glTF 2.0 §3.11).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Animation {
+    /// The glTF animation's name, or `animation N` (its index) when it has none.
     pub name: String,
+    /// The channels it plays; its duration is the last key time over all of them.
     pub channels: Vec<Channel>,
 }
 
@@ -142,11 +160,21 @@ impl Sampler {
 /// A node's rest transform: TRS (animatable) or a fixed matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LocalTransform {
-    Trs { translation: Vec3, rotation: Quat, scale: Vec3 },
+    /// Translation, rotation and scale, composed as T · R · S (glTF 2.0 §3.5.3); animation channels drive these.
+    Trs {
+        /// Translation in the parent's space.
+        translation: Vec3,
+        /// Rotation, a unit quaternion.
+        rotation: Quat,
+        /// Per-axis scale, applied first.
+        scale: Vec3,
+    },
+    /// A fixed local-to-parent matrix (glTF `node.matrix`); glTF forbids animating such nodes.
     Matrix(Mat4),
 }
 
 impl LocalTransform {
+    /// The local-to-parent matrix: T · R · S for TRS (glTF 2.0 §3.5.3), or the fixed matrix.
     pub fn matrix(&self) -> Mat4 {
         match *self {
             LocalTransform::Trs { translation, rotation, scale } => {
@@ -157,16 +185,21 @@ impl LocalTransform {
     }
 }
 
+/// One glTF node of the rig: its parent and its rest transform.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Node {
+    /// The parent: index into `Rig::nodes`; `None` for a root or a node outside the imported scene.
     pub parent: Option<usize>,
+    /// Rest transform relative to the parent; animation channels override its TRS parts.
     pub local: LocalTransform,
 }
 
 /// A glTF skin: joint nodes and their inverse bind matrices.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Skin {
+    /// Joint nodes as indices into `Rig::nodes`; a vertex's joint indices index this list (glTF 2.0 §3.7.3).
     pub joints: Vec<usize>,
+    /// Per joint, its inverse bind matrix (mesh space to the joint's space at bind time); identity when absent.
     pub inverse_bind: Vec<Mat4>,
 }
 
@@ -174,13 +207,17 @@ pub struct Skin {
 /// that places it, its skin and its default morph weights. Empty for scenes built in code.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Rig {
+    /// Every node of the document, indexed by glTF node index.
     pub nodes: Vec<Node>,
     /// Parents before children: the order in which world transforms are computed.
     pub order: Vec<usize>,
+    /// Per `Scene::instances` entry, the node that places it (index into `nodes`).
     pub instance_nodes: Vec<usize>,
+    /// Per `Scene::instances` entry, its skin (index into `skins`); `None` when it is not skinned.
     pub instance_skins: Vec<Option<usize>>,
     /// node.weights, else mesh.weights, else zeros (glTF 2.0 §3.7.2.2).
     pub instance_weights: Vec<Vec<f32>>,
+    /// The document's skins, indexed by glTF skin index.
     pub skins: Vec<Skin>,
 }
 

@@ -7,7 +7,9 @@ use super::bounds::Aabb;
 /// A perspective camera looking from `eye` at `target`, +Y up, vertical field of view.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
+    /// Camera position, world space.
     pub eye: Vec3,
+    /// The world-space point the camera looks at.
     pub target: Vec3,
     /// World-space up hint (+Y for orbit cameras; a glTF camera's own +Y).
     pub up: Vec3,
@@ -35,6 +37,7 @@ impl Camera {
         Self { eye, target, up: Vec3::Y, fov_y, near: (radius * 1e-3).max(1e-4), far: None, orthographic: None }
     }
 
+    /// A perspective camera at `eye` looking at `target`, +Y up, near plane at 1/1000 of their distance.
     pub fn look_at(eye: Vec3, target: Vec3, fov_y: f32) -> Self {
         let distance = eye.distance(target);
         Self { eye, target, up: Vec3::Y, fov_y, near: (distance * 1e-3).max(1e-4), far: None, orthographic: None }
@@ -65,6 +68,7 @@ impl Camera {
         Self::orbit(center, theta_deg, phi_deg, radius, fov_y)
     }
 
+    /// World-to-view matrix (right-handed, looking down −Z); picks another up vector when `up` is parallel to the view.
     pub fn view(&self) -> Mat4 {
         let forward = (self.target - self.eye).normalize_or(Vec3::NEG_Z);
         let up = if forward.cross(self.up).length_squared() > 1e-8 { self.up } else { up_for(-forward) };

@@ -8,18 +8,24 @@ use std::path::{Path, PathBuf};
 
 use glam::{Vec2, Vec3};
 
+/// An environment image that could not be loaded; displays as `'path': message`.
 #[derive(Debug, thiserror::Error)]
 #[error("'{}': {message}", path.display())]
 pub struct EnvironmentError {
+    /// The file that failed to load.
     pub path: PathBuf,
+    /// What went wrong, one sentence.
     pub message: String,
 }
 
 /// Linear RGB radiance, rows top (+Y) to bottom.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EnvironmentImage {
+    /// Width in texels, spanning 360° of longitude.
     pub width: u32,
+    /// Height in texels, spanning 180° of latitude.
     pub height: u32,
+    /// `width × height` texels, row-major, top row (+Y) first.
     pub pixels: Vec<[f32; 3]>,
 }
 

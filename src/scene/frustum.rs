@@ -15,6 +15,7 @@ pub struct Frustum {
 }
 
 impl Frustum {
+    /// The frustum of a world-to-clip view-projection matrix (Vulkan, reverse-Z); planes are left unnormalised.
     pub fn from_view_proj(m: Mat4) -> Self {
         let (r0, r1, r2, r3) = (m.row(0), m.row(1), m.row(2), m.row(3));
         Self { planes: [r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 - r2, r2] }

@@ -7,15 +7,21 @@ const IDENTIFIER: [u8; 12] = [0xAB, b'K', b'T', b'X', b' ', b'2', b'0', 0xBB, b'
 
 /// VkFormat values this module describes.
 pub const VK_FORMAT_R16G16_SFLOAT: u32 = 83;
+/// `VK_FORMAT_R16G16B16A16_SFLOAT`: four 16-bit float channels (8-byte texels).
 pub const VK_FORMAT_R16G16B16A16_SFLOAT: u32 = 97;
 
 /// An image as stored: `levels[l]` holds level l, all faces one after another.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ktx2Image {
+    /// The texels' VkFormat; only the `VK_FORMAT_*` constants of this module are supported.
     pub vk_format: u32,
+    /// Width of level 0 in texels.
     pub width: u32,
+    /// Height of level 0 in texels.
     pub height: u32,
+    /// 1 for a 2D image, 6 for a cube map (faces in +X, −X, +Y, −Y, +Z, −Z order).
     pub faces: u32,
+    /// Mip levels, level 0 (the largest) first; each holds the tightly packed texels of every face.
     pub levels: Vec<Vec<u8>>,
     /// Key/value metadata (keys must not contain NUL).
     pub metadata: Vec<(String, Vec<u8>)>,
@@ -76,6 +82,7 @@ fn key_value_data(metadata: &[(String, Vec<u8>)]) -> Vec<u8> {
 }
 
 impl Ktx2Image {
+    /// Serialises the image as a KTX 2.0 file; fails for an unsupported `vk_format`.
     pub fn encode(&self) -> Result<Vec<u8>, String> {
         channels(self.vk_format).ok_or_else(|| format!("VkFormat {} is not supported", self.vk_format))?;
         let level_count = self.levels.len();
@@ -121,6 +128,7 @@ impl Ktx2Image {
         Ok(out)
     }
 
+    /// Parses a KTX 2.0 file in a supported format without supercompression (what `encode` writes).
     pub fn decode(bytes: &[u8]) -> Result<Self, String> {
         if bytes.len() < 80 || bytes[..12] != IDENTIFIER {
             return Err("not a KTX 2.0 file".into());
@@ -164,6 +172,7 @@ impl Ktx2Image {
         Ok(Self { vk_format, width, height, faces, levels, metadata })
     }
 
+    /// The value stored under `key` in the key/value data, if any.
     pub fn metadata(&self, key: &str) -> Option<&[u8]> {
         self.metadata.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_slice())
     }

@@ -5,8 +5,11 @@ use glam::{Mat3, Vec2, Vec3, Vec4};
 /// KHR_texture_transform: uv' = T(offset) · R(rotation) · S(scale) · uv.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UvTransform {
+    /// UV offset, applied last.
     pub offset: Vec2,
+    /// Rotation in radians, counter-clockwise in UV space.
     pub rotation: f32,
+    /// Per-axis UV scale, applied first.
     pub scale: Vec2,
 }
 
@@ -35,11 +38,14 @@ pub struct TextureRef {
     pub texture: usize,
     /// Which TEXCOORD_n set (0 or 1).
     pub tex_coord: u32,
+    /// The reference's KHR_texture_transform (identity when it has none).
     pub transform: UvTransform,
 }
 
+/// How base-colour alpha is used (glTF `material.alphaMode`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum AlphaMode {
+    /// Alpha is ignored; the surface is fully opaque.
     #[default]
     Opaque,
     /// Discard below the cutoff.
@@ -48,26 +54,36 @@ pub enum AlphaMode {
     Blend,
 }
 
+/// A glTF 2.0 metallic-roughness material, with the KHR material extensions Glint supports.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Material {
+    /// The glTF material's name, or `material N` (its index) when it has none.
     pub name: String,
     /// Linear RGBA factor.
     pub base_color: Vec4,
+    /// Metalness factor: 0 dielectric, 1 metal.
     pub metallic: f32,
     /// Perceptual (artist) roughness; the GGX width is its square.
     pub roughness: f32,
     /// Linear emitted radiance factor (× KHR_materials_emissive_strength).
     pub emissive: Vec3,
+    /// sRGB RGBA texture, multiplied by `base_color`.
     pub base_color_texture: Option<TextureRef>,
     /// Green = roughness, blue = metalness (linear).
     pub metallic_roughness_texture: Option<TextureRef>,
+    /// Tangent-space normal map (glTF convention: +Y is the bitangent, OpenGL style).
     pub normal_texture: Option<TextureRef>,
+    /// Scales the normal map's X and Y (glTF `normalTexture.scale`).
     pub normal_scale: f32,
     /// Red channel; applies to image-based lighting only.
     pub occlusion_texture: Option<TextureRef>,
+    /// How much occlusion applies: 0 none, 1 full (glTF `occlusionTexture.strength`).
     pub occlusion_strength: f32,
+    /// sRGB texture, multiplied by `emissive`.
     pub emissive_texture: Option<TextureRef>,
+    /// Opaque, masked (with its cutoff) or blended.
     pub alpha_mode: AlphaMode,
+    /// Whether back faces are drawn too, with flipped normals, instead of being culled (glTF `doubleSided`).
     pub double_sided: bool,
     /// KHR_materials_unlit: output base colour as radiance.
     pub unlit: bool,
@@ -100,6 +116,7 @@ impl Default for Material {
 }
 
 impl Material {
+    /// An opaque, untextured material with a constant linear base colour; everything else at the default.
     pub fn new(name: impl Into<String>, base_color: Vec3, metallic: f32, roughness: f32) -> Self {
         Self { name: name.into(), base_color: base_color.extend(1.0), metallic, roughness, ..Default::default() }
     }
@@ -110,6 +127,7 @@ impl Material {
         r * r
     }
 
+    /// The texture references in use: base colour, metallic-roughness, normal, occlusion, emissive, in that order.
     pub fn textures(&self) -> impl Iterator<Item = &TextureRef> {
         [
             &self.base_color_texture,

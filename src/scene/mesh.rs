@@ -8,27 +8,37 @@ use super::bounds::Aabb;
 /// empty (absent) or as long as `positions`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
+    /// Vertex positions in the mesh's own space (POSITION).
     pub positions: Vec<Vec3>,
+    /// Unit vertex normals (NORMAL).
     pub normals: Vec<Vec3>,
     /// xyz tangent, w = bitangent sign (glTF TANGENT).
     pub tangents: Vec<Vec4>,
+    /// First texture coordinate set (TEXCOORD_0).
     pub uv0: Vec<Vec2>,
+    /// Second texture coordinate set (TEXCOORD_1).
     pub uv1: Vec<Vec2>,
     /// Linear RGBA vertex colour (COLOR_0).
     pub colors: Vec<Vec4>,
     /// Skinning: joint indices into the instance's skin and their weights, JOINTS_0/WEIGHTS_0
     /// then JOINTS_1/WEIGHTS_1 (eight influences; unused ones have weight 0).
     pub joints: Vec<[u32; 8]>,
+    /// Skinning weights for the influences in `joints`, slot for slot.
     pub weights: Vec<[f32; 8]>,
     /// Morph targets (glTF 2.0 §3.7.2.2): per-vertex deltas, each list empty or full length.
     pub targets: Vec<MorphTarget>,
+    /// Triangle list: three indices into the vertex attributes per triangle.
     pub indices: Vec<u32>,
 }
 
+/// A morph target: per-vertex displacements, added scaled by the target's weight (glTF 2.0 §3.7.2.2).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MorphTarget {
+    /// Position displacements.
     pub positions: Vec<Vec3>,
+    /// Normal displacements.
     pub normals: Vec<Vec3>,
+    /// Tangent displacements (xyz only; the handedness sign is not morphed).
     pub tangents: Vec<Vec3>,
 }
 
@@ -122,10 +132,12 @@ impl Mesh {
             .collect()
     }
 
+    /// Bounds of the rest-pose positions in the mesh's own space (before skinning or morphing).
     pub fn bounds(&self) -> Aabb {
         Aabb::from_points(self.positions.iter().copied())
     }
 
+    /// Number of triangles: a third of the index count.
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }

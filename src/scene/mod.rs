@@ -34,16 +34,24 @@ pub struct Instance {
     pub mesh: usize,
     /// Index into `Scene::materials`.
     pub material: usize,
+    /// Mesh-to-world transform: the node's world matrix at rest.
     pub transform: Mat4,
 }
 
+/// Everything a render draws, imported from glTF or built in code (see `demo`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
+    /// Triangle meshes, one per imported glTF primitive; `Instance::mesh` indexes them.
     pub meshes: Vec<Mesh>,
+    /// Materials, indexed by `Instance::material`; an import appends glTF's default material last.
     pub materials: Vec<Material>,
+    /// The draws: each places a mesh with a material.
     pub instances: Vec<Instance>,
+    /// Punctual lights in world space (KHR_lights_punctual).
     pub lights: Vec<Light>,
+    /// Textures (an image and a sampler each), indexed by `TextureRef::texture`.
     pub textures: Vec<Texture>,
+    /// Decoded images, indexed by `Texture::image`.
     pub images: Vec<Image>,
     /// The scene's cameras (glTF cameras placed by their nodes), in document order.
     pub cameras: Vec<Camera>,
@@ -51,6 +59,7 @@ pub struct Scene {
     pub background: Option<Vec3>,
     /// The node hierarchy behind `instances` (glTF scenes), which animations pose.
     pub rig: animation::Rig,
+    /// The file's animations, which pose `rig` (glTF 2.0 §3.11); empty for scenes built in code.
     pub animations: Vec<animation::Animation>,
 }
 
@@ -62,6 +71,7 @@ impl Scene {
         })
     }
 
+    /// Triangles drawn: each instance's mesh counted once per instance.
     pub fn triangle_count(&self) -> usize {
         self.instances.iter().map(|i| self.meshes[i.mesh].triangle_count()).sum()
     }

@@ -20,12 +20,18 @@ const ZOOM_PER_STEP: f32 = 0.85;
 /// Length of eased transitions, seconds.
 pub const TRANSITION_SECONDS: f32 = 0.3;
 
+/// The viewer's camera state: spherical coordinates about `target` in DESIGN.md's convention.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Orbit {
+    /// The world-space point the camera orbits and looks at.
     pub target: Vec3,
+    /// Azimuth θ about +Y, from +Z towards +X, in degrees (`rotate` wraps it to [−180, 180)).
     pub theta_deg: f32,
+    /// Polar angle φ from +Y in degrees (`rotate` keeps it 0.5° away from the poles).
     pub phi_deg: f32,
+    /// Distance from the target to the eye, world units.
     pub radius: f32,
+    /// Vertical field of view, radians.
     pub fov_y: f32,
 }
 
@@ -49,6 +55,7 @@ impl Orbit {
         Camera::orbit(self.target, self.theta_deg, self.phi_deg, self.radius, self.fov_y)
     }
 
+    /// The camera position: `target + radius · orbit_direction(θ, φ)`.
     pub fn eye(&self) -> Vec3 {
         self.target + self.radius * orbit_direction(self.theta_deg, self.phi_deg)
     }
@@ -139,12 +146,16 @@ fn wrap_degrees(a: f32) -> f32 {
 /// An eased move between two camera states. `at(t)` is exactly `to` once t ≥ duration.
 #[derive(Clone, Copy, Debug)]
 pub struct Transition {
+    /// The state at the start (θ adjusted by `new` so the move turns the short way round).
     pub from: Orbit,
+    /// The state at the end, returned exactly once `elapsed` reaches `TRANSITION_SECONDS`.
     pub to: Orbit,
+    /// Seconds since the transition began.
     pub elapsed: f32,
 }
 
 impl Transition {
+    /// A transition from `from` to `to`, starting now and turning θ the short way round.
     pub fn new(from: Orbit, to: Orbit) -> Self {
         // Turn the short way round.
         let mut from = from;

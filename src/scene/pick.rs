@@ -13,6 +13,7 @@ pub struct Picker {
 }
 
 impl Picker {
+    /// Collects every instance's triangles in world space (rest pose: skinning and morphing are ignored).
     pub fn new(scene: &Scene) -> Self {
         let mut triangles = Vec::new();
         for instance in &scene.instances {

@@ -21,34 +21,52 @@ pub use container::SUPPORTED_EXTENSIONS;
 use super::texture::ImageData;
 use super::{Material, Scene};
 
+/// Why an import stopped; displays as `'file': message`.
 #[derive(Debug, thiserror::Error)]
 #[error("'{}': {message}", path.display())]
 pub struct ImportError {
+    /// The file being imported (for `load_slice`, the `name` it was given).
     pub path: PathBuf,
+    /// What went wrong, one sentence.
     pub message: String,
 }
 
 /// What `glint info` prints: counts, textures, extensions and every warning.
 #[derive(Clone, Debug, Default)]
 pub struct ImportReport {
+    /// Scenes in the document (only the default scene, else the first, is imported).
     pub scenes: usize,
+    /// Nodes in the document, inside the imported scene or not.
     pub nodes: usize,
+    /// glTF meshes in the document.
     pub meshes: usize,
+    /// Primitives over all glTF meshes, counting any skipped with a warning.
     pub primitives: usize,
+    /// Triangles drawn: each instance's mesh counted once per instance (`Scene::triangle_count`).
     pub triangles: usize,
+    /// glTF materials in the document, not counting the default material the import adds.
     pub materials: usize,
     /// (name, width, height, format) of each decoded image.
     pub images: Vec<(String, u32, u32, &'static str)>,
+    /// Cameras in the document, whether a node of the imported scene places them or not.
     pub cameras: usize,
+    /// KHR_lights_punctual lights defined in the document.
     pub lights: usize,
+    /// Animations in the document.
     pub animations: usize,
+    /// The file's `extensionsUsed`, supported or not.
     pub extensions_used: Vec<String>,
+    /// The file's `extensionsRequired`.
     pub extensions_required: Vec<String>,
+    /// Problems the import survived, one sentence each.
     pub warnings: Vec<String>,
 }
 
+/// A successful import: the scene and what `glint info` reports about it.
 pub struct Import {
+    /// The imported scene, ready to render.
     pub scene: Scene,
+    /// Counts, extensions and warnings.
     pub report: ImportReport,
 }
 

@@ -13,10 +13,15 @@ const DIELECTRIC_SPECULAR: f32 = 0.04;
 /// The extension's inputs for one material.
 #[derive(Clone, Debug)]
 pub struct SpecGloss {
+    /// `diffuseFactor`: linear RGBA.
     pub diffuse: Vec4,
+    /// `specularFactor`: linear RGB, the reflectance at normal incidence.
     pub specular: Vec3,
+    /// `glossinessFactor`: 1 is perfectly smooth, 0 fully rough (roughness = 1 − glossiness).
     pub glossiness: f32,
+    /// `diffuseTexture`: sRGB RGBA, multiplied by `diffuse`.
     pub diffuse_texture: Option<TextureRef>,
+    /// `specularGlossinessTexture`: sRGB specular in RGB, linear glossiness in alpha; multiplies the factors.
     pub specular_glossiness_texture: Option<TextureRef>,
 }
 

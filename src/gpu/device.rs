@@ -337,7 +337,7 @@ impl Device {
         self.live[kind as usize].fetch_add(1, Ordering::Relaxed);
     }
 
-    /// Objects with a live owner, per kind (wgpu-hal-style leak counters).
+    /// Objects with a live owner, all kinds together (wgpu-hal-style leak counters).
     pub fn live_objects(&self) -> i64 {
         self.live.iter().map(|c| c.load(Ordering::Relaxed)).sum()
     }

@@ -73,7 +73,6 @@ impl Drop for Surface {
     }
 }
 
-/// One acquired image, to be rendered into and handed back to `present`.
 /// One swapchain image as raw handles (owned by the swapchain).
 #[derive(Clone, Copy, Debug)]
 pub struct SwapchainImage {

@@ -336,8 +336,9 @@ pub fn read_back_subresource(
     Ok(buffer.mapped().expect("read-back buffers are host visible")[..size as usize].to_vec())
 }
 
-/// Copies a whole (TRANSFER_SRC-capable) buffer into host memory. Waits for the device first
-/// (every submission that wrote it has completed in queue order once this one has).
+/// Copies a whole (TRANSFER_SRC-capable) buffer into host memory and waits for the copy. Every
+/// earlier submission that wrote the buffer is ordered before it by queue order and the
+/// writers' own barriers.
 pub fn read_back_buffer(device: &Arc<Device>, source: &Buffer) -> Result<Vec<u8>> {
     let size = source.desc.size;
     let buffer = Buffer::new(device, BufferDesc::readback(size), "buffer read-back")?;

@@ -75,7 +75,8 @@ impl Camera {
         look_at_rh(self.eye, self.target, up)
     }
 
-    /// Infinite reverse-Z perspective (depth 1 at the near plane, 0 at infinity).
+    /// Reverse-Z projection, depth 1 at the near plane: perspective with an infinite far plane
+    /// (depth 0 at infinity) or a finite `far` (depth 0 there), or orthographic with `far`.
     pub fn projection(&self, aspect: f32) -> Mat4 {
         // Right-handed view space (camera looks down −Z), Vulkan depth range [0, 1]: clip
         // z = near and w = −z_view, so depth = near / distance. Y stays up; the viewport flips it.

@@ -105,7 +105,8 @@ impl Ktx2Image {
         }
         let mut out = Vec::with_capacity(cursor);
         out.extend_from_slice(&IDENTIFIER);
-        for v in [self.vk_format, 1, self.width, self.height, 0, 0, self.faces, level_count as u32, 0] {
+        // typeSize 2: the formats are 16-bit floats (KTX 2.0 §3.2, the unit of endian conversion).
+        for v in [self.vk_format, 2, self.width, self.height, 0, 0, self.faces, level_count as u32, 0] {
             push_u32(&mut out, v);
         }
         push_u32(&mut out, dfd_offset as u32);

@@ -92,7 +92,7 @@ pub struct Material {
 }
 
 impl Default for Material {
-    /// glTF 2.0's default material (§3.9.2): white, fully metallic, fully rough.
+    /// glTF 2.0's default material (§3.9.6): white, fully metallic, fully rough.
     fn default() -> Self {
         Self {
             name: "default".into(),

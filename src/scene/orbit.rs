@@ -143,7 +143,7 @@ fn wrap_degrees(a: f32) -> f32 {
     (a + 180.0).rem_euclid(360.0) - 180.0
 }
 
-/// An eased move between two camera states. `at(t)` is exactly `to` once t ≥ duration.
+/// An eased move between two camera states. `advance` reaches exactly `to` once the elapsed time reaches the duration.
 #[derive(Clone, Copy, Debug)]
 pub struct Transition {
     /// The state at the start (θ adjusted by `new` so the move turns the short way round).

@@ -102,6 +102,9 @@ pub fn run(device: &std::sync::Arc<Device>, count: usize, frames: usize) -> Resu
         renderer.render(&live, &camera, live.lights(), &settings, &target.target())?;
         frame_ms.push(start.elapsed().as_secs_f64() * 1e3);
         record_ms.push(renderer.last_record_ms());
+        // On a CPU Vulkan device the GPU's threads would otherwise run beside the next
+        // update and inflate its time; a hardware GPU needs no wait.
+        renderer.finish()?;
     }
     let stats = renderer.frame_stats();
     let pixels = target.read_back(device)?;
@@ -132,7 +135,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let device = Device::new(&DeviceDesc::default())?;
     let report = run(&device, count, frames)?;
     println!(
-        "{count} objects, {frames} frames: update {:.3} ms, record {:.3} ms, frame {:.1} ms (CPU, median); last frame {} draw calls, {} objects drawn, {} culled",
+        "{count} objects, {frames} frames: update {:.3} ms, record {:.3} ms, frame {:.1} ms (CPU, median; render() call, GPU excluded); last frame {} draw calls, {} objects drawn, {} culled",
         report.update_ms, report.record_ms, report.frame_ms, report.draw_calls, report.objects, report.culled
     );
     Ok(())

@@ -71,7 +71,7 @@ impl Draw {
     pub fn place(&mut self, transform: Mat4) {
         self.transform = transform;
         self.mirrored = transform.determinant() < 0.0;
-        self.world_bounds = self.local_bounds.transformed(&transform);
+        self.world_bounds = self.local_bounds.transformed_affine(&transform);
         self.center = self.world_bounds.center();
     }
 }

@@ -7,9 +7,16 @@
 #include "lights.glsl"
 #include "material_inputs.glsl"
 #include "ibl.glsl"
+#include "khr_specular.glsl"
+#include "clearcoat.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
+// The material extensions this pipeline evaluates; a material without any draws with 0u and
+// runs only the core shading (llvmpipe would run every branch of a runtime test).
+layout(constant_id = SPEC_MATERIAL_FEATURES) const uint MATERIAL_FEATURES = 0u;
+const bool CLEARCOAT = (MATERIAL_FEATURES & MATERIAL_FEATURE_CLEARCOAT) != 0u;
+const bool SPECULAR = (MATERIAL_FEATURES & MATERIAL_FEATURE_SPECULAR) != 0u;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -22,16 +29,16 @@ layout(location = 6) flat in uint in_material_index;
 layout(location = 0) out vec4 out_radiance;
 
 // Normal mapping in MikkTSpace: n = normalize(T·x + B·y + N·z), B = cross(N, T)·w, with the
-// tangent-space normal scaled in x and y by normalTexture.scale (glTF 2.0 §3.9.3).
-vec3 shading_normal(GpuMaterial m, vec3 geometric, UvFrame f) {
+// tangent-space normal scaled in x and y by the texture's scale (glTF 2.0 §3.9.3).
+vec3 mapped_normal(sampler2D tex, GpuMaterial m, uint slot, float scale, vec3 geometric, UvFrame f) {
     vec3 t = in_world_tangent.xyz;
     if (dot(t, t) < 1e-12) {
         return geometric;
     }
     t = normalize(t - geometric * dot(geometric, t));
     vec3 b = cross(geometric, t) * (in_world_tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 n = sample_slot(normal_texture, m, TEX_NORMAL, f).xyz * 2.0 - 1.0;
-    n.xy *= m.normal_scale;
+    vec3 n = sample_slot(tex, m, slot, f).xyz * 2.0 - 1.0;
+    n.xy *= scale;
     return normalize(mat3(t, b, geometric) * n);
 }
 
@@ -53,29 +60,61 @@ void main() {
             geometric = -geometric;  // double-sided: back faces lit with the flipped normal
         }
         Surface s;
-        s.normal = shading_normal(m, geometric, f);
+        s.normal = mapped_normal(normal_texture, m, TEX_NORMAL, m.normal_scale, geometric, f);
         vec4 mr = sample_slot(metallic_roughness_texture, m, TEX_METALLIC_ROUGHNESS, f);
         s.base_color = base.rgb;
         s.metallic = saturate(m.metallic * mr.b);
         s.roughness = clamp_roughness(m.roughness * mr.g);
         s.f0 = m.dielectric_f0;
 
+        DielectricSpecular ds;
+        bool specular_ext = SPECULAR && BRDF_VARIANT == BRDF_KHRONOS;
+        if (specular_ext) {
+            float weight = m.specular.a * sample_slot(specular_texture, m, TEX_SPECULAR, f).a;
+            vec3 color = m.specular.rgb * sample_slot(specular_color_texture, m, TEX_SPECULAR_COLOR, f).rgb;
+            ds = dielectric_specular(s.f0, color, weight);
+        }
+        Clearcoat coat;
+        if (CLEARCOAT) {
+            coat.factor = saturate(m.clearcoat.x * sample_slot(clearcoat_texture, m, TEX_CLEARCOAT, f).r);
+            coat.roughness = clamp_roughness(m.clearcoat.y * sample_slot(clearcoat_roughness_texture, m, TEX_CLEARCOAT_ROUGHNESS, f).g);
+            coat.normal = mapped_normal(clearcoat_normal_texture, m, TEX_CLEARCOAT_NORMAL, m.clearcoat.z, geometric, f);
+        }
+
         vec3 V = normalize(frame.camera_position.xyz - in_world_position);
         vec3 emitted = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
         vec3 punctual = vec3(0.0);
+        vec3 coat_punctual = vec3(0.0);
         for (uint i = 0u; i < frame.light_count; ++i) {
             vec3 L;
             vec3 incident = light_incident(lights[i], in_world_position, L);
             float NoL = dot(s.normal, L);
             if (NoL > 0.0) {
-                punctual += evaluate_brdf(BRDF_VARIANT, s, V, L) * incident * NoL;
+                vec3 f_base = specular_ext ? brdf_khronos_specular(s, ds, V, L) : evaluate_brdf(BRDF_VARIANT, s, V, L);
+                punctual += f_base * incident * NoL;
+            }
+            if (CLEARCOAT) {
+                coat_punctual += clearcoat_punctual(coat, V, L) * incident;
             }
         }
         float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
         float occlusion = 1.0 + m.occlusion_strength * (ao - 1.0);
         IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
+        vec3 coat_ibl = vec3(0.0);
         if (IBL && (frame.ibl_flags & IBL_ENABLED) != 0u) {
-            ibl = evaluate_ibl(s, V, occlusion);
+            ibl = specular_ext ? evaluate_ibl_specular(s, ds, V, occlusion) : evaluate_ibl(s, V, occlusion);
+            if (CLEARCOAT) {
+                coat_ibl = clearcoat_ibl(coat, V) * occlusion;
+            }
+        }
+        if (CLEARCOAT) {
+            // The coat over everything below it, emission included: each base term keeps 1 − w.
+            float w = clearcoat_blend(coat, V);
+            emitted *= 1.0 - w;
+            punctual = punctual * (1.0 - w) + coat_punctual * w;
+            ibl.diffuse *= 1.0 - w;
+            ibl.specular = ibl.specular * (1.0 - w) + coat_ibl * w;
+            ibl.lambert *= 1.0 - w;
         }
         switch (frame.debug_view) {
             case DEBUG_VIEW_BASE_COLOR: radiance = s.base_color; break;

@@ -29,6 +29,13 @@ pub const SPEC_TONEMAP_OPERATOR: u32 = 0;
 /// Whether the forward pipeline includes image-based lighting: a specialization constant, not a
 /// uniform, because llvmpipe runs both sides of a uniform branch under an execution mask.
 pub const SPEC_IBL: u32 = 1;
+/// pbr_forward.frag: the material extensions a pipeline evaluates (`MATERIAL_FEATURE_*` bits).
+/// One pipeline per combination in use, so a material with none runs the core shading only.
+pub const SPEC_MATERIAL_FEATURES: u32 = 2;
+/// KHR_materials_clearcoat.
+pub const MATERIAL_FEATURE_CLEARCOAT: u32 = 1;
+/// KHR_materials_specular.
+pub const MATERIAL_FEATURE_SPECULAR: u32 = 2;
 
 /// Descriptor sets and bindings. Set 0: per-frame data and the scene's material table; set 1:
 /// one material's textures.
@@ -49,7 +56,7 @@ pub const IBL_MULTISCATTER: u32 = 2;
 pub const BINDING_MATERIALS: u32 = 6;
 pub const SET_MATERIAL: u32 = 1;
 /// Textures in each material's set.
-pub const MATERIAL_TEXTURE_COUNT: u32 = 5;
+pub const MATERIAL_TEXTURE_COUNT: u32 = 10;
 /// Material textures in set 1; every binding always holds a texture (a neutral 1×1 fallback
 /// when the material has none), so the shader samples unconditionally.
 pub const BINDING_BASE_COLOR_TEXTURE: u32 = 1;
@@ -57,6 +64,12 @@ pub const BINDING_METALLIC_ROUGHNESS_TEXTURE: u32 = 2;
 pub const BINDING_NORMAL_TEXTURE: u32 = 3;
 pub const BINDING_OCCLUSION_TEXTURE: u32 = 4;
 pub const BINDING_EMISSIVE_TEXTURE: u32 = 5;
+/// Extension textures in set 1 (fallbacks where unused, like the core ones).
+pub const BINDING_CLEARCOAT_TEXTURE: u32 = 6;
+pub const BINDING_CLEARCOAT_ROUGHNESS_TEXTURE: u32 = 7;
+pub const BINDING_CLEARCOAT_NORMAL_TEXTURE: u32 = 8;
+pub const BINDING_SPECULAR_TEXTURE: u32 = 9;
+pub const BINDING_SPECULAR_COLOR_TEXTURE: u32 = 10;
 /// `GpuMaterial::flags` bits.
 pub const MATERIAL_UNLIT: u32 = 1;
 pub const MATERIAL_ALPHA_MASK: u32 = 2;
@@ -156,6 +169,9 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_BRDF_VARIANT", SPEC_BRDF_VARIANT),
     ("SPEC_TONEMAP_OPERATOR", SPEC_TONEMAP_OPERATOR),
     ("SPEC_IBL", SPEC_IBL),
+    ("SPEC_MATERIAL_FEATURES", SPEC_MATERIAL_FEATURES),
+    ("MATERIAL_FEATURE_CLEARCOAT", MATERIAL_FEATURE_CLEARCOAT),
+    ("MATERIAL_FEATURE_SPECULAR", MATERIAL_FEATURE_SPECULAR),
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),
@@ -172,6 +188,11 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_NORMAL_TEXTURE", BINDING_NORMAL_TEXTURE),
     ("BINDING_OCCLUSION_TEXTURE", BINDING_OCCLUSION_TEXTURE),
     ("BINDING_EMISSIVE_TEXTURE", BINDING_EMISSIVE_TEXTURE),
+    ("BINDING_CLEARCOAT_TEXTURE", BINDING_CLEARCOAT_TEXTURE),
+    ("BINDING_CLEARCOAT_ROUGHNESS_TEXTURE", BINDING_CLEARCOAT_ROUGHNESS_TEXTURE),
+    ("BINDING_CLEARCOAT_NORMAL_TEXTURE", BINDING_CLEARCOAT_NORMAL_TEXTURE),
+    ("BINDING_SPECULAR_TEXTURE", BINDING_SPECULAR_TEXTURE),
+    ("BINDING_SPECULAR_COLOR_TEXTURE", BINDING_SPECULAR_COLOR_TEXTURE),
     ("MATERIAL_UNLIT", MATERIAL_UNLIT),
     ("MATERIAL_ALPHA_MASK", MATERIAL_ALPHA_MASK),
     ("MATERIAL_ALPHA_BLEND", MATERIAL_ALPHA_BLEND),

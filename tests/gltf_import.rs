@@ -361,3 +361,76 @@ fn uris_that_are_not_regular_files_are_refused() {
         assert!(start.elapsed() < Duration::from_secs(2), "{uri}: {:?}", start.elapsed());
     }
 }
+
+/// The tiny file with one material carrying `extensions` (a JSON object's inside).
+fn tiny_with_material(extensions: &str) -> Vec<u8> {
+    String::from_utf8(tiny_gltf())
+        .unwrap()
+        .replace(
+            r#""meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}}]}],"#,
+            &format!(
+                r#""materials": [{{"name": "varnish", "extensions": {{{extensions}}}}}],
+  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "TEXCOORD_0": 1}}, "material": 0}}]}}],"#
+            ),
+        )
+        .into_bytes()
+}
+
+#[test]
+fn clearcoat_and_specular_parameters_load_as_written() {
+    // ClearCoatTest and SpecularTest against their JSON (read here with serde_json, apart from
+    // the importer): factors, roughness, textures and the coat normal's scale.
+    let assets = common::assets();
+    let coat = load(&assets.join("models/ClearCoatTest/glTF/ClearCoatTest.gltf")).expect("ClearCoatTest").scene;
+    let by_name = |scene: &glint::Scene, name: &str| {
+        scene.materials.iter().find(|m| m.name == name).cloned().unwrap_or_else(|| panic!("no material {name}"))
+    };
+    let simple = by_name(&coat, "Simple_Coated").clearcoat.expect("Simple_Coated has a coat");
+    assert_eq!((simple.factor, simple.roughness, simple.texture), (1.0, 0.03, None));
+    assert!(by_name(&coat, "Partial_Coated").clearcoat.and_then(|c| c.texture).is_some());
+    let rough = by_name(&coat, "RoughVariations_Coated").clearcoat.expect("coat");
+    assert_eq!(rough.roughness, 1.0);
+    assert!(rough.roughness_texture.is_some());
+    let normal = by_name(&coat, "CoatNorm_Coated").clearcoat.expect("coat");
+    assert!(normal.normal_texture.is_some() && normal.normal_scale == 1.0);
+    assert!(by_name(&coat, "Simple_Base").clearcoat.is_none());
+    assert_eq!(coat.materials.iter().filter(|m| m.clearcoat.is_some()).count(), 6);
+
+    let specular = load(&assets.join("models/SpecularTest/glTF-Binary/SpecularTest.glb")).expect("SpecularTest").scene;
+    let s = by_name(&specular, "M1.3_specFac").specular.expect("specular");
+    assert_eq!((s.factor, s.color), (0.212231, Vec3::ONE));
+    let s = by_name(&specular, "M5.4_yellowFac").specular.expect("specular");
+    assert_eq!((s.factor, s.color), (1.0, Vec3::new(0.520996, 0.520996, 0.0)));
+    assert_eq!(by_name(&specular, "M7.5_HDR").specular.expect("specular").color, Vec3::splat(25.0));
+    assert!(by_name(&specular, "M4_whiteTex").specular.and_then(|s| s.color_texture).is_some());
+}
+
+#[test]
+fn out_of_range_and_missing_extension_inputs_fall_back_with_warnings() {
+    let file = tiny_with_material(
+        r#""KHR_materials_clearcoat": {"clearcoatFactor": 2.5, "clearcoatRoughnessFactor": -1,
+            "clearcoatTexture": {"index": 7}},
+          "KHR_materials_specular": {"specularFactor": 1.5, "specularColorFactor": [1, -2, 0.5]}"#,
+    );
+    let import = load_slice(&file, None, Path::new("varnish.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    let m = &import.scene.materials[0];
+    let coat = m.clearcoat.expect("coat");
+    assert_eq!((coat.factor, coat.roughness, coat.texture), (1.0, 0.0, None));
+    let specular = m.specular.expect("specular");
+    assert_eq!((specular.factor, specular.color), (1.0, Vec3::new(1.0, 0.0, 0.5)));
+    let warnings = import.report.warnings.join("\n");
+    for expected in
+        ["clearcoatFactor = 2.5", "clearcoatRoughnessFactor = -1", "texture Some(7)", "specularFactor = 1.5"]
+    {
+        assert!(warnings.contains(expected), "no warning with {expected:?} in:\n{warnings}");
+    }
+    assert!(warnings.contains("'varnish'"), "the warnings name the material:\n{warnings}");
+    // Both are supported now, also when required.
+    let required = String::from_utf8(file).unwrap().replace(
+        r#""extensionsRequired": ["KHR_mesh_quantization"]"#,
+        r#""extensionsRequired": ["KHR_mesh_quantization", "KHR_materials_clearcoat", "KHR_materials_specular"]"#,
+    );
+    if let Err(e) = load_slice(required.as_bytes(), None, Path::new("varnish.gltf")) {
+        panic!("required clearcoat and specular are refused: {e}");
+    }
+}

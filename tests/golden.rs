@@ -63,6 +63,11 @@ const CASES: &[Case] = &[
     Case { name: "multi_uv", file: "MultiUVTest/glTF/MultiUVTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case { name: "box_textured_glb", file: "BoxTextured/glTF-Binary/BoxTextured.glb", max_mean_flip: 0.01, args: &[] },
     Case { name: "duck", file: "Duck/glTF/Duck.gltf", max_mean_flip: 0.01, args: &[] },
+    // Material extensions: blessed with their render-fidelity scores (ClearCoatTest −11.35 dB
+    // against Cycles, peers' median −11.30; SpecularTest −15.41 dB, every peer above −15.32)
+    // after a side-by-side look at the Cycles images.
+    Case { name: "clearcoat", file: "ClearCoatTest/glTF/ClearCoatTest.gltf", max_mean_flip: 0.01, args: &[] },
+    Case { name: "specular", file: "SpecularTest/glTF-Binary/SpecularTest.glb", max_mean_flip: 0.01, args: &[] },
     // Animated: poses at fixed times (node rotation; skinning; morph targets at their default
     // weights), each compared by eye with the model's Khronos screenshot before committing.
     Case {

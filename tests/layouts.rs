@@ -127,7 +127,8 @@ fn rust_mirrors_match_spirv_offsets() {
             ("_pad0", offset_of!(GpuMaterial, _pad0)),
             ("_pad1", offset_of!(GpuMaterial, _pad1)),
             ("tex_coords", offset_of!(GpuMaterial, tex_coords)),
-            ("tex_coords_emissive", offset_of!(GpuMaterial, tex_coords_emissive)),
+            ("clearcoat", offset_of!(GpuMaterial, clearcoat)),
+            ("specular", offset_of!(GpuMaterial, specular)),
             ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
         ],
     );

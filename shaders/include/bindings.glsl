@@ -24,6 +24,11 @@ layout(set = SET_MATERIAL, binding = BINDING_METALLIC_ROUGHNESS_TEXTURE) uniform
 layout(set = SET_MATERIAL, binding = BINDING_NORMAL_TEXTURE) uniform sampler2D normal_texture;
 layout(set = SET_MATERIAL, binding = BINDING_OCCLUSION_TEXTURE) uniform sampler2D occlusion_texture;
 layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_TEXTURE) uniform sampler2D emissive_texture;
+layout(set = SET_MATERIAL, binding = BINDING_CLEARCOAT_TEXTURE) uniform sampler2D clearcoat_texture;
+layout(set = SET_MATERIAL, binding = BINDING_CLEARCOAT_ROUGHNESS_TEXTURE) uniform sampler2D clearcoat_roughness_texture;
+layout(set = SET_MATERIAL, binding = BINDING_CLEARCOAT_NORMAL_TEXTURE) uniform sampler2D clearcoat_normal_texture;
+layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_TEXTURE) uniform sampler2D specular_texture;
+layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_COLOR_TEXTURE) uniform sampler2D specular_color_texture;
 
 layout(set = SET_FRAME, binding = BINDING_INSTANCES, std430) readonly buffer InstanceBlock {
     GpuInstance instances[];

@@ -35,14 +35,30 @@ vec3 specular_dominant_direction(vec3 n, vec3 V, float roughness) {
     return normalize(mix(r, n, alpha * alpha));
 }
 
-IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
-    vec3 n = s.normal;
+// The environment as one surface point sees it: the split-sum LUT at (N·V, roughness), the
+// prefiltered radiance along the lobe's dominant direction and the irradiance about n.
+struct IblSamples {
+    vec2 ab;
+    vec3 specular_light;
+    vec3 irradiance;
+};
+
+IblSamples ibl_samples(vec3 n, vec3 V, float roughness) {
     float NoV = max(dot(n, V), MIN_N_DOT_V);
+    IblSamples t;
     // LUT texel centres: x = N·V, y = roughness (shaders/ibl/brdf_lut.comp).
-    vec2 ab = texture(brdf_lut, vec2(NoV, s.roughness)).rg;
+    t.ab = texture(brdf_lut, vec2(NoV, roughness)).rg;
     float max_lod = float(textureQueryLevels(prefiltered_map) - 1);
-    vec3 specular_light = textureLod(prefiltered_map, environment_direction(specular_dominant_direction(n, V, s.roughness)), s.roughness * max_lod).rgb;
-    vec3 irradiance = texture(irradiance_map, environment_direction(n)).rgb;
+    t.specular_light = textureLod(prefiltered_map, environment_direction(specular_dominant_direction(n, V, roughness)), roughness * max_lod).rgb;
+    t.irradiance = texture(irradiance_map, environment_direction(n)).rgb;
+    return t;
+}
+
+IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
+    IblSamples l = ibl_samples(s.normal, V, s.roughness);
+    vec2 ab = l.ab;
+    vec3 specular_light = l.specular_light;
+    vec3 irradiance = l.irradiance;
 
     vec3 f0 = mix(vec3(s.f0), s.base_color, s.metallic);
     vec3 single = f0 * ab.x + ab.y;                      // single-scatter directional albedo

@@ -18,6 +18,11 @@ const uint TEX_METALLIC_ROUGHNESS = 1u;
 const uint TEX_NORMAL = 2u;
 const uint TEX_OCCLUSION = 3u;
 const uint TEX_EMISSIVE = 4u;
+const uint TEX_CLEARCOAT = 5u;
+const uint TEX_CLEARCOAT_ROUGHNESS = 6u;
+const uint TEX_CLEARCOAT_NORMAL = 7u;
+const uint TEX_SPECULAR = 8u;
+const uint TEX_SPECULAR_COLOR = 9u;
 
 // Both UV sets and their screen-space derivatives.
 struct UvFrame {
@@ -40,7 +45,7 @@ UvFrame uv_frame(vec2 uv0, vec2 uv1) {
 // Samples texture slot `slot` through its UV set and 3×2 KHR_texture_transform (rows r0, r1).
 // sRGB textures use *_SRGB formats, so every sample is linear.
 vec4 sample_slot(sampler2D tex, GpuMaterial m, uint slot, UvFrame f) {
-    uint set = min(slot == TEX_EMISSIVE ? m.tex_coords_emissive.x : m.tex_coords[slot], 1u);
+    uint set = min(m.tex_coords[slot / 4u][slot % 4u], 1u);
     vec3 r0 = m.uv_transforms[2u * slot].xyz;
     vec3 r1 = m.uv_transforms[2u * slot + 1u].xyz;
     vec2 uv = vec2(dot(r0.xy, f.uv[set]) + r0.z, dot(r1.xy, f.uv[set]) + r1.z);

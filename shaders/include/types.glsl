@@ -57,9 +57,10 @@ struct GpuMaterial {
     float dielectric_f0;    // from KHR_materials_ior; 0.04 by default
     uint _pad0;
     uint _pad1;
-    uvec4 tex_coords;       // UV set of base colour, metallic-roughness, normal, occlusion
-    uvec4 tex_coords_emissive; // x: UV set of emissive
-    vec4 uv_transforms[10];
+    uvec4 tex_coords[3];    // UV set of texture slot i (TEX_*) at [i / 4][i % 4]
+    vec4 clearcoat;         // KHR_materials_clearcoat: x factor, y perceptual roughness, z normal scale
+    vec4 specular;          // KHR_materials_specular: rgb colour factor, a strength factor
+    vec4 uv_transforms[20];
 };
 
 #endif

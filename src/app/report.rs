@@ -55,6 +55,20 @@ pub fn describe(path: &Path, import: &Import) -> String {
     for e in &r.extensions_used {
         out_line!(out, "    {e} ({})", support(e));
     }
+    // The file's materials (the importer appends a default one after them).
+    let materials = &import.scene.materials[..r.materials.min(import.scene.materials.len())];
+    let mut per_extension: Vec<(&str, usize)> = Vec::new();
+    for name in materials.iter().flat_map(|m| m.extensions()) {
+        match per_extension.iter_mut().find(|(e, _)| *e == name) {
+            Some((_, n)) => *n += 1,
+            None => per_extension.push((name, 1)),
+        }
+    }
+    per_extension.sort();
+    out_line!(out, "  material extensions {}", per_extension.len());
+    for (name, count) in &per_extension {
+        out_line!(out, "    {name}: {count} of {} materials", materials.len());
+    }
     out_line!(out, "  extensions required {}", r.extensions_required.len());
     for e in &r.extensions_required {
         out_line!(out, "    {e} ({})", support(e));

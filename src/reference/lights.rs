@@ -58,3 +58,21 @@ pub fn shade(variant: BrdfVariant, surface: &Surface, position: DVec3, v: DVec3,
         })
         .sum()
 }
+
+/// `shade` with the KHR material layers (`layers::layered_response`, cosines included).
+pub fn shade_layered(
+    variant: BrdfVariant,
+    surface: &Surface,
+    layers: &super::layers::Layers,
+    position: DVec3,
+    v: DVec3,
+    lights: &[Light],
+) -> DVec3 {
+    lights
+        .iter()
+        .map(|light| {
+            let (e, l) = incident(light, position);
+            super::layers::layered_response(variant, surface, layers, v, l) * e
+        })
+        .sum()
+}

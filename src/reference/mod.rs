@@ -4,6 +4,7 @@
 
 pub mod brdf;
 pub mod dfg;
+pub mod layers;
 pub mod lights;
 pub mod quadrature;
 pub mod raycast;

@@ -4,7 +4,8 @@
 use glam::DVec3;
 
 use super::brdf::{clamp_roughness, Surface};
-use super::lights::shade;
+use super::layers::{Coat, Layers, SpecularLayer};
+use super::lights::shade_layered;
 use crate::scene::{Camera, Light, Material};
 use crate::settings::BrdfVariant;
 
@@ -93,9 +94,23 @@ pub fn render_sphere(
             pixels.push(intersect(eye, direction, sphere).map(|t| {
                 let position = eye + direction * t;
                 let normal = (position - sphere.center).normalize();
-                let radiance =
-                    shade(variant, &surface(normal), position, -direction, lights) + material.emissive.as_dvec3();
-                radiance * exposure
+                // Untextured layers; the coat's normal is the sphere's (no coat normal map).
+                let layers = Layers {
+                    coat: material.clearcoat.map(|c| Coat {
+                        factor: (c.factor as f64).clamp(0.0, 1.0),
+                        roughness: clamp_roughness(c.roughness as f64),
+                        normal,
+                    }),
+                    specular: material
+                        .specular
+                        .map(|s| SpecularLayer { weight: s.factor as f64, color: s.color.as_dvec3() }),
+                };
+                let v = -direction;
+                let base = shade_layered(variant, &surface(normal), &layers, position, v, lights);
+                // The coat lies over the emission too.
+                let emitted = material.emissive.as_dvec3()
+                    * (1.0 - layers.coat.map_or(0.0, |c| super::layers::coat_blend(&c, v)));
+                (base + emitted) * exposure
             }));
         }
     }

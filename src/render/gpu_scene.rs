@@ -36,6 +36,8 @@ pub(crate) struct MaterialSlot {
     pub set: vk::DescriptorSet,
     pub double_sided: bool,
     pub blend: bool,
+    /// `MATERIAL_FEATURE_*` bits: the pipeline variant its draws use.
+    pub features: u32,
     /// The texture indices its set binds (for `remove_texture`'s use check).
     pub textures: Vec<usize>,
 }
@@ -50,6 +52,8 @@ pub(crate) struct Draw {
     /// A mirroring transform (negative determinant) reverses the winding.
     pub mirrored: bool,
     pub blend: bool,
+    /// Its material's `MATERIAL_FEATURE_*` bits (which pipeline variant draws it).
+    pub features: u32,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
     /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.
@@ -153,9 +157,9 @@ impl GpuScene {
         // Textures, in image order so each decoded image is freed after its last upload.
         let mut wanted: Vec<(usize, bool, usize)> = Vec::new(); // (image, sRGB, texture)
         for m in &scene.materials {
-            for (slot, srgb) in material_slots(m) {
-                if let Some(t) = slot.and_then(|r| scene.textures.get(r.texture).map(|t| (t.image, r.texture))) {
-                    wanted.push((t.0, srgb, t.1));
+            for (slot, reference) in m.texture_slots() {
+                if let Some(r) = reference.filter(|r| r.texture < scene.textures.len()) {
+                    wanted.push((scene.textures[r.texture].image, slot.is_srgb(), r.texture));
                 }
             }
         }
@@ -189,9 +193,10 @@ impl GpuScene {
         for m in materials {
             // Texture references re-pointed from the scene's textures to the handles made above.
             let mut live = m.clone();
-            for (slot, srgb) in material_slots_mut(&mut live) {
-                *slot = slot.and_then(|r| {
-                    let texture = *by_texture.get(&(r.texture, srgb))?;
+            for (slot, _) in m.texture_slots() {
+                let Some(reference) = live.texture_slot_mut(slot) else { continue };
+                *reference = reference.and_then(|r| {
+                    let texture = *by_texture.get(&(r.texture, slot.is_srgb()))?;
                     Some(TextureRef { texture, ..r })
                 });
             }
@@ -264,28 +269,6 @@ impl GpuScene {
     pub fn triangle_count(&self) -> usize {
         self.draws.iter().map(|d| self.meshes[d.mesh].as_ref().map_or(0, |m| m.index_count as usize / 3)).sum()
     }
-}
-
-/// A material's texture slots with the colour space each is decoded in (glTF 2.0 §3.9:
-/// base colour and emissive are sRGB, the rest linear), in `si::BINDING_*_TEXTURE` order.
-pub(crate) fn material_slots(m: &Material) -> [(Option<TextureRef>, bool); 5] {
-    [
-        (m.base_color_texture, true),
-        (m.metallic_roughness_texture, false),
-        (m.normal_texture, false),
-        (m.occlusion_texture, false),
-        (m.emissive_texture, true),
-    ]
-}
-
-fn material_slots_mut(m: &mut Material) -> [(&mut Option<TextureRef>, bool); 5] {
-    [
-        (&mut m.base_color_texture, true),
-        (&mut m.metallic_roughness_texture, false),
-        (&mut m.normal_texture, false),
-        (&mut m.occlusion_texture, false),
-        (&mut m.emissive_texture, true),
-    ]
 }
 
 impl GpuScene {

@@ -87,30 +87,40 @@ pub struct GpuMaterial {
     pub dielectric_f0: f32,
     pub _pad0: u32,
     pub _pad1: u32,
-    pub tex_coords: [u32; 4],
-    pub tex_coords_emissive: [u32; 4],
-    pub uv_transforms: [[f32; 4]; 10],
+    pub tex_coords: [[u32; 4]; 3],
+    pub clearcoat: [f32; 4],
+    pub specular: [f32; 4],
+    pub uv_transforms: [[f32; 4]; 20],
 }
-const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 256);
+const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 464);
+
+impl GpuMaterial {
+    /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
+    pub fn features(m: &Material) -> u32 {
+        let mut features = 0;
+        if m.clearcoat.is_some() {
+            features |= si::MATERIAL_FEATURE_CLEARCOAT;
+        }
+        if m.specular.is_some() {
+            features |= si::MATERIAL_FEATURE_SPECULAR;
+        }
+        features
+    }
+}
 
 impl From<&Material> for GpuMaterial {
     fn from(m: &Material) -> Self {
-        let slots = [
-            m.base_color_texture,
-            m.metallic_roughness_texture,
-            m.normal_texture,
-            m.occlusion_texture,
-            m.emissive_texture,
-        ];
-        let mut uv_transforms = [[0.0; 4]; 10];
-        let mut tex_coords = [0u32; 5];
-        for (i, slot) in slots.iter().enumerate() {
+        let mut uv_transforms = [[0.0; 4]; 20];
+        let mut tex_coords = [[0u32; 4]; 3];
+        for (i, (_, slot)) in m.texture_slots().iter().enumerate() {
             let matrix = slot.map(|t| t.transform.matrix()).unwrap_or(glam::Mat3::IDENTITY);
             // Rows of the 3×2 affine UV transform (the matrix is column-major).
             uv_transforms[2 * i] = [matrix.x_axis.x, matrix.y_axis.x, matrix.z_axis.x, 0.0];
             uv_transforms[2 * i + 1] = [matrix.x_axis.y, matrix.y_axis.y, matrix.z_axis.y, 0.0];
-            tex_coords[i] = slot.map_or(0, |t| t.tex_coord.min(1));
+            tex_coords[i / 4][i % 4] = slot.map_or(0, |t| t.tex_coord.min(1));
         }
+        let coat = m.clearcoat.unwrap_or_default();
+        let specular = m.specular.unwrap_or_default();
         let mut flags = 0;
         if m.unlit {
             flags |= si::MATERIAL_UNLIT;
@@ -138,8 +148,9 @@ impl From<&Material> for GpuMaterial {
             dielectric_f0: m.dielectric_f0(),
             _pad0: 0,
             _pad1: 0,
-            tex_coords: [tex_coords[0], tex_coords[1], tex_coords[2], tex_coords[3]],
-            tex_coords_emissive: [tex_coords[4], 0, 0, 0],
+            tex_coords,
+            clearcoat: [coat.factor, coat.roughness, coat.normal_scale, 0.0],
+            specular: [specular.color.x, specular.color.y, specular.color.z, specular.factor],
             uv_transforms,
         }
     }

@@ -97,17 +97,10 @@ impl Renderer {
         )?;
         let fragment = vk::ShaderStageFlags::FRAGMENT;
         let sampled = vk::DescriptorType::COMBINED_IMAGE_SAMPLER;
-        let scene_layout = DescriptorSetLayout::new(
-            device,
-            &[
-                (si::BINDING_BASE_COLOR_TEXTURE, sampled, fragment),
-                (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, sampled, fragment),
-                (si::BINDING_NORMAL_TEXTURE, sampled, fragment),
-                (si::BINDING_OCCLUSION_TEXTURE, sampled, fragment),
-                (si::BINDING_EMISSIVE_TEXTURE, sampled, fragment),
-            ],
-            "material set layout",
-        )?;
+        // One sampled texture per material texture slot, bindings in `TextureSlot` order.
+        let texture_bindings: Vec<_> =
+            (0..si::MATERIAL_TEXTURE_COUNT).map(|i| (si::BINDING_BASE_COLOR_TEXTURE + i, sampled, fragment)).collect();
+        let scene_layout = DescriptorSetLayout::new(device, &texture_bindings, "material set layout")?;
         let forward = PbrForwardPass::new(device, &frame_layout, &scene_layout)?;
         let tonemap = TonemapPass::new(device)?;
         let slots = (0..FRAMES_IN_FLIGHT).map(|i| FrameSlot::new(device, i)).collect::<Result<Vec<_>>>()?;

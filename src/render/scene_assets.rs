@@ -4,16 +4,15 @@
 
 use ash::vk;
 
-use super::gpu_scene::{material_slots, GpuMesh, GpuScene, MaterialSlot};
+use super::gpu_scene::{GpuMesh, GpuScene, MaterialSlot};
 use super::gpu_types::{GpuMaterial, Vertex};
 use super::handles::{ColorSpace, MaterialHandle, MeshHandle, TextureHandle};
-use super::textures::{upload_image, Fallback, GpuTexture};
+use super::textures::{slot_binding, slot_fallback, upload_image, GpuTexture};
 use crate::gpu::descriptors::{write_descriptors, DescriptorWrite};
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Error, Result};
 use crate::scene::texture::SamplerInfo;
 use crate::scene::{AlphaMode, Image as SceneImage, Material, Mesh};
-use crate::shader_interface as si;
 
 impl GpuScene {
     /// Uploads a static mesh (positions, normals, tangents, UVs, colours, indices); waits for
@@ -114,24 +113,18 @@ impl GpuScene {
     /// (`TextureHandle::index`); base colour and emissive textures must be sRGB, the others
     /// linear. Its factors reach the GPU with the next frame.
     pub fn add_material(&mut self, material: &Material) -> Result<MaterialHandle> {
-        const SLOTS: [(u32, &str, Fallback); 5] = [
-            (si::BINDING_BASE_COLOR_TEXTURE, "base colour", Fallback::White),
-            (si::BINDING_METALLIC_ROUGHNESS_TEXTURE, "metallic-roughness", Fallback::White),
-            (si::BINDING_NORMAL_TEXTURE, "normal", Fallback::FlatNormal),
-            (si::BINDING_OCCLUSION_TEXTURE, "occlusion", Fallback::White),
-            (si::BINDING_EMISSIVE_TEXTURE, "emissive", Fallback::White),
-        ];
         let mut used = Vec::new();
-        for ((slot, srgb), (_, what, _)) in material_slots(material).into_iter().zip(SLOTS) {
-            let Some(r) = slot else { continue };
+        for (slot, reference) in material.texture_slots() {
+            let Some(r) = reference else { continue };
             let Some(texture) = self.textures.textures.get(r.texture).and_then(Option::as_ref) else {
                 return Err(Error::InvalidHandle { kind: "texture" });
             };
-            if texture.srgb != srgb {
-                let (has, wants) = if srgb { ("linear", "sRGB") } else { ("sRGB", "linear") };
+            if texture.srgb != slot.is_srgb() {
+                let (has, wants) = if slot.is_srgb() { ("linear", "sRGB") } else { ("sRGB", "linear") };
                 return Err(Error::Unsupported(format!(
-                    "material '{}': its {what} texture is {has}, and that slot is read as {wants}",
-                    material.name
+                    "material '{}': its {} texture is {has}, and that slot is read as {wants}",
+                    material.name,
+                    slot.label()
                 )));
             }
             used.push(r.texture);
@@ -139,12 +132,13 @@ impl GpuScene {
         let index = self.materials.len();
         let layout = self.uploader.scene_layout.clone();
         let set = self.material_sets.allocate(&layout, &format!("material set {index} '{}'", material.name))?;
-        let writes: Vec<DescriptorWrite<'_>> = material_slots(material)
+        let writes: Vec<DescriptorWrite<'_>> = material
+            .texture_slots()
             .into_iter()
-            .zip(SLOTS)
-            .map(|((slot, _), (binding, _, fallback))| {
-                let (image, sampler) = self.textures.resolve(slot.map(|r| r.texture), fallback);
-                DescriptorWrite::SampledImage { binding, image, sampler }
+            .enumerate()
+            .map(|(i, (slot, reference))| {
+                let (image, sampler) = self.textures.resolve(reference.map(|r| r.texture), slot_fallback(slot));
+                DescriptorWrite::SampledImage { binding: slot_binding(i), image, sampler }
             })
             .collect();
         write_descriptors(self.device(), set, &writes);
@@ -154,6 +148,7 @@ impl GpuScene {
             set,
             double_sided: material.double_sided,
             blend: material.alpha_mode == AlphaMode::Blend,
+            features: GpuMaterial::features(material),
             textures: used,
         }));
         Ok(MaterialHandle(index as u32))

@@ -81,6 +81,7 @@ impl GpuScene {
             double_sided: slot.double_sided,
             mirrored: transform.determinant() < 0.0,
             blend: slot.blend,
+            features: slot.features,
             center: world_bounds.center(),
             world_bounds,
             instance,

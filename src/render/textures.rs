@@ -39,6 +39,20 @@ impl SceneImages<'_> {
     }
 }
 
+/// The set-1 binding of a material texture slot (`si::BINDING_*_TEXTURE`).
+pub(crate) fn slot_binding(slot_index: usize) -> u32 {
+    crate::shader_interface::BINDING_BASE_COLOR_TEXTURE + slot_index as u32
+}
+
+/// What a slot samples when the material has no texture there: neutral for its factor.
+pub(crate) fn slot_fallback(slot: crate::scene::TextureSlot) -> Fallback {
+    use crate::scene::TextureSlot;
+    match slot {
+        TextureSlot::Normal | TextureSlot::ClearcoatNormal => Fallback::FlatNormal,
+        _ => Fallback::White,
+    }
+}
+
 /// The 1×1 textures used where a material has no texture (or its image failed to load).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Fallback {

@@ -89,6 +89,63 @@ pub struct Material {
     pub unlit: bool,
     /// KHR_materials_ior; the dielectric F0 is ((ior − 1)/(ior + 1))², 0.04 at the default 1.5.
     pub ior: f32,
+    /// KHR_materials_clearcoat: a clear dielectric coat over the whole material.
+    pub clearcoat: Option<Clearcoat>,
+    /// KHR_materials_specular: the strength and colour of the dielectric specular reflection.
+    pub specular: Option<Specular>,
+}
+
+/// KHR_materials_clearcoat: a GGX coat of IOR 1.5 over the base material, which it attenuates
+/// by the coat's Fresnel reflectance at the view angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clearcoat {
+    /// Coat weight in [0, 1] (`clearcoatFactor`), × the red channel of `texture`.
+    pub factor: f32,
+    /// `clearcoatTexture`: red channel scales `factor`.
+    pub texture: Option<TextureRef>,
+    /// Perceptual roughness of the coat (`clearcoatRoughnessFactor`), × `roughness_texture`'s green.
+    pub roughness: f32,
+    /// `clearcoatRoughnessTexture`: green channel scales `roughness`.
+    pub roughness_texture: Option<TextureRef>,
+    /// `clearcoatNormalTexture`: the coat's own tangent-space normal map (the base normal without one).
+    pub normal_texture: Option<TextureRef>,
+    /// `clearcoatNormalTexture.scale`.
+    pub normal_scale: f32,
+}
+
+impl Default for Clearcoat {
+    /// The extension's defaults: no coat (factor 0), smooth.
+    fn default() -> Self {
+        Self {
+            factor: 0.0,
+            texture: None,
+            roughness: 0.0,
+            roughness_texture: None,
+            normal_texture: None,
+            normal_scale: 1.0,
+        }
+    }
+}
+
+/// KHR_materials_specular: scales the dielectric Fresnel (F0 by `color`, the whole lobe by
+/// `factor`); metals are unchanged.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Specular {
+    /// Strength of the dielectric specular lobe (`specularFactor`), × the alpha of `texture`.
+    pub factor: f32,
+    /// `specularTexture`: alpha channel scales `factor`.
+    pub texture: Option<TextureRef>,
+    /// Linear RGB tint of the dielectric F0 (`specularColorFactor`), × `color_texture`.
+    pub color: Vec3,
+    /// `specularColorTexture`: sRGB, scales `color`.
+    pub color_texture: Option<TextureRef>,
+}
+
+impl Default for Specular {
+    /// The extension's defaults: the core material's reflection.
+    fn default() -> Self {
+        Self { factor: 1.0, texture: None, color: Vec3::ONE, color_texture: None }
+    }
 }
 
 impl Default for Material {
@@ -111,6 +168,8 @@ impl Default for Material {
             double_sided: false,
             unlit: false,
             ior: 1.5,
+            clearcoat: None,
+            specular: None,
         }
     }
 }
@@ -127,17 +186,114 @@ impl Material {
         r * r
     }
 
-    /// The texture references in use: base colour, metallic-roughness, normal, occlusion, emissive, in that order.
-    pub fn textures(&self) -> impl Iterator<Item = &TextureRef> {
+    /// Every texture slot with its reference (None where unused), in `TextureSlot` order.
+    pub fn texture_slots(&self) -> [(TextureSlot, Option<TextureRef>); TextureSlot::COUNT] {
+        let coat = self.clearcoat.unwrap_or_default();
+        let specular = self.specular.unwrap_or_default();
         [
-            &self.base_color_texture,
-            &self.metallic_roughness_texture,
-            &self.normal_texture,
-            &self.occlusion_texture,
-            &self.emissive_texture,
+            (TextureSlot::BaseColor, self.base_color_texture),
+            (TextureSlot::MetallicRoughness, self.metallic_roughness_texture),
+            (TextureSlot::Normal, self.normal_texture),
+            (TextureSlot::Occlusion, self.occlusion_texture),
+            (TextureSlot::Emissive, self.emissive_texture),
+            (TextureSlot::Clearcoat, coat.texture),
+            (TextureSlot::ClearcoatRoughness, coat.roughness_texture),
+            (TextureSlot::ClearcoatNormal, coat.normal_texture),
+            (TextureSlot::Specular, specular.texture),
+            (TextureSlot::SpecularColor, specular.color_texture),
         ]
-        .into_iter()
-        .flatten()
+    }
+
+    /// The reference in `slot`, to be changed in place; `None` for an extension's slot when the
+    /// material does not use the extension.
+    pub fn texture_slot_mut(&mut self, slot: TextureSlot) -> Option<&mut Option<TextureRef>> {
+        Some(match slot {
+            TextureSlot::BaseColor => &mut self.base_color_texture,
+            TextureSlot::MetallicRoughness => &mut self.metallic_roughness_texture,
+            TextureSlot::Normal => &mut self.normal_texture,
+            TextureSlot::Occlusion => &mut self.occlusion_texture,
+            TextureSlot::Emissive => &mut self.emissive_texture,
+            TextureSlot::Clearcoat => &mut self.clearcoat.as_mut()?.texture,
+            TextureSlot::ClearcoatRoughness => &mut self.clearcoat.as_mut()?.roughness_texture,
+            TextureSlot::ClearcoatNormal => &mut self.clearcoat.as_mut()?.normal_texture,
+            TextureSlot::Specular => &mut self.specular.as_mut()?.texture,
+            TextureSlot::SpecularColor => &mut self.specular.as_mut()?.color_texture,
+        })
+    }
+
+    /// The texture references in use, in `TextureSlot` order.
+    pub fn textures(&self) -> impl Iterator<Item = TextureRef> {
+        self.texture_slots().into_iter().filter_map(|(_, r)| r)
+    }
+
+    /// Names of the KHR material extensions it uses, for reports.
+    pub fn extensions(&self) -> Vec<&'static str> {
+        let mut used = Vec::new();
+        if self.unlit {
+            used.push("KHR_materials_unlit");
+        }
+        if self.ior != 1.5 {
+            used.push("KHR_materials_ior");
+        }
+        if self.clearcoat.is_some() {
+            used.push("KHR_materials_clearcoat");
+        }
+        if self.specular.is_some() {
+            used.push("KHR_materials_specular");
+        }
+        used
+    }
+}
+
+/// A material's texture slots: what each samples and how its texels are decoded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TextureSlot {
+    /// Base colour (sRGB RGBA).
+    BaseColor,
+    /// Roughness in green, metalness in blue (linear).
+    MetallicRoughness,
+    /// Tangent-space normal (linear).
+    Normal,
+    /// Ambient occlusion in red (linear).
+    Occlusion,
+    /// Emission (sRGB).
+    Emissive,
+    /// KHR_materials_clearcoat weight in red (linear).
+    Clearcoat,
+    /// KHR_materials_clearcoat roughness in green (linear).
+    ClearcoatRoughness,
+    /// KHR_materials_clearcoat normal (linear).
+    ClearcoatNormal,
+    /// KHR_materials_specular strength in alpha (linear).
+    Specular,
+    /// KHR_materials_specular colour (sRGB).
+    SpecularColor,
+}
+
+impl TextureSlot {
+    /// Number of slots.
+    pub const COUNT: usize = 10;
+
+    /// Whether its texels are sRGB-encoded colour (decoded to linear when sampled); glTF 2.0
+    /// §3.9 and each extension say which.
+    pub fn is_srgb(self) -> bool {
+        matches!(self, TextureSlot::BaseColor | TextureSlot::Emissive | TextureSlot::SpecularColor)
+    }
+
+    /// What the slot is, for messages.
+    pub fn label(self) -> &'static str {
+        match self {
+            TextureSlot::BaseColor => "base colour",
+            TextureSlot::MetallicRoughness => "metallic-roughness",
+            TextureSlot::Normal => "normal",
+            TextureSlot::Occlusion => "occlusion",
+            TextureSlot::Emissive => "emissive",
+            TextureSlot::Clearcoat => "clearcoat",
+            TextureSlot::ClearcoatRoughness => "clearcoat roughness",
+            TextureSlot::ClearcoatNormal => "clearcoat normal",
+            TextureSlot::Specular => "specular",
+            TextureSlot::SpecularColor => "specular colour",
+        }
     }
 }
 

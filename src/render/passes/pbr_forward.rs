@@ -37,6 +37,8 @@ struct PipelineKey {
     blend: bool,
     skybox: bool,
     ibl: bool,
+    /// `MATERIAL_FEATURE_*` bits: the material extensions the variant evaluates.
+    features: u32,
 }
 
 pub struct PbrForwardPass {
@@ -101,10 +103,16 @@ impl PbrForwardPass {
             fragment_specialization: vec![
                 (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
                 (si::SPEC_IBL, key.ibl as u32),
+                (si::SPEC_MATERIAL_FEATURES, key.features),
             ],
         };
-        let name =
-            format!("pbr_forward {:?} x{}{}", key.brdf, key.samples.as_raw(), if key.blend { " blend" } else { "" });
+        let name = format!(
+            "pbr_forward {:?} x{}{} features {:#x}",
+            key.brdf,
+            key.samples.as_raw(),
+            if key.blend { " blend" } else { "" },
+            key.features
+        );
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
         let raw = pipeline.raw();
         self.pipelines.insert(key, pipeline);
@@ -126,9 +134,16 @@ impl PbrForwardPass {
         clear: [f32; 4],
         (skybox, ibl): (bool, bool),
     ) -> Result<()> {
-        let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl };
-        let opaque = self.pipeline(key)?;
-        let blended = self.pipeline(PipelineKey { blend: true, ..key })?;
+        let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, features: 0 };
+        // Every (blend, features) variant this frame draws, created before recording starts.
+        let mut variants: Vec<((bool, u32), vk::Pipeline)> = Vec::new();
+        for batch in &plan.batches {
+            let draw = &scene.draws[plan.order[batch.first as usize]];
+            if !variants.iter().any(|(v, _)| *v == (draw.blend, draw.features)) {
+                let pipeline = self.pipeline(PipelineKey { blend: draw.blend, features: draw.features, ..key })?;
+                variants.push(((draw.blend, draw.features), pipeline));
+            }
+        }
         let skybox_pipeline = if skybox { Some(self.pipeline(PipelineKey { skybox: true, ..key })?) } else { None };
         let device = &self.device;
         let cmd = ctx.cmd;
@@ -233,7 +248,11 @@ impl PbrForwardPass {
             let mut bound_material = usize::MAX;
             for batch in &plan.batches {
                 let draw = &scene.draws[plan.order[batch.first as usize]];
-                let pipeline = if draw.blend { blended } else { opaque };
+                let pipeline = variants
+                    .iter()
+                    .find(|(v, _)| *v == (draw.blend, draw.features))
+                    .map(|(_, p)| *p)
+                    .expect("created above");
                 if pipeline != bound_pipeline {
                     bind(pipeline);
                     bound_pipeline = pipeline;

@@ -8,9 +8,11 @@ use base64::Engine as _;
 /// Extensions Glint implements (and accepts in `extensionsRequired`).
 pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "KHR_lights_punctual",
+    "KHR_materials_clearcoat",
     "KHR_materials_emissive_strength",
     "KHR_materials_ior",
     "KHR_materials_pbrSpecularGlossiness",
+    "KHR_materials_specular",
     "KHR_materials_unlit",
     "KHR_mesh_quantization",
     "KHR_texture_transform",
@@ -89,9 +91,10 @@ pub fn parse(bytes: &[u8], base_dir: Option<&Path>) -> Result<Container, String>
         let names: Vec<&str> = unsupported.iter().map(|s| s.as_str()).collect();
         return Err(format!("it requires the unsupported extension(s) {}", names.join(", ")));
     }
-    // The gltf crate's validator does not know KHR_mesh_quantization; Glint reads quantized
-    // accessors itself, so the extension is taken out before validation.
-    json.extensions_required.retain(|e| e != "KHR_mesh_quantization");
+    // The gltf crate's validator refuses required extensions it does not type itself
+    // (KHR_mesh_quantization, the material extensions Glint reads from raw JSON); Glint has
+    // checked them above, so the validator sees only the ones it knows.
+    json.extensions_required.retain(|e| gltf::json::extensions::ENABLED_EXTENSIONS.contains(&e.as_str()));
     let document = super::guard::catch(|| gltf::Document::from_json(json))
         .map_err(|panic| format!("the glTF validator failed ({panic})"))?
         .map_err(describe_gltf_error)?;

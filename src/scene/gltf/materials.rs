@@ -79,7 +79,11 @@ fn info_ref(info: Option<gltf::texture::Info<'_>>, map: &[Option<usize>]) -> Opt
 
 /// The material, and its KHR_materials_pbrSpecularGlossiness inputs when it has them (converted
 /// afterwards by `spec_gloss::apply`, which needs the decoded images).
-pub fn material(m: &gltf::Material<'_>, map: &[Option<usize>]) -> (Material, Option<SpecGloss>) {
+pub fn material(
+    m: &gltf::Material<'_>,
+    map: &[Option<usize>],
+    warnings: &mut Vec<String>,
+) -> (Material, Option<SpecGloss>) {
     let pbr = m.pbr_metallic_roughness();
     let mut out = Material {
         name: m.name().map_or_else(|| format!("material {}", m.index().unwrap_or(0)), str::to_string),
@@ -108,6 +112,10 @@ pub fn material(m: &gltf::Material<'_>, map: &[Option<usize>]) -> (Material, Opt
         gltf::material::AlphaMode::Mask => AlphaMode::Mask(m.alpha_cutoff().unwrap_or(0.5)),
         gltf::material::AlphaMode::Blend => AlphaMode::Blend,
     };
+    let name = out.name.clone();
+    let mut reader = super::material_extensions::Reader { material: &name, texture_map: map, warnings };
+    out.clearcoat = m.extension_value("KHR_materials_clearcoat").map(|e| reader.clearcoat(e));
+    out.specular = m.extension_value("KHR_materials_specular").map(|e| reader.specular(e));
     let spec_gloss = m.pbr_specular_glossiness().map(|sg| SpecGloss {
         diffuse: Vec4::from(sg.diffuse_factor()),
         specular: Vec3::from(sg.specular_factor()),

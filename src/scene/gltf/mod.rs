@@ -8,6 +8,7 @@ mod animations;
 mod container;
 pub mod guard;
 mod images;
+mod material_extensions;
 mod materials;
 mod mesh;
 mod nodes;
@@ -153,7 +154,7 @@ fn build(container: &container::Container) -> Result<Import, String> {
     }
 
     for gltf_material in document.materials() {
-        let (mut material, spec_gloss) = materials::material(&gltf_material, &texture_map);
+        let (mut material, spec_gloss) = materials::material(&gltf_material, &texture_map, &mut warnings);
         if let Some(sg) = spec_gloss {
             spec_gloss::apply(&mut material, &sg, &mut scene.textures, &mut scene.images, &mut warnings);
         }
@@ -168,7 +169,10 @@ fn build(container: &container::Container) -> Result<Import, String> {
         for (p, primitive) in gltf_mesh.primitives().enumerate() {
             report.primitives += 1;
             let material = primitive.material().index().unwrap_or(default_material);
-            let normal_uv = scene.materials[material].normal_texture.map(|t| t.tex_coord);
+            // Tangents are generated for any normal map, the coat's included.
+            let used = &scene.materials[material];
+            let coat_normal = used.clearcoat.and_then(|c| c.normal_texture);
+            let normal_uv = used.normal_texture.or(coat_normal).map(|t| t.tex_coord);
             let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
             if let Some(mesh) =
                 mesh::primitive(&primitive, &container.buffers, normal_uv, &mut warnings).map_err(context)?

@@ -1,0 +1,121 @@
+//! The KHR material extensions read from a material's raw JSON (the `gltf` crate types only a
+//! few of them): KHR_materials_clearcoat and KHR_materials_specular. Factors outside their
+//! range are clamped with a warning naming the material; a texture that did not load leaves
+//! its factor alone, with a warning.
+
+use glam::{Vec2, Vec3};
+use gltf::json::Value;
+
+use crate::scene::material::{Clearcoat, Specular, TextureRef, UvTransform};
+
+/// What reading one material's extensions needs: the texture map and where warnings go.
+pub struct Reader<'a> {
+    pub material: &'a str,
+    pub texture_map: &'a [Option<usize>],
+    pub warnings: &'a mut Vec<String>,
+}
+
+impl Reader<'_> {
+    /// A number property, `default` when absent; clamped to `range` with a warning.
+    fn number(&mut self, ext: &Value, extension: &str, key: &str, default: f32, range: (f32, f32)) -> f32 {
+        let Some(value) = ext.get(key).and_then(Value::as_f64) else { return default };
+        let value = value as f32;
+        let clamped = value.clamp(range.0, range.1);
+        if clamped != value || !value.is_finite() {
+            self.warnings.push(format!(
+                "material '{}': {extension}.{key} = {value} is outside [{}, {}]; using {clamped}",
+                self.material, range.0, range.1
+            ));
+        }
+        if value.is_finite() {
+            clamped
+        } else {
+            default
+        }
+    }
+
+    /// An RGB property, `default` when absent or malformed; each channel clamped to `range`.
+    fn color(&mut self, ext: &Value, extension: &str, key: &str, default: Vec3, range: (f32, f32)) -> Vec3 {
+        let Some(values) = ext.get(key).and_then(Value::as_array) else { return default };
+        let channels: Vec<f32> = values.iter().filter_map(Value::as_f64).map(|v| v as f32).collect();
+        if channels.len() != 3 || channels.iter().any(|c| !c.is_finite()) {
+            self.warnings
+                .push(format!("material '{}': {extension}.{key} is not three numbers; ignored", self.material));
+            return default;
+        }
+        let color = Vec3::from_slice(&channels);
+        let clamped = color.clamp(Vec3::splat(range.0), Vec3::splat(range.1));
+        if clamped != color {
+            self.warnings.push(format!(
+                "material '{}': {extension}.{key} = {color} is outside [{}, {}]; using {clamped}",
+                self.material, range.0, range.1
+            ));
+        }
+        clamped
+    }
+
+    /// A textureInfo property (index, texCoord, KHR_texture_transform), and for normal textures
+    /// its `scale`. `None` (with a warning when one was named) if it does not resolve.
+    fn texture(&mut self, ext: &Value, extension: &str, key: &str) -> (Option<TextureRef>, f32) {
+        let Some(info) = ext.get(key) else { return (None, 1.0) };
+        let scale = info.get("scale").and_then(Value::as_f64).map_or(1.0, |s| s as f32);
+        let index = info.get("index").and_then(Value::as_u64).map(|i| i as usize);
+        let Some(texture) = index.and_then(|i| self.texture_map.get(i).copied().flatten()) else {
+            self.warnings.push(format!(
+                "material '{}': {extension}.{key} names texture {index:?}, which did not load; using the factor alone",
+                self.material
+            ));
+            return (None, scale);
+        };
+        let mut tex_coord = info.get("texCoord").and_then(Value::as_u64).unwrap_or(0) as u32;
+        let mut transform = UvTransform::default();
+        if let Some(t) = info.get("extensions").and_then(|e| e.get("KHR_texture_transform")) {
+            let pair = |key: &str, default: Vec2| {
+                t.get(key)
+                    .and_then(Value::as_array)
+                    .filter(|a| a.len() == 2)
+                    .and_then(|a| Some(Vec2::new(a[0].as_f64()? as f32, a[1].as_f64()? as f32)))
+                    .unwrap_or(default)
+            };
+            transform = UvTransform {
+                offset: pair("offset", Vec2::ZERO),
+                rotation: t.get("rotation").and_then(Value::as_f64).unwrap_or(0.0) as f32,
+                scale: pair("scale", Vec2::ONE),
+            };
+            if let Some(set) = t.get("texCoord").and_then(Value::as_u64) {
+                tex_coord = set as u32;
+            }
+        }
+        (Some(TextureRef { texture, tex_coord, transform }), scale)
+    }
+
+    /// KHR_materials_clearcoat (its README, "Properties").
+    pub fn clearcoat(&mut self, ext: &Value) -> Clearcoat {
+        const NAME: &str = "KHR_materials_clearcoat";
+        let (texture, _) = self.texture(ext, NAME, "clearcoatTexture");
+        let (roughness_texture, _) = self.texture(ext, NAME, "clearcoatRoughnessTexture");
+        let (normal_texture, normal_scale) = self.texture(ext, NAME, "clearcoatNormalTexture");
+        Clearcoat {
+            factor: self.number(ext, NAME, "clearcoatFactor", 0.0, (0.0, 1.0)),
+            texture,
+            roughness: self.number(ext, NAME, "clearcoatRoughnessFactor", 0.0, (0.0, 1.0)),
+            roughness_texture,
+            normal_texture,
+            normal_scale,
+        }
+    }
+
+    /// KHR_materials_specular (its README, "Properties"). specularColorFactor may exceed 1
+    /// (the F0 it scales is clamped to 1 when shading); it cannot be negative.
+    pub fn specular(&mut self, ext: &Value) -> Specular {
+        const NAME: &str = "KHR_materials_specular";
+        let (texture, _) = self.texture(ext, NAME, "specularTexture");
+        let (color_texture, _) = self.texture(ext, NAME, "specularColorTexture");
+        Specular {
+            factor: self.number(ext, NAME, "specularFactor", 1.0, (0.0, 1.0)),
+            texture,
+            color: self.color(ext, NAME, "specularColorFactor", Vec3::ONE, (0.0, f32::MAX)),
+            color_texture,
+        }
+    }
+}

@@ -1,0 +1,37 @@
+//! The GPU's linear HDR image of one sphere against the analytic f64 ray caster's.
+
+use glam::DVec3;
+
+/// Image side the sphere tests render at.
+pub const SIZE: u32 = 256;
+
+/// Per-pixel relative errors of a GPU image against the oracle.
+pub struct Errors {
+    pub mean: f64,
+    pub p99: f64,
+    pub pixels: usize,
+}
+
+/// Relative error per pixel: Σ|gpu − ref| / max(Σ ref, 1 % of the image's brightest Σ ref),
+/// over pixels the sphere covers in both images, excluding the 1-pixel silhouette rim.
+pub fn compare(gpu: &[[f32; 4]], oracle: &glint::reference::raycast::RadianceImage) -> Errors {
+    let brightest = oracle.pixels.iter().flatten().map(|r| r.element_sum()).fold(0.0, f64::max);
+    let floor = 0.01 * brightest;
+    let mut errors = Vec::new();
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let g = gpu[(y * SIZE + x) as usize];
+            if !oracle.is_interior(x, y) || g[3] < 1.0 {
+                continue;
+            }
+            let r = oracle.get(x, y).expect("interior pixels hit the sphere");
+            let g = DVec3::new(g[0] as f64, g[1] as f64, g[2] as f64);
+            errors.push((g - r).abs().element_sum() / r.element_sum().max(floor));
+        }
+    }
+    assert!(errors.len() > 20_000, "the sphere covers too few pixels: {}", errors.len());
+    let mean = errors.iter().sum::<f64>() / errors.len() as f64;
+    errors.sort_by(f64::total_cmp);
+    let p99 = errors[(errors.len() as f64 * 0.99) as usize];
+    Errors { mean, p99, pixels: errors.len() }
+}

@@ -1,0 +1,146 @@
+//! KHR_materials_clearcoat and KHR_materials_specular: the GPU forward pass against the f64
+//! oracle (`glint::reference::layers`, written from the extensions' texts) on an analytic
+//! sphere under a directional, a point and a spot light (mean ≤ 0.5 %, p99 ≤ 3 % over covered
+//! pixels, as for the core BRDF), with a negative control that the metric sees each layer; and
+//! the layered BRDFs' directional albedo against the core bound on an (N·V, roughness) grid.
+
+mod common;
+
+use common::sphere_oracle::{compare, SIZE};
+use glam::{DVec3, Vec3};
+use glint::reference::brdf::{F_Schlick_scalar, Surface};
+use glint::reference::layers::{layered_response, Coat, Layers, SpecularLayer};
+use glint::reference::quadrature::integrate_about_mirror;
+use glint::reference::raycast::{render_sphere, Sphere};
+use glint::scene::demo::single_sphere;
+use glint::scene::{Clearcoat, Specular};
+use glint::{BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap};
+
+fn lights() -> Vec<(&'static str, Light)> {
+    vec![
+        ("directional", Light::directional(Vec3::new(-0.4, -0.7, -0.6), Vec3::new(1.0, 0.95, 0.9), 3.0)),
+        ("point", Light::point(Vec3::new(1.5, 2.0, 2.5), Vec3::new(0.9, 0.95, 1.0), 20.0, Some(12.0))),
+        (
+            "spot",
+            Light::spot(
+                Vec3::new(0.3, 3.0, 1.5),
+                Vec3::new(-0.1, -3.0, -1.2),
+                Vec3::ONE,
+                40.0,
+                Some(20.0),
+                8f32.to_radians(),
+                16f32.to_radians(),
+            ),
+        ),
+    ]
+}
+
+fn layered_materials() -> Vec<(&'static str, Material)> {
+    let base = Material::new("base", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.7);
+    let coat = |factor, roughness| Some(Clearcoat { factor, roughness, ..Default::default() });
+    vec![
+        ("smooth coat over rough red", Material { clearcoat: coat(1.0, 0.1), ..base.clone() }),
+        ("half rough coat over rough red", Material { clearcoat: coat(0.5, 0.45), ..base.clone() }),
+        (
+            "coat over gold",
+            Material { clearcoat: coat(1.0, 0.2), ..Material::new("gold", Vec3::new(1.0, 0.71, 0.29), 1.0, 0.5) },
+        ),
+        (
+            "green specular colour",
+            Material {
+                specular: Some(Specular { factor: 1.0, color: Vec3::new(0.2, 3.0, 0.5), ..Default::default() }),
+                roughness: 0.3,
+                ..base.clone()
+            },
+        ),
+        (
+            "half specular",
+            Material { specular: Some(Specular { factor: 0.5, ..Default::default() }), roughness: 0.3, ..base.clone() },
+        ),
+        (
+            "specular and coat",
+            Material {
+                specular: Some(Specular { factor: 0.7, color: Vec3::new(1.0, 0.5, 2.0), ..Default::default() }),
+                clearcoat: coat(0.8, 0.25),
+                ..base
+            },
+        ),
+    ]
+}
+
+#[test]
+fn layered_spheres_match_the_oracle() {
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
+    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    let mut failures = Vec::new();
+    for (name, material) in layered_materials() {
+        for (light_name, light) in lights() {
+            let gpu_scene = renderer.upload(&single_sphere(material.clone(), vec![light], 512)).expect("upload");
+            renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
+            let gpu = renderer.read_back_hdr().expect("read back");
+            let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
+            let e = compare(&gpu, &oracle);
+            // Negative control: the same sphere without its layers must not pass.
+            let core = Material { clearcoat: None, specular: None, ..material.clone() };
+            let plain = render_sphere(&sphere, &core, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
+            let control = compare(&gpu, &plain);
+            println!(
+                "{name} / {light_name}: mean {:.3} %, p99 {:.3} % over {} px (without the layers: mean {:.2} %, p99 {:.2} %)",
+                e.mean * 100.0,
+                e.p99 * 100.0,
+                e.pixels,
+                control.mean * 100.0,
+                control.p99 * 100.0
+            );
+            if e.mean > 0.005 || e.p99 > 0.03 {
+                failures.push(format!("{name} / {light_name}"));
+            }
+            assert!(control.mean > 0.005 || control.p99 > 0.03, "{name} / {light_name}: the layers do not show");
+        }
+    }
+    assert!(failures.is_empty(), "over the 0.5 % mean / 3 % p99 limits: {failures:?}");
+    common::assert_validation_clean(&device);
+}
+
+/// ∫ response(l) dω over the sphere of directions for a view at `n_dot_v` (n = +Z).
+fn albedo(surface: &Surface, layers: &Layers, n_dot_v: f64) -> f64 {
+    let v = DVec3::new((1.0 - n_dot_v * n_dot_v).max(0.0).sqrt(), 0.0, n_dot_v);
+    let alpha = (surface.roughness * surface.roughness).min(layers.coat.map_or(1.0, |c| c.roughness * c.roughness));
+    integrate_about_mirror(v, alpha, (96, 128, 256), |l| layered_response(BrdfVariant::Khronos, surface, layers, v, l))
+        .max_element()
+}
+
+#[test]
+fn layered_directional_albedo_stays_within_the_core_bound() {
+    // The core white dielectric may exceed 1 by at most F(0.04, N·V) (tests/oracle.rs: the
+    // Lambert lobe is weighted per light direction); layering must not add to that. A white
+    // base under a white coat, with and without the specular extension, on an 8×8 grid.
+    let mut worst: (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for i in 0..8 {
+        for j in 0..8 {
+            let n_dot_v = 0.05 + 0.95 * i as f64 / 7.0;
+            let roughness = 0.05 + 0.95 * j as f64 / 7.0;
+            let surface = Surface { normal: DVec3::Z, base_color: DVec3::ONE, metallic: 0.0, roughness, f0: 0.04 };
+            let bound = 1.0 + F_Schlick_scalar(0.04, n_dot_v) + 1e-3;
+            for (coat_roughness, specular) in [(0.1, None), (0.6, Some((0.5, DVec3::new(2.0, 1.0, 0.5))))] {
+                let layers = Layers {
+                    coat: Some(Coat { factor: 1.0, roughness: coat_roughness, normal: DVec3::Z }),
+                    specular: specular.map(|(weight, color)| SpecularLayer { weight, color }),
+                };
+                let e = albedo(&surface, &layers, n_dot_v);
+                assert!(
+                    e <= bound,
+                    "N·V {n_dot_v:.3} roughness {roughness:.3} coat {coat_roughness}: {e:.5} > {bound:.5}"
+                );
+                if e > worst.0 {
+                    worst = (e, n_dot_v, roughness);
+                }
+            }
+        }
+    }
+    println!("largest layered directional albedo {:.4} at N·V {:.3}, roughness {:.3}", worst.0, worst.1, worst.2);
+}

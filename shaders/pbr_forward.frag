@@ -9,6 +9,7 @@
 #include "ibl.glsl"
 #include "khr_specular.glsl"
 #include "clearcoat.glsl"
+#include "sheen.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
@@ -17,6 +18,7 @@ layout(constant_id = SPEC_IBL) const bool IBL = true;
 layout(constant_id = SPEC_MATERIAL_FEATURES) const uint MATERIAL_FEATURES = 0u;
 const bool CLEARCOAT = (MATERIAL_FEATURES & MATERIAL_FEATURE_CLEARCOAT) != 0u;
 const bool SPECULAR = (MATERIAL_FEATURES & MATERIAL_FEATURE_SPECULAR) != 0u;
+const bool SHEEN = (MATERIAL_FEATURES & MATERIAL_FEATURE_SHEEN) != 0u;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -82,6 +84,14 @@ void main() {
         }
 
         vec3 V = normalize(frame.camera_position.xyz - in_world_position);
+        Sheen sheen;
+        float sheen_albedo_v = 0.0;
+        if (SHEEN) {
+            sheen.color = m.sheen.rgb * sample_slot(sheen_color_texture, m, TEX_SHEEN_COLOR, f).rgb;
+            float r = m.sheen.a * sample_slot(sheen_roughness_texture, m, TEX_SHEEN_ROUGHNESS, f).a;
+            sheen.roughness = clamp(r, MIN_SHEEN_ROUGHNESS, 1.0);
+            sheen_albedo_v = sheen_albedo(max(dot(s.normal, V), MIN_N_DOT_V), sheen.roughness);
+        }
         vec3 emitted = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
         vec3 punctual = vec3(0.0);
         vec3 coat_punctual = vec3(0.0);
@@ -91,7 +101,14 @@ void main() {
             float NoL = dot(s.normal, L);
             if (NoL > 0.0) {
                 vec3 f_base = specular_ext ? brdf_khronos_specular(s, ds, V, L) : evaluate_brdf(BRDF_VARIANT, s, V, L);
+                if (SHEEN) {
+                    // The base keeps what the sheen does not reflect, for this view and light.
+                    f_base *= sheen_scaling(sheen, sheen_albedo_v, sheen_albedo(NoL, sheen.roughness));
+                }
                 punctual += f_base * incident * NoL;
+            }
+            if (SHEEN) {
+                punctual += sheen_punctual(sheen, s.normal, V, L) * incident;
             }
             if (CLEARCOAT) {
                 coat_punctual += clearcoat_punctual(coat, V, L) * incident;
@@ -105,6 +122,12 @@ void main() {
             ibl = specular_ext ? evaluate_ibl_specular(s, ds, V, occlusion) : evaluate_ibl(s, V, occlusion);
             if (CLEARCOAT) {
                 coat_ibl = clearcoat_ibl(coat, V) * occlusion;
+            }
+            if (SHEEN) {
+                float keep = 1.0 - max3(sheen.color) * sheen_albedo_v;
+                ibl.diffuse *= keep;
+                ibl.specular = ibl.specular * keep + sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
+                ibl.lambert *= keep;
             }
         }
         if (CLEARCOAT) {

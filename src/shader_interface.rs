@@ -36,6 +36,8 @@ pub const SPEC_MATERIAL_FEATURES: u32 = 2;
 pub const MATERIAL_FEATURE_CLEARCOAT: u32 = 1;
 /// KHR_materials_specular.
 pub const MATERIAL_FEATURE_SPECULAR: u32 = 2;
+/// KHR_materials_sheen.
+pub const MATERIAL_FEATURE_SHEEN: u32 = 4;
 
 /// Descriptor sets and bindings. Set 0: per-frame data and the scene's material table; set 1:
 /// one material's textures.
@@ -46,6 +48,9 @@ pub const BINDING_LIGHTS: u32 = 1;
 pub const BINDING_IRRADIANCE: u32 = 2;
 pub const BINDING_PREFILTERED: u32 = 3;
 pub const BINDING_BRDF_LUT: u32 = 4;
+/// KHR_materials_sheen's IBL in set 0: the Charlie-prefiltered cube and the sheen albedo LUT.
+pub const BINDING_SHEEN_PREFILTERED: u32 = 7;
+pub const BINDING_SHEEN_LUT: u32 = 8;
 /// The forward pass's per-instance records (`GpuInstance`), a storage buffer in the frame's ring.
 pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
@@ -56,7 +61,7 @@ pub const IBL_MULTISCATTER: u32 = 2;
 pub const BINDING_MATERIALS: u32 = 6;
 pub const SET_MATERIAL: u32 = 1;
 /// Textures in each material's set.
-pub const MATERIAL_TEXTURE_COUNT: u32 = 10;
+pub const MATERIAL_TEXTURE_COUNT: u32 = 12;
 /// Material textures in set 1; every binding always holds a texture (a neutral 1×1 fallback
 /// when the material has none), so the shader samples unconditionally.
 pub const BINDING_BASE_COLOR_TEXTURE: u32 = 1;
@@ -70,6 +75,8 @@ pub const BINDING_CLEARCOAT_ROUGHNESS_TEXTURE: u32 = 7;
 pub const BINDING_CLEARCOAT_NORMAL_TEXTURE: u32 = 8;
 pub const BINDING_SPECULAR_TEXTURE: u32 = 9;
 pub const BINDING_SPECULAR_COLOR_TEXTURE: u32 = 10;
+pub const BINDING_SHEEN_COLOR_TEXTURE: u32 = 11;
+pub const BINDING_SHEEN_ROUGHNESS_TEXTURE: u32 = 12;
 /// `GpuMaterial::flags` bits.
 pub const MATERIAL_UNLIT: u32 = 1;
 pub const MATERIAL_ALPHA_MASK: u32 = 2;
@@ -95,12 +102,22 @@ pub const BINDING_MIP_DESTINATION: u32 = 1;
 pub const SPEC_MIP_ENCODE_SRGB: u32 = 0;
 /// prefilter.comp: integrate by quadrature over a mip level instead of importance sampling.
 pub const SPEC_PREFILTER_QUADRATURE: u32 = 0;
+/// prefilter.comp: weight by the Charlie sheen distribution instead of GGX (always quadrature).
+pub const SPEC_PREFILTER_CHARLIE: u32 = 1;
 /// Workgroup edge of the 2D compute passes.
 pub const COMPUTE_TILE: u32 = 8;
 
 /// The split-sum BRDF LUT: N·V × roughness texels (R16G16_SFLOAT: A, B) and the GGX
 /// importance samples per texel.
 pub const BRDF_LUT_SIZE: u32 = 128;
+/// The Charlie-prefiltered cube's faces (one mip per sheen roughness step): the sheen lobe
+/// spans most of the hemisphere at every roughness, so a small cube holds it.
+pub const SHEEN_PREFILTER_SIZE: u32 = 16;
+/// The environment level the Charlie quadrature sums over (SHEEN_SOURCE_SIZE² faces): 32² cost
+/// 550 ms of bake on lavapipe for a lobe tens of texels wide even at 16².
+pub const SHEEN_SOURCE_SIZE: u32 = 16;
+/// The sheen albedo LUT E(N·V, sheen roughness): a smooth function of both.
+pub const SHEEN_LUT_SIZE: u32 = 64;
 pub const BRDF_LUT_SAMPLES: u32 = 1024;
 pub const BINDING_LUT_OUTPUT: u32 = 0;
 
@@ -154,6 +171,9 @@ pub const LOCATION_COLOR: u32 = 5;
 /// Smallest perceptual roughness the shading uses: below it α² underflows in fp32 and GGX's D
 /// becomes a NaN-producing 0/0 at N·H = 1 (Filament's MIN_PERCEPTUAL_ROUGHNESS).
 pub const MIN_ROUGHNESS: f32 = 0.045;
+/// Smallest perceptual sheen roughness shaded: D_Charlie's exponent 1/α stays ≤ 204 (fp32
+/// keeps sin(θ)^(1/α) finite and the LUT resolvable). The f64 reference clamps the same way.
+pub const MIN_SHEEN_ROUGHNESS: f32 = 0.07;
 
 pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("MAX_LIGHTS", MAX_LIGHTS),
@@ -172,12 +192,15 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_MATERIAL_FEATURES", SPEC_MATERIAL_FEATURES),
     ("MATERIAL_FEATURE_CLEARCOAT", MATERIAL_FEATURE_CLEARCOAT),
     ("MATERIAL_FEATURE_SPECULAR", MATERIAL_FEATURE_SPECULAR),
+    ("MATERIAL_FEATURE_SHEEN", MATERIAL_FEATURE_SHEEN),
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),
     ("BINDING_IRRADIANCE", BINDING_IRRADIANCE),
     ("BINDING_PREFILTERED", BINDING_PREFILTERED),
     ("BINDING_BRDF_LUT", BINDING_BRDF_LUT),
+    ("BINDING_SHEEN_PREFILTERED", BINDING_SHEEN_PREFILTERED),
+    ("BINDING_SHEEN_LUT", BINDING_SHEEN_LUT),
     ("BINDING_INSTANCES", BINDING_INSTANCES),
     ("IBL_ENABLED", IBL_ENABLED),
     ("IBL_MULTISCATTER", IBL_MULTISCATTER),
@@ -193,6 +216,8 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_CLEARCOAT_NORMAL_TEXTURE", BINDING_CLEARCOAT_NORMAL_TEXTURE),
     ("BINDING_SPECULAR_TEXTURE", BINDING_SPECULAR_TEXTURE),
     ("BINDING_SPECULAR_COLOR_TEXTURE", BINDING_SPECULAR_COLOR_TEXTURE),
+    ("BINDING_SHEEN_COLOR_TEXTURE", BINDING_SHEEN_COLOR_TEXTURE),
+    ("BINDING_SHEEN_ROUGHNESS_TEXTURE", BINDING_SHEEN_ROUGHNESS_TEXTURE),
     ("MATERIAL_UNLIT", MATERIAL_UNLIT),
     ("MATERIAL_ALPHA_MASK", MATERIAL_ALPHA_MASK),
     ("MATERIAL_ALPHA_BLEND", MATERIAL_ALPHA_BLEND),
@@ -209,6 +234,10 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_MIP_DESTINATION", BINDING_MIP_DESTINATION),
     ("SPEC_MIP_ENCODE_SRGB", SPEC_MIP_ENCODE_SRGB),
     ("SPEC_PREFILTER_QUADRATURE", SPEC_PREFILTER_QUADRATURE),
+    ("SPEC_PREFILTER_CHARLIE", SPEC_PREFILTER_CHARLIE),
+    ("SHEEN_PREFILTER_SIZE", SHEEN_PREFILTER_SIZE),
+    ("SHEEN_SOURCE_SIZE", SHEEN_SOURCE_SIZE),
+    ("SHEEN_LUT_SIZE", SHEEN_LUT_SIZE),
     ("COMPUTE_TILE", COMPUTE_TILE),
     ("BRDF_LUT_SIZE", BRDF_LUT_SIZE),
     ("BRDF_LUT_SAMPLES", BRDF_LUT_SAMPLES),
@@ -238,4 +267,5 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("LOCATION_COLOR", LOCATION_COLOR),
 ];
 
-pub const GLSL_FLOAT_CONSTANTS: &[(&str, f32)] = &[("MIN_ROUGHNESS", MIN_ROUGHNESS)];
+pub const GLSL_FLOAT_CONSTANTS: &[(&str, f32)] =
+    &[("MIN_ROUGHNESS", MIN_ROUGHNESS), ("MIN_SHEEN_ROUGHNESS", MIN_SHEEN_ROUGHNESS)];

@@ -68,6 +68,9 @@ const CASES: &[Case] = &[
     // after a side-by-side look at the Cycles images.
     Case { name: "clearcoat", file: "ClearCoatTest/glTF/ClearCoatTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case { name: "specular", file: "SpecularTest/glTF-Binary/SpecularTest.glb", max_mean_flip: 0.01, args: &[] },
+    // SheenCloth −15.93 dB against Cycles (−15.39 without sheen; the peers reach −18.2 to −21.6,
+    // and the sheen's purple at grazing angles shows in both): blessed after a look at both.
+    Case { name: "sheen_cloth", file: "SheenCloth/glTF/SheenCloth.gltf", max_mean_flip: 0.01, args: &[] },
     // Animated: poses at fixed times (node rotation; skinning; morph targets at their default
     // weights), each compared by eye with the model's Khronos screenshot before committing.
     Case {

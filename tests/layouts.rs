@@ -129,6 +129,7 @@ fn rust_mirrors_match_spirv_offsets() {
             ("tex_coords", offset_of!(GpuMaterial, tex_coords)),
             ("clearcoat", offset_of!(GpuMaterial, clearcoat)),
             ("specular", offset_of!(GpuMaterial, specular)),
+            ("sheen", offset_of!(GpuMaterial, sheen)),
             ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
         ],
     );

@@ -1,4 +1,4 @@
-//! KHR_materials_clearcoat and KHR_materials_specular: the GPU forward pass against the f64
+//! KHR_materials_clearcoat, KHR_materials_specular and KHR_materials_sheen: the GPU forward pass against the f64
 //! oracle (`glint::reference::layers`, written from the extensions' texts) on an analytic
 //! sphere under a directional, a point and a spot light (mean ≤ 0.5 %, p99 ≤ 3 % over covered
 //! pixels, as for the core BRDF), with a negative control that the metric sees each layer; and
@@ -9,11 +9,11 @@ mod common;
 use common::sphere_oracle::{compare, SIZE};
 use glam::{DVec3, Vec3};
 use glint::reference::brdf::{F_Schlick_scalar, Surface};
-use glint::reference::layers::{layered_response, Coat, Layers, SpecularLayer};
+use glint::reference::layers::{layered_response, Coat, Layers, SheenLayer, SpecularLayer};
 use glint::reference::quadrature::integrate_about_mirror;
 use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
-use glint::scene::{Clearcoat, Specular};
+use glint::scene::{Clearcoat, Sheen, Specular};
 use glint::{BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap};
 
 fn lights() -> Vec<(&'static str, Light)> {
@@ -58,6 +58,28 @@ fn layered_materials() -> Vec<(&'static str, Material)> {
             Material { specular: Some(Specular { factor: 0.5, ..Default::default() }), roughness: 0.3, ..base.clone() },
         ),
         (
+            "white sheen over dark red",
+            Material {
+                sheen: Some(Sheen { color: Vec3::splat(0.9), roughness: 0.5, ..Default::default() }),
+                ..Material::new("velvet", Vec3::new(0.3, 0.02, 0.03), 0.0, 0.8)
+            },
+        ),
+        (
+            "rough blue sheen",
+            Material {
+                sheen: Some(Sheen { color: Vec3::new(0.2, 0.4, 1.0), roughness: 1.0, ..Default::default() }),
+                ..base.clone()
+            },
+        ),
+        (
+            "smooth sheen under a coat",
+            Material {
+                sheen: Some(Sheen { color: Vec3::new(1.0, 0.8, 0.3), roughness: 0.15, ..Default::default() }),
+                clearcoat: coat(0.6, 0.2),
+                ..base.clone()
+            },
+        ),
+        (
             "specular and coat",
             Material {
                 specular: Some(Specular { factor: 0.7, color: Vec3::new(1.0, 0.5, 2.0), ..Default::default() }),
@@ -85,7 +107,7 @@ fn layered_spheres_match_the_oracle() {
             let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
             let e = compare(&gpu, &oracle);
             // Negative control: the same sphere without its layers must not pass.
-            let core = Material { clearcoat: None, specular: None, ..material.clone() };
+            let core = Material { clearcoat: None, specular: None, sheen: None, ..material.clone() };
             let plain = render_sphere(&sphere, &core, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
             let control = compare(&gpu, &plain);
             println!(
@@ -126,10 +148,17 @@ fn layered_directional_albedo_stays_within_the_core_bound() {
             let roughness = 0.05 + 0.95 * j as f64 / 7.0;
             let surface = Surface { normal: DVec3::Z, base_color: DVec3::ONE, metallic: 0.0, roughness, f0: 0.04 };
             let bound = 1.0 + F_Schlick_scalar(0.04, n_dot_v) + 1e-3;
-            for (coat_roughness, specular) in [(0.1, None), (0.6, Some((0.5, DVec3::new(2.0, 1.0, 0.5))))] {
+            let cases = [
+                (0.1, None, None),
+                (0.6, Some((0.5, DVec3::new(2.0, 1.0, 0.5))), None),
+                (0.3, None, Some(0.5)),
+                (0.8, None, Some(0.1)),
+            ];
+            for (coat_roughness, specular, sheen) in cases {
                 let layers = Layers {
                     coat: Some(Coat { factor: 1.0, roughness: coat_roughness, normal: DVec3::Z }),
                     specular: specular.map(|(weight, color)| SpecularLayer { weight, color }),
+                    sheen: sheen.map(|roughness| SheenLayer { color: DVec3::ONE, roughness }),
                 };
                 let e = albedo(&surface, &layers, n_dot_v);
                 assert!(

@@ -23,9 +23,12 @@ layout(set = 0, binding = BINDING_BAKE_SOURCE) uniform samplerCube environment;
 layout(set = 0, binding = BINDING_BAKE_DESTINATION, rgba16f) uniform writeonly image2DArray prefiltered;
 
 layout(constant_id = SPEC_PREFILTER_QUADRATURE) const bool QUADRATURE = false;
+// KHR_materials_sheen's cube: the same quadrature weighted by the Charlie distribution
+// (Estevez & Kulla 2017) at every level; its lobe is never a mirror.
+layout(constant_id = SPEC_PREFILTER_CHARLIE) const bool CHARLIE = false;
 
 vec3 prefilter_quadrature(vec3 n, float alpha) {
-    uint source = uint(IRRADIANCE_SOURCE_SIZE);
+    uint source = CHARLIE ? uint(SHEEN_SOURCE_SIZE) : uint(IRRADIANCE_SOURCE_SIZE);
     float lod = log2(float(textureSize(environment, 0).x) / float(source));
     vec3 sum = vec3(0.0);
     float weight = 0.0;
@@ -36,7 +39,8 @@ vec3 prefilter_quadrature(vec3 n, float alpha) {
                 float NoL = dot(n, l);
                 if (NoL > 0.0) {
                     vec3 h = normalize(n + l);
-                    float w = D_GGX(dot(n, h), alpha) * NoL * cube_texel_solid_angle(ivec2(x, y), source);
+                    float d = CHARLIE ? D_Charlie(dot(n, h), alpha) : D_GGX(dot(n, h), alpha);
+                    float w = d * NoL * cube_texel_solid_angle(ivec2(x, y), source);
                     sum += textureLod(environment, l, lod).rgb * w;
                     weight += w;
                 }
@@ -53,6 +57,11 @@ void main() {
         return;
     }
     vec3 n = cube_direction(uint(id.z), id.xy, size);
+    if (CHARLIE) {
+        float roughness = max(bake.roughness, MIN_SHEEN_ROUGHNESS);
+        imageStore(prefiltered, id, vec4(prefilter_quadrature(n, roughness * roughness), 1.0));
+        return;
+    }
     if (bake.roughness <= 0.0) {
         // The mirror level: the environment itself, from the level of matching resolution.
         float lod = max(0.5 * log2((4.0 * PI / (6.0 * float(size * size))) / bake.source_texel_solid_angle), 0.0);

@@ -15,6 +15,8 @@ layout(set = SET_FRAME, binding = BINDING_LIGHTS, std430) readonly buffer LightB
 layout(set = SET_FRAME, binding = BINDING_IRRADIANCE) uniform samplerCube irradiance_map;
 layout(set = SET_FRAME, binding = BINDING_PREFILTERED) uniform samplerCube prefiltered_map;
 layout(set = SET_FRAME, binding = BINDING_BRDF_LUT) uniform sampler2D brdf_lut;
+layout(set = SET_FRAME, binding = BINDING_SHEEN_PREFILTERED) uniform samplerCube sheen_map;
+layout(set = SET_FRAME, binding = BINDING_SHEEN_LUT) uniform sampler2D sheen_lut;
 
 layout(set = SET_FRAME, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
@@ -29,6 +31,8 @@ layout(set = SET_MATERIAL, binding = BINDING_CLEARCOAT_ROUGHNESS_TEXTURE) unifor
 layout(set = SET_MATERIAL, binding = BINDING_CLEARCOAT_NORMAL_TEXTURE) uniform sampler2D clearcoat_normal_texture;
 layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_TEXTURE) uniform sampler2D specular_texture;
 layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_COLOR_TEXTURE) uniform sampler2D specular_color_texture;
+layout(set = SET_MATERIAL, binding = BINDING_SHEEN_COLOR_TEXTURE) uniform sampler2D sheen_color_texture;
+layout(set = SET_MATERIAL, binding = BINDING_SHEEN_ROUGHNESS_TEXTURE) uniform sampler2D sheen_roughness_texture;
 
 layout(set = SET_FRAME, binding = BINDING_INSTANCES, std430) readonly buffer InstanceBlock {
     GpuInstance instances[];

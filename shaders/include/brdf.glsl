@@ -51,4 +51,17 @@ float F_Schlick(float f0, float VoH) {
 // Lambertian diffuse, 1/π (albedo applied by the caller).
 float Fd_Lambert() { return 1.0 / PI; }
 
+// KHR_materials_sheen's distribution. Estevez & Kulla 2017, "Production Friendly Microfacet
+// Sheen BRDF": D = (2 + 1/α)·sin(θh)^(1/α) / 2π.
+float D_Charlie(float NoH, float alpha) {
+    float inv_alpha = 1.0 / alpha;
+    return (2.0 + inv_alpha) * pow(max(1.0 - NoH * NoH, 0.0), 0.5 * inv_alpha) / (2.0 * PI);
+}
+
+// The sheen visibility of Neubelt & Pettineo 2013 ("Crafting a Next-Gen Material Pipeline for
+// The Order: 1886"): 1 / (4 (N·L + N·V − N·L N·V)).
+float V_Neubelt(float NoV, float NoL) {
+    return 1.0 / (4.0 * (NoL + NoV - NoL * NoV));
+}
+
 #endif

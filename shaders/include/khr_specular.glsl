@@ -21,8 +21,6 @@ DielectricSpecular dielectric_specular(float f0_ior, vec3 color, float weight) {
     return DielectricSpecular(min(f0_ior * color, vec3(1.0)) * weight, weight);
 }
 
-float max3(vec3 v) { return max(v.x, max(v.y, v.z)); }
-
 // brdf_khronos with the extension's dielectric Fresnel.
 vec3 brdf_khronos_specular(Surface s, DielectricSpecular d, vec3 V, vec3 L) {
     vec3 H = normalize(V + L);

@@ -23,6 +23,8 @@ const uint TEX_CLEARCOAT_ROUGHNESS = 6u;
 const uint TEX_CLEARCOAT_NORMAL = 7u;
 const uint TEX_SPECULAR = 8u;
 const uint TEX_SPECULAR_COLOR = 9u;
+const uint TEX_SHEEN_COLOR = 10u;
+const uint TEX_SHEEN_ROUGHNESS = 11u;
 
 // Both UV sets and their screen-space derivatives.
 struct UvFrame {

@@ -60,7 +60,8 @@ struct GpuMaterial {
     uvec4 tex_coords[3];    // UV set of texture slot i (TEX_*) at [i / 4][i % 4]
     vec4 clearcoat;         // KHR_materials_clearcoat: x factor, y perceptual roughness, z normal scale
     vec4 specular;          // KHR_materials_specular: rgb colour factor, a strength factor
-    vec4 uv_transforms[20];
+    vec4 sheen;             // KHR_materials_sheen: rgb colour factor, a perceptual roughness factor
+    vec4 uv_transforms[24];
 };
 
 #endif

@@ -5,6 +5,10 @@
 //! - KHR_materials_clearcoat, "Clearcoat": `blend = clearcoat · fresnel(0.04, N_c·V)`,
 //!   `f = f_base·(1 − blend) + f_coat·blend`, the coat a GGX lobe `D·V` at the coat normal and
 //!   roughness. Each lobe carries its own cosine (the coat's N_c·L, the base's N·L).
+//! - KHR_materials_sheen: `f = sheenColor·D_Charlie·V_sheen + f_base·min(1 − max(sheenColor)·E(N·V),
+//!   1 − max(sheenColor)·E(N·L))`, D_Charlie from Estevez & Kulla 2017, V_sheen the
+//!   Neubelt–Pettineo visibility, E the sheen lobe's directional albedo (integrated here). The
+//!   order from the top: coat, sheen, base.
 
 #![allow(non_snake_case)] // names follow the specifications' notation
 
@@ -33,11 +37,77 @@ pub struct SpecularLayer {
     pub color: DVec3,
 }
 
+/// KHR_materials_sheen inputs at a surface point.
+#[derive(Clone, Copy, Debug)]
+pub struct SheenLayer {
+    /// sheenColorFactor × texture (linear).
+    pub color: DVec3,
+    /// Perceptual sheen roughness, clamped to [MIN_SHEEN_ROUGHNESS, 1].
+    pub roughness: f64,
+}
+
 /// The extensions present at a surface point.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Layers {
     pub coat: Option<Coat>,
     pub specular: Option<SpecularLayer>,
+    pub sheen: Option<SheenLayer>,
+}
+
+/// Estevez & Kulla 2017: D = (2 + 1/α)·sin(θh)^(1/α) / 2π.
+pub fn D_Charlie(NoH: f64, alpha: f64) -> f64 {
+    let inv = 1.0 / alpha;
+    (2.0 + inv) * (1.0 - NoH * NoH).max(0.0).powf(0.5 * inv) / (2.0 * std::f64::consts::PI)
+}
+
+/// Neubelt & Pettineo 2013: 1 / (4 (N·L + N·V − N·L·N·V)).
+pub fn V_Neubelt(NoV: f64, NoL: f64) -> f64 {
+    1.0 / (4.0 * (NoL + NoV - NoL * NoV))
+}
+
+/// E(μ): ∫ D_Charlie·V_Neubelt·(n·l) dω over the hemisphere for a view at n·v = μ, by a
+/// midpoint rule (256 × 128 over θ and half the azimuths, the integrand being even in φ).
+pub fn sheen_albedo(mu: f64, roughness: f64) -> f64 {
+    sheen_albedo_with(mu, roughness, (256, 128))
+}
+
+/// `sheen_albedo` from a table of 1,025 values of μ per roughness, integrated once each
+/// (128 × 64 nodes) and interpolated linearly: what the per-pixel oracle uses.
+pub fn sheen_albedo_tabulated(mu: f64, roughness: f64) -> f64 {
+    use std::cell::RefCell;
+    use std::collections::HashMap;
+    const POINTS: usize = 1025;
+    thread_local!(static TABLES: RefCell<HashMap<u64, Vec<f64>>> = RefCell::new(HashMap::new()));
+    TABLES.with(|tables| {
+        let mut tables = tables.borrow_mut();
+        let table = tables.entry(roughness.to_bits()).or_insert_with(|| {
+            (0..POINTS)
+                .map(|i| sheen_albedo_with((i as f64 / (POINTS - 1) as f64).max(1e-4), roughness, (128, 64)))
+                .collect()
+        });
+        let x = mu.clamp(0.0, 1.0) * (POINTS - 1) as f64;
+        let i = (x.floor() as usize).min(POINTS - 2);
+        let t = x - i as f64;
+        table[i] * (1.0 - t) + table[i + 1] * t
+    })
+}
+
+fn sheen_albedo_with(mu: f64, roughness: f64, (nt, np): (usize, usize)) -> f64 {
+    use std::f64::consts::PI;
+    let alpha = roughness * roughness;
+    let v = DVec3::new((1.0 - mu * mu).max(0.0).sqrt(), 0.0, mu);
+    let (dt, dp) = (0.5 * PI / nt as f64, PI / np as f64);
+    let mut sum = 0.0;
+    for i in 0..nt {
+        let theta = (i as f64 + 0.5) * dt;
+        for j in 0..np {
+            let phi = (j as f64 + 0.5) * dp;
+            let l = DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+            let h = (v + l).normalize();
+            sum += D_Charlie(h.z, alpha) * V_Neubelt(mu.max(1e-4), l.z) * l.z * theta.sin();
+        }
+    }
+    2.0 * sum * dt * dp
 }
 
 fn max3(v: DVec3) -> f64 {
@@ -76,7 +146,7 @@ pub fn coat_blend(coat: &Coat, v: DVec3) -> f64 {
 /// (KHR_materials_specular applies to the Khronos one).
 pub fn layered_response(variant: BrdfVariant, s: &Surface, layers: &Layers, v: DVec3, l: DVec3) -> DVec3 {
     let n_dot_l = s.normal.dot(l);
-    let base = if n_dot_l <= 0.0 {
+    let mut base = if n_dot_l <= 0.0 {
         DVec3::ZERO
     } else {
         let f = match (layers.specular, variant) {
@@ -85,6 +155,19 @@ pub fn layered_response(variant: BrdfVariant, s: &Surface, layers: &Layers, v: D
         };
         f * n_dot_l
     };
+    if let Some(sheen) = layers.sheen {
+        if n_dot_l > 0.0 {
+            let n_dot_v = s.normal.dot(v).max(1e-4);
+            let m = max3(sheen.color);
+            let scaling = (1.0 - m * sheen_albedo_tabulated(n_dot_v, sheen.roughness))
+                .min(1.0 - m * sheen_albedo_tabulated(n_dot_l, sheen.roughness));
+            let h = (v + l).normalize();
+            let lobe = D_Charlie(s.normal.dot(h).clamp(0.0, 1.0), sheen.roughness * sheen.roughness)
+                * V_Neubelt(n_dot_v, n_dot_l)
+                * n_dot_l;
+            base = base * scaling + sheen.color * lobe;
+        }
+    }
     let Some(coat) = layers.coat else { return base };
     let blend = coat_blend(&coat, v);
     let nc_dot_l = coat.normal.dot(l);
@@ -116,6 +199,7 @@ mod tests {
         let neutral = Layers {
             coat: Some(Coat { factor: 0.0, roughness: 0.3, normal: DVec3::Z }),
             specular: Some(SpecularLayer { weight: 1.0, color: DVec3::ONE }),
+            sheen: Some(SheenLayer { color: DVec3::ZERO, roughness: 0.5 }),
         };
         let layered = layered_response(BrdfVariant::Khronos, &s, &neutral, v, l);
         assert!((layered - core).abs().max_element() < 1e-12, "{layered} vs {core}");
@@ -124,5 +208,27 @@ mod tests {
         let diffuse = s.base_color * Fd_Lambert() * s.normal.dot(l);
         let got = layered_response(BrdfVariant::Khronos, &s, &none, v, l);
         assert!((got - diffuse).abs().max_element() < 1e-12);
+    }
+
+    #[test]
+    fn charlie_is_a_normalised_distribution_and_the_sheen_albedo_is_below_one() {
+        use std::f64::consts::PI;
+        // ∫ D(h)(n·h) dω_h = 1 (Estevez & Kulla's normalisation), by a midpoint rule in θ.
+        for roughness in [0.07f64, 0.3, 0.6, 1.0] {
+            let alpha = roughness * roughness;
+            let n = 20_000;
+            let dt = 0.5 * PI / n as f64;
+            let integral: f64 = (0..n)
+                .map(|i| {
+                    let t = (i as f64 + 0.5) * dt;
+                    D_Charlie(t.cos(), alpha) * t.cos() * t.sin() * dt * 2.0 * PI
+                })
+                .sum();
+            assert!((integral - 1.0).abs() < 1e-3, "roughness {roughness}: {integral}");
+            for mu in [0.1, 0.5, 1.0] {
+                let e = sheen_albedo(mu, roughness);
+                assert!(e > 0.0 && e < 1.0, "E({mu}, {roughness}) = {e}");
+            }
+        }
     }
 }

@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::brdf::{clamp_roughness, Surface};
-use super::layers::{Coat, Layers, SpecularLayer};
+use super::layers::{Coat, Layers, SheenLayer, SpecularLayer};
 use super::lights::shade_layered;
 use crate::scene::{Camera, Light, Material};
 use crate::settings::BrdfVariant;
@@ -104,6 +104,10 @@ pub fn render_sphere(
                     specular: material
                         .specular
                         .map(|s| SpecularLayer { weight: s.factor as f64, color: s.color.as_dvec3() }),
+                    sheen: material.sheen.map(|s| SheenLayer {
+                        color: s.color.as_dvec3(),
+                        roughness: (s.roughness as f64).clamp(crate::shader_interface::MIN_SHEEN_ROUGHNESS as f64, 1.0),
+                    }),
                 };
                 let v = -direction;
                 let base = shade_layered(variant, &surface(normal), &layers, position, v, lights);

@@ -24,6 +24,9 @@ pub struct Environment {
     /// = level / (levels − 1)).
     pub prefiltered: Image,
     luts: [Image; 2],
+    /// KHR_materials_sheen: radiance prefiltered with the Charlie lobe (sheen roughness =
+    /// level / (levels − 1)).
+    pub sheen: Image,
     pub(crate) cube_sampler: Sampler,
     pub(crate) lut_sampler: Sampler,
     /// Whether this is a real environment (false: the black placeholder bound without IBL).
@@ -57,8 +60,10 @@ impl Environment {
         stage("prefilter");
         let luts = [brdf_lut::bake(device, BrdfVariant::Khronos)?, brdf_lut::bake(device, BrdfVariant::Seed)?];
         stage("BRDF LUTs");
+        let sheen = prefilter::bake_sheen(device, &cube, Access::FRAGMENT_SAMPLED)?;
+        stage("sheen");
         let (cube_sampler, lut_sampler) = Self::samplers(device)?;
-        Ok(Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: true })
+        Ok(Self { irradiance, prefiltered, luts, sheen, cube_sampler, lut_sampler, enabled: true })
     }
 
     /// The baked set from `cache_dir` when a valid entry exists, else baked (and stored there).
@@ -79,6 +84,7 @@ impl Environment {
             ("prefiltered", cube(si::PREFILTER_SIZE).full_mips()),
             ("lut-khronos", lut_desc),
             ("lut-seed", lut_desc),
+            ("sheen", cube(si::SHEEN_PREFILTER_SIZE).full_mips()),
         ];
         let mut loaded = Vec::new();
         for (name, desc) in entries {
@@ -89,25 +95,29 @@ impl Environment {
         }
         if loaded.len() == entries.len() {
             let mut it = loaded.into_iter();
-            let (irradiance, prefiltered) = (it.next().expect("4 entries"), it.next().expect("4 entries"));
-            let luts = [it.next().expect("4 entries"), it.next().expect("4 entries")];
+            let mut next = || it.next().expect("one image per entry");
+            let (irradiance, prefiltered) = (next(), next());
+            let luts = [next(), next()];
+            let sheen = next();
             let (cube_sampler, lut_sampler) = Self::samplers(device)?;
             log::info!("IBL set loaded from the cache ({key:016x})");
-            return Ok((Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: true }, true));
+            let environment = Self { irradiance, prefiltered, luts, sheen, cube_sampler, lut_sampler, enabled: true };
+            return Ok((environment, true));
         }
         let environment = Self::bake(device, image)?;
         environment.store(device, &|name| cache::path(dir, key, name))?;
         Ok((environment, false))
     }
 
-    /// Writes the four baked images as KTX2 files at `path(name)` (irradiance, prefiltered,
-    /// lut-khronos, lut-seed).
+    /// Writes the baked images as KTX2 files at `path(name)` (irradiance, prefiltered,
+    /// lut-khronos, lut-seed, sheen).
     pub fn store(&self, device: &Arc<Device>, path: &dyn Fn(&str) -> std::path::PathBuf) -> Result<()> {
         let access = Access::FRAGMENT_SAMPLED;
         cache::store(device, &self.irradiance, access, &path("irradiance"))?;
         cache::store(device, &self.prefiltered, access, &path("prefiltered"))?;
         cache::store(device, &self.luts[0], access, &path("lut-khronos"))?;
-        cache::store(device, &self.luts[1], access, &path("lut-seed"))
+        cache::store(device, &self.luts[1], access, &path("lut-seed"))?;
+        cache::store(device, &self.sheen, access, &path("sheen"))
     }
 
     /// Black 1×1 cubes and a zero LUT: what set 0 binds when the frame has no IBL.
@@ -137,9 +147,10 @@ impl Environment {
             Ok(image)
         };
         let luts = [lut("no LUT", &mut uploader)?, lut("no LUT", &mut uploader)?];
+        let sheen = black_cube("no sheen", &mut uploader)?;
         uploader.finish()?;
         let (cube_sampler, lut_sampler) = Self::samplers(device)?;
-        Ok(Self { irradiance, prefiltered, luts, cube_sampler, lut_sampler, enabled: false })
+        Ok(Self { irradiance, prefiltered, luts, sheen, cube_sampler, lut_sampler, enabled: false })
     }
 
     /// (cube sampler, LUT sampler).

@@ -260,6 +260,11 @@ impl GpuScene {
         self.retired.borrow_mut().begin_frame(slot);
     }
 
+    /// Whether any of its materials uses one of the `MATERIAL_FEATURE_*` bits in `features`.
+    pub(crate) fn uses_features(&self, features: u32) -> bool {
+        self.materials.iter().flatten().any(|m| m.features & features != 0)
+    }
+
     /// World-space bounds of everything drawn (at rest for skinned and morphed instances).
     pub fn bounds(&self) -> Aabb {
         self.draws.iter().fold(Aabb::EMPTY, |b, d| b.union(&d.world_bounds))

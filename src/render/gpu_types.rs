@@ -90,9 +90,10 @@ pub struct GpuMaterial {
     pub tex_coords: [[u32; 4]; 3],
     pub clearcoat: [f32; 4],
     pub specular: [f32; 4],
-    pub uv_transforms: [[f32; 4]; 20],
+    pub sheen: [f32; 4],
+    pub uv_transforms: [[f32; 4]; 24],
 }
-const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 464);
+const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 544);
 
 impl GpuMaterial {
     /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
@@ -104,13 +105,16 @@ impl GpuMaterial {
         if m.specular.is_some() {
             features |= si::MATERIAL_FEATURE_SPECULAR;
         }
+        if m.sheen.is_some() {
+            features |= si::MATERIAL_FEATURE_SHEEN;
+        }
         features
     }
 }
 
 impl From<&Material> for GpuMaterial {
     fn from(m: &Material) -> Self {
-        let mut uv_transforms = [[0.0; 4]; 20];
+        let mut uv_transforms = [[0.0; 4]; 24];
         let mut tex_coords = [[0u32; 4]; 3];
         for (i, (_, slot)) in m.texture_slots().iter().enumerate() {
             let matrix = slot.map(|t| t.transform.matrix()).unwrap_or(glam::Mat3::IDENTITY);
@@ -121,6 +125,7 @@ impl From<&Material> for GpuMaterial {
         }
         let coat = m.clearcoat.unwrap_or_default();
         let specular = m.specular.unwrap_or_default();
+        let sheen = m.sheen.unwrap_or_default();
         let mut flags = 0;
         if m.unlit {
             flags |= si::MATERIAL_UNLIT;
@@ -151,6 +156,7 @@ impl From<&Material> for GpuMaterial {
             tex_coords,
             clearcoat: [coat.factor, coat.roughness, coat.normal_scale, 0.0],
             specular: [specular.color.x, specular.color.y, specular.color.z, specular.factor],
+            sheen: [sheen.color.x, sheen.color.y, sheen.color.z, sheen.roughness],
             uv_transforms,
         }
     }

@@ -66,6 +66,11 @@ pub struct Renderer {
     last_record_ms: f64,
     /// Per slot: frame targets replaced while that slot's frame was recorded.
     retired: Vec<Vec<FrameTargets>>,
+    /// KHR_materials_sheen's albedo LUT E(N·V, sheen roughness): independent of the
+    /// environment, baked the first time a scene with a sheen material is drawn; a 1×1 zero
+    /// LUT is bound until then.
+    sheen_lut: Option<Arc<Image>>,
+    no_sheen_lut: Image,
     /// The IBL set the forward pass binds (the black placeholder when there is none).
     environment: Arc<Environment>,
     placeholder_environment: Arc<Environment>,
@@ -92,6 +97,12 @@ impl Renderer {
                 (si::BINDING_BRDF_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
                 (si::BINDING_INSTANCES, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::VERTEX),
                 (si::BINDING_MATERIALS, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::FRAGMENT),
+                (
+                    si::BINDING_SHEEN_PREFILTERED,
+                    vk::DescriptorType::COMBINED_IMAGE_SAMPLER,
+                    vk::ShaderStageFlags::FRAGMENT,
+                ),
+                (si::BINDING_SHEEN_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
             ],
             "frame set layout",
         )?;
@@ -105,7 +116,18 @@ impl Renderer {
         let tonemap = TonemapPass::new(device)?;
         let slots = (0..FRAMES_IN_FLIGHT).map(|i| FrameSlot::new(device, i)).collect::<Result<Vec<_>>>()?;
         let placeholder_environment = Arc::new(Environment::placeholder(device)?);
+        let no_sheen_lut = Image::new(
+            device,
+            ImageDesc::d2(1, 1, ibl::brdf_lut::FORMAT)
+                .usage(vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST),
+            "no sheen LUT",
+        )?;
+        let mut uploader = Uploader::new(device);
+        uploader.image(&no_sheen_lut, &[0u8; 4], Access::FRAGMENT_SAMPLED, "no sheen LUT")?;
+        uploader.finish()?;
         Ok(Self {
+            sheen_lut: None,
+            no_sheen_lut,
             deform: deform::DeformPass::new(device)?,
             forward,
             tonemap,
@@ -289,6 +311,11 @@ impl Renderer {
             self.retired[slot_index].extend(old);
         }
         scene.begin_frame(slot_index);
+        if self.sheen_lut.is_none() && scene.uses_features(si::MATERIAL_FEATURE_SHEEN) {
+            let lut =
+                ibl::brdf_lut::bake_lut(&self.device, shaders::SHEEN_LUT_COMP, &[], si::SHEEN_LUT_SIZE, "sheen LUT")?;
+            self.sheen_lut = Some(Arc::new(lut));
+        }
         let slot = &mut self.slots[slot_index];
         // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
@@ -370,6 +397,16 @@ impl Renderer {
                 DescriptorWrite::SampledImage {
                     binding: si::BINDING_BRDF_LUT,
                     image: self.environment.lut(settings.brdf),
+                    sampler: &self.environment.lut_sampler,
+                },
+                DescriptorWrite::SampledImage {
+                    binding: si::BINDING_SHEEN_PREFILTERED,
+                    image: &self.environment.sheen,
+                    sampler: &self.environment.cube_sampler,
+                },
+                DescriptorWrite::SampledImage {
+                    binding: si::BINDING_SHEEN_LUT,
+                    image: self.sheen_lut.as_deref().unwrap_or(&self.no_sheen_lut),
                     sampler: &self.environment.lut_sampler,
                 },
             ],

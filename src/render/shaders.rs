@@ -23,6 +23,7 @@ pub const CUBE_DOWNSAMPLE_COMP: ShaderSource =
 pub const IRRADIANCE_COMP: ShaderSource =
     ShaderSource { name: "ibl/irradiance.comp", spirv: spirv::IBL__IRRADIANCE_COMP };
 
+pub const SHEEN_LUT_COMP: ShaderSource = ShaderSource { name: "ibl/sheen_lut.comp", spirv: spirv::IBL__SHEEN_LUT_COMP };
 pub const PREFILTER_COMP: ShaderSource = ShaderSource { name: "ibl/prefilter.comp", spirv: spirv::IBL__PREFILTER_COMP };
 
 pub const DEFORM_COMP: ShaderSource = ShaderSource { name: "deform.comp", spirv: spirv::DEFORM_COMP };

@@ -93,6 +93,29 @@ pub struct Material {
     pub clearcoat: Option<Clearcoat>,
     /// KHR_materials_specular: the strength and colour of the dielectric specular reflection.
     pub specular: Option<Specular>,
+    /// KHR_materials_sheen: a retro-reflective fabric lobe over the material.
+    pub sheen: Option<Sheen>,
+}
+
+/// KHR_materials_sheen: the Charlie sheen lobe (Estevez & Kulla 2017) added over the base
+/// material, which it scales down by the sheen's directional albedo.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sheen {
+    /// Linear RGB sheen colour (`sheenColorFactor`), × `color_texture`. Black: no sheen.
+    pub color: Vec3,
+    /// `sheenColorTexture`: sRGB, scales `color`.
+    pub color_texture: Option<TextureRef>,
+    /// Perceptual sheen roughness (`sheenRoughnessFactor`), × `roughness_texture`'s alpha.
+    pub roughness: f32,
+    /// `sheenRoughnessTexture`: alpha channel scales `roughness`.
+    pub roughness_texture: Option<TextureRef>,
+}
+
+impl Default for Sheen {
+    /// The extension's defaults: black (no sheen), smooth.
+    fn default() -> Self {
+        Self { color: Vec3::ZERO, color_texture: None, roughness: 0.0, roughness_texture: None }
+    }
 }
 
 /// KHR_materials_clearcoat: a GGX coat of IOR 1.5 over the base material, which it attenuates
@@ -170,6 +193,7 @@ impl Default for Material {
             ior: 1.5,
             clearcoat: None,
             specular: None,
+            sheen: None,
         }
     }
 }
@@ -190,6 +214,7 @@ impl Material {
     pub fn texture_slots(&self) -> [(TextureSlot, Option<TextureRef>); TextureSlot::COUNT] {
         let coat = self.clearcoat.unwrap_or_default();
         let specular = self.specular.unwrap_or_default();
+        let sheen = self.sheen.unwrap_or_default();
         [
             (TextureSlot::BaseColor, self.base_color_texture),
             (TextureSlot::MetallicRoughness, self.metallic_roughness_texture),
@@ -201,6 +226,8 @@ impl Material {
             (TextureSlot::ClearcoatNormal, coat.normal_texture),
             (TextureSlot::Specular, specular.texture),
             (TextureSlot::SpecularColor, specular.color_texture),
+            (TextureSlot::SheenColor, sheen.color_texture),
+            (TextureSlot::SheenRoughness, sheen.roughness_texture),
         ]
     }
 
@@ -218,6 +245,8 @@ impl Material {
             TextureSlot::ClearcoatNormal => &mut self.clearcoat.as_mut()?.normal_texture,
             TextureSlot::Specular => &mut self.specular.as_mut()?.texture,
             TextureSlot::SpecularColor => &mut self.specular.as_mut()?.color_texture,
+            TextureSlot::SheenColor => &mut self.sheen.as_mut()?.color_texture,
+            TextureSlot::SheenRoughness => &mut self.sheen.as_mut()?.roughness_texture,
         })
     }
 
@@ -240,6 +269,9 @@ impl Material {
         }
         if self.specular.is_some() {
             used.push("KHR_materials_specular");
+        }
+        if self.sheen.is_some() {
+            used.push("KHR_materials_sheen");
         }
         used
     }
@@ -268,16 +300,23 @@ pub enum TextureSlot {
     Specular,
     /// KHR_materials_specular colour (sRGB).
     SpecularColor,
+    /// KHR_materials_sheen colour (sRGB).
+    SheenColor,
+    /// KHR_materials_sheen roughness in alpha (linear).
+    SheenRoughness,
 }
 
 impl TextureSlot {
     /// Number of slots.
-    pub const COUNT: usize = 10;
+    pub const COUNT: usize = 12;
 
     /// Whether its texels are sRGB-encoded colour (decoded to linear when sampled); glTF 2.0
     /// §3.9 and each extension say which.
     pub fn is_srgb(self) -> bool {
-        matches!(self, TextureSlot::BaseColor | TextureSlot::Emissive | TextureSlot::SpecularColor)
+        matches!(
+            self,
+            TextureSlot::BaseColor | TextureSlot::Emissive | TextureSlot::SpecularColor | TextureSlot::SheenColor
+        )
     }
 
     /// What the slot is, for messages.
@@ -293,6 +332,8 @@ impl TextureSlot {
             TextureSlot::ClearcoatNormal => "clearcoat normal",
             TextureSlot::Specular => "specular",
             TextureSlot::SpecularColor => "specular colour",
+            TextureSlot::SheenColor => "sheen colour",
+            TextureSlot::SheenRoughness => "sheen roughness",
         }
     }
 }

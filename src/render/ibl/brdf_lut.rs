@@ -21,12 +21,29 @@ pub const FORMAT: vk::Format = vk::Format::R16G16_SFLOAT;
 
 /// Bakes the LUT for `variant`; the image ends in FRAGMENT_SAMPLED. Waits for the GPU.
 pub fn bake(device: &Arc<Device>, variant: BrdfVariant) -> Result<Image> {
-    let size = si::BRDF_LUT_SIZE;
+    bake_lut(
+        device,
+        shaders::BRDF_LUT_COMP,
+        &[(si::SPEC_BRDF_VARIANT, variant.shader_id())],
+        si::BRDF_LUT_SIZE,
+        &format!("BRDF LUT {variant:?}"),
+    )
+}
+
+/// Runs a LUT compute shader (one invocation per texel, writing binding BINDING_LUT_OUTPUT)
+/// into a new `size`² image of `FORMAT`, left in FRAGMENT_SAMPLED. Waits for the GPU.
+pub fn bake_lut(
+    device: &Arc<Device>,
+    shader: crate::gpu::ShaderSource,
+    specialization: &[(u32, u32)],
+    size: u32,
+    name: &str,
+) -> Result<Image> {
     let image = Image::new(
         device,
         ImageDesc::d2(size, size, FORMAT)
             .usage(vk::ImageUsageFlags::STORAGE | vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_SRC),
-        &format!("BRDF LUT {variant:?}"),
+        name,
     )?;
     let storage = ImageView::new(device, &image, FORMAT, (0, 1), vk::ImageUsageFlags::STORAGE, "BRDF LUT storage")?;
     let compute = vk::ShaderStageFlags::COMPUTE;
@@ -36,13 +53,7 @@ pub fn bake(device: &Arc<Device>, variant: BrdfVariant) -> Result<Image> {
         "BRDF LUT set layout",
     )?;
     let layout = PipelineLayout::new(device, &[&set_layout], 0, vk::ShaderStageFlags::empty(), "BRDF LUT layout")?;
-    let pipeline = Pipeline::compute(
-        device,
-        shaders::BRDF_LUT_COMP,
-        &[(si::SPEC_BRDF_VARIANT, variant.shader_id())],
-        &layout,
-        &format!("BRDF LUT {variant:?}"),
-    )?;
+    let pipeline = Pipeline::compute(device, shader, specialization, &layout, name)?;
     let pool = DescriptorPool::new(device, 1, &[(vk::DescriptorType::STORAGE_IMAGE, 1)], "BRDF LUT descriptors")?;
     let set = pool.allocate(&set_layout, "BRDF LUT set")?;
     write_descriptors(device, set, &[DescriptorWrite::StorageView { binding: si::BINDING_LUT_OUTPUT, view: &storage }]);

@@ -14,7 +14,7 @@ use crate::scene::ktx2::{fnv1a, Ktx2Image, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FOR
 use crate::shader_interface as si;
 
 /// Bumped whenever a bake shader or its parameters change meaning.
-const BAKE_VERSION: u32 = 2;
+const BAKE_VERSION: u32 = 3;
 const CHECKSUM_KEY: &str = "glint.checksum";
 
 /// The cache key of an environment's baked set.
@@ -29,6 +29,9 @@ pub fn key(image: &EnvironmentImage) -> u64 {
         si::PREFILTER_QUADRATURE_ROUGHNESS.to_bits(),
         si::BRDF_LUT_SIZE,
         si::BRDF_LUT_SAMPLES,
+        si::SHEEN_PREFILTER_SIZE,
+        si::SHEEN_SOURCE_SIZE,
+        si::MIN_SHEEN_ROUGHNESS.to_bits(),
         image.width,
         image.height,
     ];

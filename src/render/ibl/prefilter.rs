@@ -18,7 +18,24 @@ use crate::render::shaders;
 use crate::shader_interface as si;
 
 pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access: Access) -> Result<Image> {
-    let size = si::PREFILTER_SIZE;
+    bake(device, environment, final_access, Lobe::Ggx)
+}
+
+/// KHR_materials_sheen's cube: SHEEN_PREFILTER_SIZE² faces, every level by quadrature over the
+/// Charlie distribution at sheen roughness level / (levels − 1).
+pub fn bake_sheen(device: &Arc<Device>, environment: &Image, final_access: Access) -> Result<Image> {
+    bake(device, environment, final_access, Lobe::Charlie)
+}
+
+/// Which distribution a cube is prefiltered with.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Lobe {
+    Ggx,
+    Charlie,
+}
+
+fn bake(device: &Arc<Device>, environment: &Image, final_access: Access, lobe: Lobe) -> Result<Image> {
+    let size = if lobe == Lobe::Charlie { si::SHEEN_PREFILTER_SIZE } else { si::PREFILTER_SIZE };
     let prefiltered = Image::new(
         device,
         ImageDesc::cube(size, CUBE_FORMAT)
@@ -38,8 +55,9 @@ pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access:
             "prefiltered level",
         )?);
     }
-    let sampled = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 0)])?;
-    let quadrature = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 1)])?;
+    let charlie = (si::SPEC_PREFILTER_CHARLIE, (lobe == Lobe::Charlie) as u32);
+    let sampled = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 0), charlie])?;
+    let quadrature = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 1), charlie])?;
     let sampler = cube_sampler(device)?;
     let pool = bake_pool(device, levels)?;
     submit_and_wait(device, "prefilter bake", |cmd| {
@@ -62,7 +80,8 @@ pub fn bake_prefiltered(device: &Arc<Device>, environment: &Image, final_access:
                 destination: &views[level as usize],
             };
             let groups = [edge.div_ceil(si::COMPUTE_TILE), edge.div_ceil(si::COMPUTE_TILE), 6];
-            let pass = if roughness >= si::PREFILTER_QUADRATURE_ROUGHNESS { &quadrature } else { &sampled };
+            let by_quadrature = lobe == Lobe::Charlie || roughness >= si::PREFILTER_QUADRATURE_ROUGHNESS;
+            let pass = if by_quadrature { &quadrature } else { &sampled };
             pass.record(cmd, &pool, io, constants, groups)?;
         }
         image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::COMPUTE_WRITE, final_access)]);

@@ -1,12 +1,12 @@
 //! The KHR material extensions read from a material's raw JSON (the `gltf` crate types only a
-//! few of them): KHR_materials_clearcoat and KHR_materials_specular. Factors outside their
+//! few of them): KHR_materials_clearcoat, KHR_materials_specular and KHR_materials_sheen. Factors outside their
 //! range are clamped with a warning naming the material; a texture that did not load leaves
 //! its factor alone, with a warning.
 
 use glam::{Vec2, Vec3};
 use gltf::json::Value;
 
-use crate::scene::material::{Clearcoat, Specular, TextureRef, UvTransform};
+use crate::scene::material::{Clearcoat, Sheen, Specular, TextureRef, UvTransform};
 
 /// What reading one material's extensions needs: the texture map and where warnings go.
 pub struct Reader<'a> {
@@ -116,6 +116,19 @@ impl Reader<'_> {
             texture,
             color: self.color(ext, NAME, "specularColorFactor", Vec3::ONE, (0.0, f32::MAX)),
             color_texture,
+        }
+    }
+
+    /// KHR_materials_sheen (its README, "Properties").
+    pub fn sheen(&mut self, ext: &Value) -> Sheen {
+        const NAME: &str = "KHR_materials_sheen";
+        let (color_texture, _) = self.texture(ext, NAME, "sheenColorTexture");
+        let (roughness_texture, _) = self.texture(ext, NAME, "sheenRoughnessTexture");
+        Sheen {
+            color: self.color(ext, NAME, "sheenColorFactor", Vec3::ZERO, (0.0, 1.0)),
+            color_texture,
+            roughness: self.number(ext, NAME, "sheenRoughnessFactor", 0.0, (0.0, 1.0)),
+            roughness_texture,
         }
     }
 }

@@ -95,6 +95,7 @@ void main() {
         vec3 emitted = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
         vec3 punctual = vec3(0.0);
         vec3 coat_punctual = vec3(0.0);
+        vec3 sheen_term = vec3(0.0);  // DEBUG_VIEW_SHEEN
         for (uint i = 0u; i < frame.light_count; ++i) {
             vec3 L;
             vec3 incident = light_incident(lights[i], in_world_position, L);
@@ -108,7 +109,9 @@ void main() {
                 punctual += f_base * incident * NoL;
             }
             if (SHEEN) {
-                punctual += sheen_punctual(sheen, s.normal, V, L) * incident;
+                vec3 lobe = sheen_punctual(sheen, s.normal, V, L) * incident;
+                punctual += lobe;
+                sheen_term += lobe;
             }
             if (CLEARCOAT) {
                 coat_punctual += clearcoat_punctual(coat, V, L) * incident;
@@ -125,14 +128,18 @@ void main() {
             }
             if (SHEEN) {
                 float keep = 1.0 - max3(sheen.color) * sheen_albedo_v;
+                vec3 sheen_light = sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
+                sheen_term += sheen_light;
                 ibl.diffuse *= keep;
-                ibl.specular = ibl.specular * keep + sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
+                ibl.specular = ibl.specular * keep + sheen_light;
                 ibl.lambert *= keep;
             }
         }
+        vec3 coat_term = vec3(0.0);
         if (CLEARCOAT) {
             // The coat over everything below it, emission included: each base term keeps 1 − w.
             float w = clearcoat_blend(coat, V);
+            coat_term = (coat_punctual + coat_ibl) * w;
             emitted *= 1.0 - w;
             punctual = punctual * (1.0 - w) + coat_punctual * w;
             ibl.diffuse *= 1.0 - w;
@@ -150,10 +157,13 @@ void main() {
             case DEBUG_VIEW_SPECULAR: radiance = ibl.specular; break;
             case DEBUG_VIEW_LIGHTS: radiance = punctual; break;
             case DEBUG_VIEW_IBL: radiance = ibl.diffuse + ibl.specular; break;
+            case DEBUG_VIEW_CLEARCOAT: radiance = coat_term; break;
+            case DEBUG_VIEW_SHEEN: radiance = sheen_term; break;
             default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }
     }
     // Material data views are shown as values, not scaled by exposure.
-    float exposure = frame.debug_view >= DEBUG_VIEW_FIRST_DATA ? 1.0 : frame.exposure;
+    bool data_view = frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA;
+    float exposure = data_view ? 1.0 : frame.exposure;
     out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

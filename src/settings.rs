@@ -78,6 +78,10 @@ pub enum DebugView {
     Occlusion,
     /// Emitted radiance (factor × texture × strength).
     Emissive,
+    /// KHR_materials_clearcoat's reflection (punctual + IBL, weighted by the coat's blend).
+    Clearcoat,
+    /// KHR_materials_sheen's lobe (punctual + IBL).
+    Sheen,
 }
 
 impl DebugView {
@@ -95,11 +99,13 @@ impl DebugView {
             DebugView::Roughness => si::DEBUG_VIEW_ROUGHNESS,
             DebugView::Occlusion => si::DEBUG_VIEW_OCCLUSION,
             DebugView::Emissive => si::DEBUG_VIEW_EMISSIVE,
+            DebugView::Clearcoat => si::DEBUG_VIEW_CLEARCOAT,
+            DebugView::Sheen => si::DEBUG_VIEW_SHEEN,
         }
     }
 
     /// Every view, in menu order.
-    pub const ALL: [DebugView; 11] = [
+    pub const ALL: [DebugView; 13] = [
         DebugView::None,
         DebugView::BaseColor,
         DebugView::Normal,
@@ -111,10 +117,12 @@ impl DebugView {
         DebugView::Specular,
         DebugView::Ibl,
         DebugView::Lights,
+        DebugView::Clearcoat,
+        DebugView::Sheen,
     ];
 
     /// Views of material data rather than radiance.
     pub fn is_data(self) -> bool {
-        self.shader_id() >= si::DEBUG_VIEW_FIRST_DATA
+        (si::DEBUG_VIEW_FIRST_DATA..=si::DEBUG_VIEW_LAST_DATA).contains(&self.shader_id())
     }
 }

@@ -142,6 +142,11 @@ pub const DEBUG_VIEW_OCCLUSION: u32 = 9;
 pub const DEBUG_VIEW_EMISSIVE: u32 = 10;
 /// Views at or above this id are material data.
 pub const DEBUG_VIEW_FIRST_DATA: u32 = DEBUG_VIEW_BASE_COLOR;
+pub const DEBUG_VIEW_LAST_DATA: u32 = DEBUG_VIEW_EMISSIVE;
+/// What KHR_materials_clearcoat adds: the coat's reflection (punctual + IBL), blend included.
+pub const DEBUG_VIEW_CLEARCOAT: u32 = 11;
+/// What KHR_materials_sheen adds: the sheen lobe (punctual + IBL).
+pub const DEBUG_VIEW_SHEEN: u32 = 12;
 
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
 pub const BINDING_BAKE_SOURCE: u32 = 0;
@@ -243,6 +248,9 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BRDF_LUT_SAMPLES", BRDF_LUT_SAMPLES),
     ("BINDING_LUT_OUTPUT", BINDING_LUT_OUTPUT),
     ("DEBUG_VIEW_NONE", DEBUG_VIEW_NONE),
+    ("DEBUG_VIEW_LAST_DATA", DEBUG_VIEW_LAST_DATA),
+    ("DEBUG_VIEW_CLEARCOAT", DEBUG_VIEW_CLEARCOAT),
+    ("DEBUG_VIEW_SHEEN", DEBUG_VIEW_SHEEN),
     ("DEBUG_VIEW_DIFFUSE", DEBUG_VIEW_DIFFUSE),
     ("DEBUG_VIEW_SPECULAR", DEBUG_VIEW_SPECULAR),
     ("DEBUG_VIEW_LIGHTS", DEBUG_VIEW_LIGHTS),

@@ -231,6 +231,22 @@ fn info_describes_a_model_and_rejects_bad_files() {
 }
 
 #[test]
+fn info_counts_and_lists_material_extensions() {
+    let model = common::assets().join("models/ClearCoatTest/glTF/ClearCoatTest.gltf");
+    let out = glint(&["info", model.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for expected in [
+        "KHR_materials_clearcoat (supported)",
+        "KHR_materials_clearcoat: 6 of 19 materials",
+        "'Partial_Coated': clearcoat 1.000 × coat texture, roughness 0.030",
+        "'CoatNorm_Coated': clearcoat 1.000, roughness 0.030, normal map (scale 1)",
+    ] {
+        assert!(text.contains(expected), "glint info lacks '{expected}':\n{text}");
+    }
+}
+
+#[test]
 fn bake_writes_readable_ktx2_files() {
     assert_one_sentence_error(&["bake", "no-such-panorama.hdr"], "no-such-panorama.hdr");
     if !have_gpu() {

@@ -173,3 +173,53 @@ fn layered_directional_albedo_stays_within_the_core_bound() {
     }
     println!("largest layered directional albedo {:.4} at N·V {:.3}, roughness {:.3}", worst.0, worst.1, worst.2);
 }
+
+#[test]
+fn clearcoat_and_sheen_debug_views_show_their_lobe_alone() {
+    // Over a base that reflects nothing (black, specular factor 0) the whole oracle image is
+    // the coat's or the sheen's light, so the debug view must match it; the other view of the
+    // same sphere must be black.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
+    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
+    let light = lights()[0].1;
+    let silent = Material {
+        specular: Some(Specular { factor: 0.0, ..Default::default() }),
+        ..Material::new("black", Vec3::ZERO, 0.0, 0.5)
+    };
+    let cases = [
+        (
+            glint::DebugView::Clearcoat,
+            glint::DebugView::Sheen,
+            Material {
+                clearcoat: Some(Clearcoat { factor: 1.0, roughness: 0.2, ..Default::default() }),
+                ..silent.clone()
+            },
+        ),
+        (
+            glint::DebugView::Sheen,
+            glint::DebugView::Clearcoat,
+            Material {
+                sheen: Some(Sheen { color: Vec3::ONE, roughness: 0.4, ..Default::default() }),
+                ..silent.clone()
+            },
+        ),
+    ];
+    for (view, other, material) in cases {
+        let gpu_scene = renderer.upload(&single_sphere(material.clone(), vec![light], 512)).expect("upload");
+        let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
+        let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, debug_view: view, ..Default::default() };
+        renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
+        let e = compare(&renderer.read_back_hdr().expect("read back"), &oracle);
+        println!("{view:?} view: mean {:.3} %, p99 {:.3} %", e.mean * 100.0, e.p99 * 100.0);
+        assert!(e.mean <= 0.005 && e.p99 <= 0.03, "{view:?} view differs from the lobe alone");
+        let settings = FrameSettings { debug_view: other, ..settings };
+        renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
+        let brightest =
+            renderer.read_back_hdr().expect("read back").iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f32::max);
+        assert_eq!(brightest, 0.0, "{other:?} view of a material without that lobe");
+    }
+    common::assert_validation_clean(&device);
+}

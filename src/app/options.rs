@@ -69,6 +69,10 @@ pub enum DebugViewArg {
     Occlusion,
     /// emitted radiance
     Emissive,
+    /// KHR_materials_clearcoat's reflection
+    Clearcoat,
+    /// KHR_materials_sheen's lobe
+    Sheen,
 }
 
 impl From<DebugViewArg> for glint::DebugView {
@@ -85,6 +89,8 @@ impl From<DebugViewArg> for glint::DebugView {
             DebugViewArg::Roughness => glint::DebugView::Roughness,
             DebugViewArg::Occlusion => glint::DebugView::Occlusion,
             DebugViewArg::Emissive => glint::DebugView::Emissive,
+            DebugViewArg::Clearcoat => glint::DebugView::Clearcoat,
+            DebugViewArg::Sheen => glint::DebugView::Sheen,
         }
     }
 }

@@ -69,6 +69,9 @@ pub fn describe(path: &Path, import: &Import) -> String {
     for (name, count) in &per_extension {
         out_line!(out, "    {name}: {count} of {} materials", materials.len());
     }
+    for m in materials.iter().filter(|m| m.clearcoat.is_some() || m.specular.is_some() || m.sheen.is_some()) {
+        out_line!(out, "    '{}': {}", m.name, extension_values(m).join("; "));
+    }
     out_line!(out, "  extensions required {}", r.extensions_required.len());
     for e in &r.extensions_required {
         out_line!(out, "    {e} ({})", support(e));
@@ -78,4 +81,40 @@ pub fn describe(path: &Path, import: &Import) -> String {
         out_line!(out, "    {w}");
     }
     out
+}
+
+/// A material's extension parameters as written (factors, and which textures are set).
+fn extension_values(m: &glint::Material) -> Vec<String> {
+    let texture =
+        |t: Option<glint::scene::TextureRef>, name: &str| t.map_or(String::new(), |_| format!(" × {name} texture"));
+    let mut values = Vec::new();
+    if let Some(c) = m.clearcoat {
+        values.push(format!(
+            "clearcoat {:.3}{}, roughness {:.3}{}{}",
+            c.factor,
+            texture(c.texture, "coat"),
+            c.roughness,
+            texture(c.roughness_texture, "roughness"),
+            c.normal_texture.map_or(String::new(), |_| format!(", normal map (scale {})", c.normal_scale))
+        ));
+    }
+    if let Some(s) = m.specular {
+        values.push(format!(
+            "specular {:.3}{}, colour {:.3?}{}",
+            s.factor,
+            texture(s.texture, "specular"),
+            s.color.to_array(),
+            texture(s.color_texture, "colour")
+        ));
+    }
+    if let Some(s) = m.sheen {
+        values.push(format!(
+            "sheen colour {:.3?}{}, roughness {:.3}{}",
+            s.color.to_array(),
+            texture(s.color_texture, "colour"),
+            s.roughness,
+            texture(s.roughness_texture, "roughness")
+        ));
+    }
+    values
 }

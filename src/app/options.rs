@@ -218,6 +218,10 @@ pub struct FrameOptions {
     #[arg(long, value_name = "N|NAME")]
     pub animation: Option<String>,
 
+    /// KHR_materials_variants: draw the materials of this variant (index or name)
+    #[arg(long, value_name = "N|NAME")]
+    pub variant: Option<String>,
+
     /// Print one JSON line of timings to stdout
     #[arg(long)]
     pub stats: bool,

@@ -72,6 +72,11 @@ pub fn describe(path: &Path, import: &Import) -> String {
     for m in materials.iter().filter(|m| m.clearcoat.is_some() || m.specular.is_some() || m.sheen.is_some()) {
         out_line!(out, "    '{}': {}", m.name, extension_values(m).join("; "));
     }
+    let variants = &import.scene.variants.names;
+    out_line!(out, "  material variants {}", variants.len());
+    for (i, name) in variants.iter().enumerate() {
+        out_line!(out, "    [{i}] {name}");
+    }
     out_line!(out, "  extensions required {}", r.extensions_required.len());
     for e in &r.extensions_required {
         out_line!(out, "    {e} ({})", support(e));

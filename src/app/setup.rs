@@ -90,6 +90,8 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         inspect(&scene);
     }
     let animation = select_animation(&scene, options)?;
+    let mut scene = scene;
+    scene.select_variant(select_variant(&scene, options)?);
     let upload_start = Instant::now();
     let mut gpu_scene = renderer.upload_consuming(scene)?;
     if let (Some(index), Some(time)) = (animation, options.time) {
@@ -161,6 +163,20 @@ fn select_animation(scene: &Scene, options: &FrameOptions) -> Result<Option<usiz
         Some(i) => Ok(Some(i)),
         None if scene.animations.is_empty() => anyhow::bail!("--animation {wanted}: the scene has no animations"),
         None => anyhow::bail!("--animation {wanted}: the scene's animations are {}", names()),
+    }
+}
+
+/// `--variant N|NAME`, checked against the scene's KHR_materials_variants.
+pub fn select_variant(scene: &Scene, options: &FrameOptions) -> Result<Option<usize>> {
+    let Some(wanted) = &options.variant else { return Ok(None) };
+    let names = &scene.variants.names;
+    match scene.variants.find(wanted) {
+        Some(i) => Ok(Some(i)),
+        None if names.is_empty() => anyhow::bail!("--variant {wanted}: the scene has no material variants"),
+        None => anyhow::bail!(
+            "--variant {wanted}: the scene's variants are {}",
+            names.iter().map(|n| format!("'{n}'")).collect::<Vec<_>>().join(", ")
+        ),
     }
 }
 

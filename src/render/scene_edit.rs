@@ -138,6 +138,32 @@ impl GpuScene {
         true
     }
 
+    /// Draws an instance with another material (a KHR_materials_variants switch, a selection
+    /// highlight). Skinned and morphed instances can change material too.
+    pub fn set_instance_material(&mut self, handle: InstanceHandle, material: MaterialHandle) -> Result<()> {
+        let Some(&Some(index)) = self.handles.get(handle.0 as usize) else {
+            return Err(Error::InvalidHandle { kind: "instance" });
+        };
+        let slot = self
+            .materials
+            .get(material.index())
+            .and_then(Option::as_ref)
+            .ok_or(Error::InvalidHandle { kind: "material" })?;
+        let (double_sided, blend, features) = (slot.double_sided, slot.blend, slot.features);
+        let draw = &mut self.draws[index];
+        draw.material = material.index();
+        draw.double_sided = double_sided;
+        draw.blend = blend;
+        draw.features = features;
+        Ok(())
+    }
+
+    /// The mesh an instance draws (`None` for a removed handle).
+    pub fn instance_mesh(&self, handle: InstanceHandle) -> Option<MeshHandle> {
+        let index = (*self.handles.get(handle.0 as usize)?)?;
+        Some(MeshHandle(self.draws[index].mesh as u32))
+    }
+
     /// The scene's lights, in the order they were added (a glTF file's first); pass them, or
     /// any other list, as a frame's `FrameView::lights`.
     pub fn lights(&self) -> &[Light] {

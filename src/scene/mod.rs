@@ -16,6 +16,7 @@ pub mod orbit;
 pub mod pick;
 pub mod tangents;
 pub mod texture;
+pub mod variants;
 
 use glam::{Mat4, Vec3};
 
@@ -47,6 +48,8 @@ pub struct Scene {
     pub materials: Vec<Material>,
     /// The draws: each places a mesh with a material.
     pub instances: Vec<Instance>,
+    /// KHR_materials_variants: the file's named material alternatives (`select_variant`).
+    pub variants: variants::MaterialVariants,
     /// Punctual lights in world space (KHR_lights_punctual).
     pub lights: Vec<Light>,
     /// Textures (an image and a sampler each), indexed by `TextureRef::texture`.

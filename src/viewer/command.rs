@@ -29,6 +29,9 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
     args.extend(["-o".into(), quote(&view.output.display().to_string())]);
     args.push(format!("--size {}x{}", view.size.0, view.size.1));
     let state = view.state;
+    if let Some(variant) = state.variant {
+        args.push(format!("--variant {variant}"));
+    }
     let s = &state.settings;
     let env = if state.ibl_on { state.environment_name.as_str() } else { "none" };
     args.push(format!("--env {}", quote(env)));

@@ -54,12 +54,29 @@ pub struct LoadedScene {
     pub bounds: Aabb,
     pub cameras: Vec<Camera>,
     pub lights: Vec<Light>,
+    /// KHR_materials_variants: which material each mesh draws under each variant.
+    pub variants: glint::scene::variants::MaterialVariants,
 }
+
+/// What the viewer keeps of a CPU scene before its upload.
+pub type Inspected = (Picker, Aabb, Vec<Camera>, Vec<Light>, glint::scene::variants::MaterialVariants);
 
 impl LoadedScene {
     /// The CPU-side data of `scene` (before its upload).
-    pub fn inspect(scene: &Scene) -> (Picker, Aabb, Vec<Camera>, Vec<Light>) {
-        (Picker::new(scene), scene.bounds(), scene.cameras.clone(), scene.lights.clone())
+    pub fn inspect(scene: &Scene) -> Inspected {
+        (Picker::new(scene), scene.bounds(), scene.cameras.clone(), scene.lights.clone(), scene.variants.clone())
+    }
+
+    /// Draws every instance with its material under `variant` through the live scene.
+    pub fn select_variant(&mut self, variant: Option<usize>) -> glint::gpu::Result<()> {
+        let materials = self.gpu.material_handles();
+        for handle in self.gpu.instance_handles() {
+            let Some(mesh) = self.gpu.instance_mesh(handle) else { continue };
+            if let Some(&material) = self.variants.material(mesh.index(), variant).and_then(|m| materials.get(m)) {
+                self.gpu.set_instance_material(handle, material)?;
+            }
+        }
+        Ok(())
     }
 }
 
@@ -138,7 +155,7 @@ fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>
                 log::warn!("{}: {warning}", path.display());
             }
             let info = describe(path, &import);
-            let (picker, bounds, cameras, lights) = LoadedScene::inspect(&import.scene);
+            let (picker, bounds, cameras, lights, variants) = LoadedScene::inspect(&import.scene);
             let gpu = uploader
                 .upload_consuming(import.scene)
                 .with_context(|| format!("'{}': uploading it failed", path.display()))?;
@@ -153,6 +170,7 @@ fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>
                 bounds,
                 cameras,
                 lights,
+                variants,
             })))
         }
         Request::Environment(name) => {

@@ -31,6 +31,8 @@ pub struct ViewState {
     pub added_lights: Vec<(Light, bool)>,
     pub show_ui: bool,
     pub status: Option<Status>,
+    /// The KHR_materials_variants variant drawn (`None`: the file's own materials).
+    pub variant: Option<usize>,
     /// Wall time between presented frames, and GPU time per frame (ms).
     pub frame_ms: VecDeque<f32>,
     pub gpu_ms: VecDeque<f32>,
@@ -79,6 +81,8 @@ pub enum UiAction {
     Camera(usize),
     Environment(String),
     PrintCommand,
+    /// Draw the scene with a KHR_materials_variants variant (`None`: the file's materials).
+    Variant(Option<usize>),
 }
 
 /// What the panel shows about the scene.
@@ -93,6 +97,9 @@ pub struct SceneSummary<'a> {
     pub bones: &'a [(glam::Vec2, glam::Vec2)],
     /// Whether the scene has skins (offers the skeleton toggle).
     pub has_skins: bool,
+    /// The scene's material variant names and the one drawn.
+    pub variants: &'a [String],
+    pub variant: Option<usize>,
 }
 
 impl ViewState {
@@ -107,6 +114,7 @@ impl ViewState {
             added_lights: added_lights.into_iter().map(|l| (l, true)).collect(),
             show_ui: true,
             status: None,
+            variant: None,
             frame_ms: VecDeque::new(),
             gpu_ms: VecDeque::new(),
             supported_msaa: vec![1, 4],
@@ -221,6 +229,19 @@ fn scene_section(ui: &mut egui::Ui, scene: &SceneSummary<'_>, actions: &mut Vec<
             }
         }
     });
+    if !scene.variants.is_empty() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Variant:");
+            if ui.selectable_label(scene.variant.is_none(), "(file)").clicked() {
+                actions.push(UiAction::Variant(None));
+            }
+            for (i, name) in scene.variants.iter().enumerate() {
+                if ui.selectable_label(scene.variant == Some(i), name).clicked() {
+                    actions.push(UiAction::Variant(Some(i)));
+                }
+            }
+        });
+    }
     ui.small("Drop a .gltf/.glb file on the window to open it.");
 }
 

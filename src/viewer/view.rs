@@ -85,7 +85,7 @@ impl View {
             scene: None,
         };
         let session = setup::start_with(args.scene.scene.as_deref(), &options, start)?;
-        let (picker, bounds, cameras, cpu_lights) = inspected.expect("start_with inspects the scene");
+        let (picker, bounds, cameras, cpu_lights, variants) = inspected.expect("start_with inspects the scene");
         let device = session.device.clone();
         // SAFETY: the window outlives the surface: `window` is the last field of View and the
         // surface is dropped with the swapchain before it.
@@ -105,6 +105,8 @@ impl View {
             AnimationState::new(clips(&session.scene), session.animation, options.time.unwrap_or(0.0), !scripted);
         state.animation.skeleton = args.skeleton;
         state.show_ui = !args.hide_ui;
+        // start_with has drawn the scene with --variant already (and refused a bad one).
+        state.variant = options.variant.as_deref().and_then(|wanted| variants.find(wanted));
         state.supported_msaa = [1, 2, 4, 8].into_iter().filter(|&m| renderer.supported_sample_count(m) == m).collect();
         let scene = LoadedScene {
             name: session.scene_name,
@@ -115,6 +117,7 @@ impl View {
             bounds,
             cameras,
             lights: scene_lights,
+            variants,
         };
         let environment = renderer.environment();
         let view = Self {
@@ -224,6 +227,7 @@ impl View {
     fn apply_load(&mut self, result: Result<Loaded, String>, ms: f64) {
         match result {
             Ok(Loaded::Scene(scene)) => {
+                self.state.variant = None; // a dropped file starts with its own materials
                 let aspect = self.viewport().x / self.viewport().y.max(1.0);
                 let camera = scene
                     .cameras
@@ -314,6 +318,8 @@ impl View {
             let summary = SceneSummary {
                 bones: &bones,
                 has_skins: !self.scene.gpu.rig.skins.is_empty(),
+                variants: &self.scene.variants.names,
+                variant: self.state.variant,
                 name: &self.scene.name,
                 info: &self.scene.info,
                 cameras: self.scene.cameras.len(),
@@ -409,6 +415,10 @@ impl View {
             UiAction::Camera(i) => self.use_scene_camera(i),
             UiAction::Environment(name) => self.loader.request(Request::Environment(name)),
             UiAction::PrintCommand => println!("{}", self.command_line(Path::new("glint-view.png"))),
+            UiAction::Variant(variant) => {
+                self.scene.select_variant(variant)?;
+                self.state.variant = variant;
+            }
         }
         Ok(())
     }

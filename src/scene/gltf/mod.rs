@@ -163,6 +163,7 @@ fn build(container: &container::Container) -> Result<Import, String> {
     let default_material = scene.materials.len();
     scene.materials.push(Material::default());
 
+    scene.variants.names = variant_names(document);
     let mut mesh_primitives = Vec::new();
     for gltf_mesh in document.meshes() {
         let mut primitives = Vec::new();
@@ -179,6 +180,9 @@ fn build(container: &container::Container) -> Result<Import, String> {
             {
                 scene.meshes.push(mesh);
                 primitives.push((scene.meshes.len() - 1, material));
+                let mappings =
+                    variant_mappings(&primitive, &scene.variants.names, scene.materials.len(), &mut warnings);
+                scene.variants.by_mesh.push(super::variants::MeshVariants { default: material, mappings });
             }
         }
         mesh_primitives.push(primitives);
@@ -213,4 +217,43 @@ fn build(container: &container::Container) -> Result<Import, String> {
     report.extensions_required = container.extensions_required.clone();
     report.warnings = warnings;
     Ok(Import { scene, report })
+}
+
+/// KHR_materials_variants' variant names (root `extensions.KHR_materials_variants.variants`).
+fn variant_names(document: &gltf::Document) -> Vec<String> {
+    let Some(variants) = document.extension_value("KHR_materials_variants").and_then(|v| v.get("variants")) else {
+        return Vec::new();
+    };
+    let list = variants.as_array().map(Vec::as_slice).unwrap_or_default();
+    list.iter()
+        .enumerate()
+        .map(|(i, v)| v.get("name").and_then(|n| n.as_str()).map_or_else(|| format!("variant {i}"), str::to_string))
+        .collect()
+}
+
+/// A primitive's (variant, material) mappings; entries naming a missing variant or material
+/// are dropped with a warning.
+fn variant_mappings(
+    primitive: &gltf::Primitive<'_>,
+    names: &[String],
+    materials: usize,
+    warnings: &mut Vec<String>,
+) -> Vec<(usize, usize)> {
+    let Some(mappings) = primitive.extension_value("KHR_materials_variants").and_then(|v| v.get("mappings")) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for mapping in mappings.as_array().map(Vec::as_slice).unwrap_or_default() {
+        let material = mapping.get("material").and_then(|m| m.as_u64()).map(|m| m as usize);
+        let variants = mapping.get("variants").and_then(|v| v.as_array()).map(Vec::as_slice).unwrap_or_default();
+        for variant in variants.iter().map(|v| v.as_u64().map(|v| v as usize)) {
+            match (variant, material) {
+                (Some(v), Some(m)) if v < names.len() && m < materials => out.push((v, m)),
+                _ => warnings.push(format!(
+                    "KHR_materials_variants: a mapping names variant {variant:?} / material {material:?}, which do not exist; ignored"
+                )),
+            }
+        }
+    }
+    out
 }

@@ -10,6 +10,7 @@
 #include "khr_specular.glsl"
 #include "clearcoat.glsl"
 #include "sheen.glsl"
+#include "iridescence.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
@@ -19,6 +20,7 @@ layout(constant_id = SPEC_MATERIAL_FEATURES) const uint MATERIAL_FEATURES = 0u;
 const bool CLEARCOAT = (MATERIAL_FEATURES & MATERIAL_FEATURE_CLEARCOAT) != 0u;
 const bool SPECULAR = (MATERIAL_FEATURES & MATERIAL_FEATURE_SPECULAR) != 0u;
 const bool SHEEN = (MATERIAL_FEATURES & MATERIAL_FEATURE_SHEEN) != 0u;
+const bool IRIDESCENCE = (MATERIAL_FEATURES & MATERIAL_FEATURE_IRIDESCENCE) != 0u;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -69,7 +71,7 @@ void main() {
         s.roughness = clamp_roughness(m.roughness * mr.g);
         s.f0 = m.dielectric_f0;
 
-        DielectricSpecular ds;
+        DielectricSpecular ds = dielectric_specular(s.f0, vec3(1.0), 1.0);
         bool specular_ext = SPECULAR && BRDF_VARIANT == BRDF_KHRONOS;
         if (specular_ext) {
             float weight = m.specular.a * sample_slot(specular_texture, m, TEX_SPECULAR, f).a;
@@ -84,6 +86,14 @@ void main() {
         }
 
         vec3 V = normalize(frame.camera_position.xyz - in_world_position);
+        bool iridescent = IRIDESCENCE && BRDF_VARIANT == BRDF_KHRONOS;
+        Iridescence ir;
+        if (iridescent) {
+            float factor = m.iridescence.x * sample_slot(iridescence_texture, m, TEX_IRIDESCENCE, f).r;
+            float t = sample_slot(iridescence_thickness_texture, m, TEX_IRIDESCENCE_THICKNESS, f).g;
+            float thickness = mix(m.iridescence.z, m.iridescence.w, t);
+            ir = iridescence_at(saturate(factor), m.iridescence.y, thickness, ds, s.base_color, max(dot(s.normal, V), MIN_N_DOT_V));
+        }
         Sheen sheen;
         float sheen_albedo_v = 0.0;
         if (SHEEN) {
@@ -101,7 +111,9 @@ void main() {
             vec3 incident = light_incident(lights[i], in_world_position, L);
             float NoL = dot(s.normal, L);
             if (NoL > 0.0) {
-                vec3 f_base = specular_ext ? brdf_khronos_specular(s, ds, V, L) : evaluate_brdf(BRDF_VARIANT, s, V, L);
+                vec3 f_base = iridescent ? brdf_khronos_iridescent(s, ds, ir, V, L)
+                    : specular_ext       ? brdf_khronos_specular(s, ds, V, L)
+                                         : evaluate_brdf(BRDF_VARIANT, s, V, L);
                 if (SHEEN) {
                     // The base keeps what the sheen does not reflect, for this view and light.
                     f_base *= sheen_scaling(sheen, sheen_albedo_v, sheen_albedo(NoL, sheen.roughness));
@@ -122,7 +134,9 @@ void main() {
         IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
         vec3 coat_ibl = vec3(0.0);
         if (IBL && (frame.ibl_flags & IBL_ENABLED) != 0u) {
-            ibl = specular_ext ? evaluate_ibl_specular(s, ds, V, occlusion) : evaluate_ibl(s, V, occlusion);
+            ibl = iridescent     ? evaluate_ibl_iridescent(s, ds, ir, V, occlusion)
+                : specular_ext ? evaluate_ibl_specular(s, ds, V, occlusion)
+                               : evaluate_ibl(s, V, occlusion);
             if (CLEARCOAT) {
                 coat_ibl = clearcoat_ibl(coat, V) * occlusion;
             }

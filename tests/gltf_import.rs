@@ -403,6 +403,11 @@ fn clearcoat_and_specular_parameters_load_as_written() {
     assert_eq!((s.factor, s.color), (1.0, Vec3::new(0.520996, 0.520996, 0.0)));
     assert_eq!(by_name(&specular, "M7.5_HDR").specular.expect("specular").color, Vec3::splat(25.0));
     assert!(by_name(&specular, "M4_whiteTex").specular.and_then(|s| s.color_texture).is_some());
+
+    let lamp = load(&assets.join("models/IridescenceLamp/glTF/IridescenceLamp.gltf")).expect("IridescenceLamp").scene;
+    let film = by_name(&lamp, "IridescenceLampIridescence").iridescence.expect("iridescence");
+    assert_eq!((film.factor, film.ior, film.thickness_range), (1.0, 1.8, [485.0, 515.0]));
+    assert!(film.thickness_texture.is_some() && film.texture.is_none());
 }
 
 #[test]

@@ -71,6 +71,14 @@ const CASES: &[Case] = &[
     // SheenCloth −15.93 dB against Cycles (−15.39 without sheen; the peers reach −18.2 to −21.6,
     // and the sheen's purple at grazing angles shows in both): blessed after a look at both.
     Case { name: "sheen_cloth", file: "SheenCloth/glTF/SheenCloth.gltf", max_mean_flip: 0.01, args: &[] },
+    // IridescenceLamp −13.39 dB against Cycles (−13.22 without the film; peers' median −13.30);
+    // the shade's purple-to-green interior matches the Sample Viewer's image.
+    Case {
+        name: "iridescence_lamp",
+        file: "IridescenceLamp/glTF/IridescenceLamp.gltf",
+        max_mean_flip: 0.01,
+        args: &[],
+    },
     // Animated: poses at fixed times (node rotation; skinning; morph targets at their default
     // weights), each compared by eye with the model's Khronos screenshot before committing.
     Case {

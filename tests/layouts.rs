@@ -130,6 +130,7 @@ fn rust_mirrors_match_spirv_offsets() {
             ("clearcoat", offset_of!(GpuMaterial, clearcoat)),
             ("specular", offset_of!(GpuMaterial, specular)),
             ("sheen", offset_of!(GpuMaterial, sheen)),
+            ("iridescence", offset_of!(GpuMaterial, iridescence)),
             ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
         ],
     );

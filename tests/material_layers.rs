@@ -1,4 +1,4 @@
-//! KHR_materials_clearcoat, KHR_materials_specular and KHR_materials_sheen: the GPU forward pass against the f64
+//! KHR_materials_clearcoat, _specular, _sheen and _iridescence: the GPU forward pass against the f64
 //! oracle (`glint::reference::layers`, written from the extensions' texts) on an analytic
 //! sphere under a directional, a point and a spot light (mean ≤ 0.5 %, p99 ≤ 3 % over covered
 //! pixels, as for the core BRDF), with a negative control that the metric sees each layer; and
@@ -13,7 +13,7 @@ use glint::reference::layers::{layered_response, Coat, Layers, SheenLayer, Specu
 use glint::reference::quadrature::integrate_about_mirror;
 use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
-use glint::scene::{Clearcoat, Sheen, Specular};
+use glint::scene::{Clearcoat, Iridescence, Sheen, Specular};
 use glint::{BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap};
 
 fn lights() -> Vec<(&'static str, Light)> {
@@ -80,6 +80,35 @@ fn layered_materials() -> Vec<(&'static str, Material)> {
             },
         ),
         (
+            "400 nm film on a dielectric",
+            Material {
+                iridescence: Some(Iridescence { factor: 1.0, thickness_range: [100.0, 400.0], ..Default::default() }),
+                roughness: 0.3,
+                ..base.clone()
+            },
+        ),
+        (
+            "250 nm film (IOR 1.8) on gold, half strength",
+            Material {
+                iridescence: Some(Iridescence {
+                    factor: 0.5,
+                    ior: 1.8,
+                    thickness_range: [100.0, 250.0],
+                    ..Default::default()
+                }),
+                ..Material::new("gold", Vec3::new(1.0, 0.71, 0.29), 1.0, 0.35)
+            },
+        ),
+        (
+            "film over a specular colour",
+            Material {
+                iridescence: Some(Iridescence { factor: 0.8, thickness_range: [0.0, 600.0], ..Default::default() }),
+                specular: Some(Specular { factor: 0.7, color: Vec3::new(1.0, 0.5, 2.0), ..Default::default() }),
+                roughness: 0.25,
+                ..base.clone()
+            },
+        ),
+        (
             "specular and coat",
             Material {
                 specular: Some(Specular { factor: 0.7, color: Vec3::new(1.0, 0.5, 2.0), ..Default::default() }),
@@ -107,7 +136,7 @@ fn layered_spheres_match_the_oracle() {
             let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
             let e = compare(&gpu, &oracle);
             // Negative control: the same sphere without its layers must not pass.
-            let core = Material { clearcoat: None, specular: None, sheen: None, ..material.clone() };
+            let core = Material { clearcoat: None, specular: None, sheen: None, iridescence: None, ..material.clone() };
             let plain = render_sphere(&sphere, &core, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
             let control = compare(&gpu, &plain);
             println!(
@@ -159,6 +188,7 @@ fn layered_directional_albedo_stays_within_the_core_bound() {
                     coat: Some(Coat { factor: 1.0, roughness: coat_roughness, normal: DVec3::Z }),
                     specular: specular.map(|(weight, color)| SpecularLayer { weight, color }),
                     sheen: sheen.map(|roughness| SheenLayer { color: DVec3::ONE, roughness }),
+                    iridescence: None,
                 };
                 let e = albedo(&surface, &layers, n_dot_v);
                 assert!(

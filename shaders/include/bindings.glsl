@@ -33,6 +33,8 @@ layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_TEXTURE) uniform sampler2D
 layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_COLOR_TEXTURE) uniform sampler2D specular_color_texture;
 layout(set = SET_MATERIAL, binding = BINDING_SHEEN_COLOR_TEXTURE) uniform sampler2D sheen_color_texture;
 layout(set = SET_MATERIAL, binding = BINDING_SHEEN_ROUGHNESS_TEXTURE) uniform sampler2D sheen_roughness_texture;
+layout(set = SET_MATERIAL, binding = BINDING_IRIDESCENCE_TEXTURE) uniform sampler2D iridescence_texture;
+layout(set = SET_MATERIAL, binding = BINDING_IRIDESCENCE_THICKNESS_TEXTURE) uniform sampler2D iridescence_thickness_texture;
 
 layout(set = SET_FRAME, binding = BINDING_INSTANCES, std430) readonly buffer InstanceBlock {
     GpuInstance instances[];

@@ -25,6 +25,8 @@ const uint TEX_SPECULAR = 8u;
 const uint TEX_SPECULAR_COLOR = 9u;
 const uint TEX_SHEEN_COLOR = 10u;
 const uint TEX_SHEEN_ROUGHNESS = 11u;
+const uint TEX_IRIDESCENCE = 12u;
+const uint TEX_IRIDESCENCE_THICKNESS = 13u;
 
 // Both UV sets and their screen-space derivatives.
 struct UvFrame {

@@ -69,7 +69,10 @@ pub fn describe(path: &Path, import: &Import) -> String {
     for (name, count) in &per_extension {
         out_line!(out, "    {name}: {count} of {} materials", materials.len());
     }
-    for m in materials.iter().filter(|m| m.clearcoat.is_some() || m.specular.is_some() || m.sheen.is_some()) {
+    for m in materials
+        .iter()
+        .filter(|m| m.clearcoat.is_some() || m.specular.is_some() || m.sheen.is_some() || m.iridescence.is_some())
+    {
         out_line!(out, "    '{}': {}", m.name, extension_values(m).join("; "));
     }
     let variants = &import.scene.variants.names;
@@ -119,6 +122,17 @@ fn extension_values(m: &glint::Material) -> Vec<String> {
             texture(s.color_texture, "colour"),
             s.roughness,
             texture(s.roughness_texture, "roughness")
+        ));
+    }
+    if let Some(i) = m.iridescence {
+        values.push(format!(
+            "iridescence {:.3}{}, IOR {:.3}, thickness {}–{} nm{}",
+            i.factor,
+            texture(i.texture, "iridescence"),
+            i.ior,
+            i.thickness_range[0],
+            i.thickness_range[1],
+            texture(i.thickness_texture, "thickness")
         ));
     }
     values

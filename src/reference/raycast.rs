@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::brdf::{clamp_roughness, Surface};
-use super::layers::{Coat, Layers, SheenLayer, SpecularLayer};
+use super::layers::{Coat, IridescenceLayer, Layers, SheenLayer, SpecularLayer};
 use super::lights::shade_layered;
 use crate::scene::{Camera, Light, Material};
 use crate::settings::BrdfVariant;
@@ -107,6 +107,12 @@ pub fn render_sphere(
                     sheen: material.sheen.map(|s| SheenLayer {
                         color: s.color.as_dvec3(),
                         roughness: (s.roughness as f64).clamp(crate::shader_interface::MIN_SHEEN_ROUGHNESS as f64, 1.0),
+                    }),
+                    // No thickness texture: it reads 1, the range's maximum.
+                    iridescence: material.iridescence.map(|i| IridescenceLayer {
+                        factor: (i.factor as f64).clamp(0.0, 1.0),
+                        ior: i.ior as f64,
+                        thickness: i.thickness_range[1] as f64,
                     }),
                 };
                 let v = -direction;

@@ -87,13 +87,14 @@ pub struct GpuMaterial {
     pub dielectric_f0: f32,
     pub _pad0: u32,
     pub _pad1: u32,
-    pub tex_coords: [[u32; 4]; 3],
+    pub tex_coords: [[u32; 4]; 4],
     pub clearcoat: [f32; 4],
     pub specular: [f32; 4],
     pub sheen: [f32; 4],
-    pub uv_transforms: [[f32; 4]; 24],
+    pub iridescence: [f32; 4],
+    pub uv_transforms: [[f32; 4]; 28],
 }
-const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 544);
+const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 640);
 
 impl GpuMaterial {
     /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
@@ -108,14 +109,17 @@ impl GpuMaterial {
         if m.sheen.is_some() {
             features |= si::MATERIAL_FEATURE_SHEEN;
         }
+        if m.iridescence.is_some() {
+            features |= si::MATERIAL_FEATURE_IRIDESCENCE;
+        }
         features
     }
 }
 
 impl From<&Material> for GpuMaterial {
     fn from(m: &Material) -> Self {
-        let mut uv_transforms = [[0.0; 4]; 24];
-        let mut tex_coords = [[0u32; 4]; 3];
+        let mut uv_transforms = [[0.0; 4]; 28];
+        let mut tex_coords = [[0u32; 4]; 4];
         for (i, (_, slot)) in m.texture_slots().iter().enumerate() {
             let matrix = slot.map(|t| t.transform.matrix()).unwrap_or(glam::Mat3::IDENTITY);
             // Rows of the 3×2 affine UV transform (the matrix is column-major).
@@ -126,6 +130,7 @@ impl From<&Material> for GpuMaterial {
         let coat = m.clearcoat.unwrap_or_default();
         let specular = m.specular.unwrap_or_default();
         let sheen = m.sheen.unwrap_or_default();
+        let iridescence = m.iridescence.unwrap_or_default();
         let mut flags = 0;
         if m.unlit {
             flags |= si::MATERIAL_UNLIT;
@@ -157,6 +162,12 @@ impl From<&Material> for GpuMaterial {
             clearcoat: [coat.factor, coat.roughness, coat.normal_scale, 0.0],
             specular: [specular.color.x, specular.color.y, specular.color.z, specular.factor],
             sheen: [sheen.color.x, sheen.color.y, sheen.color.z, sheen.roughness],
+            iridescence: [
+                iridescence.factor,
+                iridescence.ior,
+                iridescence.thickness_range[0],
+                iridescence.thickness_range[1],
+            ],
             uv_transforms,
         }
     }

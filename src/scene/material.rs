@@ -95,6 +95,32 @@ pub struct Material {
     pub specular: Option<Specular>,
     /// KHR_materials_sheen: a retro-reflective fabric lobe over the material.
     pub sheen: Option<Sheen>,
+    /// KHR_materials_iridescence: a thin film between the surface and the air.
+    pub iridescence: Option<Iridescence>,
+}
+
+/// KHR_materials_iridescence: a dielectric thin film whose interference tints the Fresnel
+/// reflectance (Belcour & Barla 2017, in the extension's approximation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Iridescence {
+    /// Strength in [0, 1] (`iridescenceFactor`), × the red channel of `texture`.
+    pub factor: f32,
+    /// `iridescenceTexture`: red channel scales `factor`.
+    pub texture: Option<TextureRef>,
+    /// Index of refraction of the film (`iridescenceIor`).
+    pub ior: f32,
+    /// Film thickness in nanometres where the thickness texture reads 0 and 1
+    /// (`iridescenceThicknessMinimum` / `Maximum`).
+    pub thickness_range: [f32; 2],
+    /// `iridescenceThicknessTexture`: green channel picks the thickness in the range (1 without).
+    pub thickness_texture: Option<TextureRef>,
+}
+
+impl Default for Iridescence {
+    /// The extension's defaults: no effect (factor 0), IOR 1.3, 100–400 nm.
+    fn default() -> Self {
+        Self { factor: 0.0, texture: None, ior: 1.3, thickness_range: [100.0, 400.0], thickness_texture: None }
+    }
 }
 
 /// KHR_materials_sheen: the Charlie sheen lobe (Estevez & Kulla 2017) added over the base
@@ -194,6 +220,7 @@ impl Default for Material {
             clearcoat: None,
             specular: None,
             sheen: None,
+            iridescence: None,
         }
     }
 }
@@ -215,6 +242,7 @@ impl Material {
         let coat = self.clearcoat.unwrap_or_default();
         let specular = self.specular.unwrap_or_default();
         let sheen = self.sheen.unwrap_or_default();
+        let iridescence = self.iridescence.unwrap_or_default();
         [
             (TextureSlot::BaseColor, self.base_color_texture),
             (TextureSlot::MetallicRoughness, self.metallic_roughness_texture),
@@ -228,6 +256,8 @@ impl Material {
             (TextureSlot::SpecularColor, specular.color_texture),
             (TextureSlot::SheenColor, sheen.color_texture),
             (TextureSlot::SheenRoughness, sheen.roughness_texture),
+            (TextureSlot::Iridescence, iridescence.texture),
+            (TextureSlot::IridescenceThickness, iridescence.thickness_texture),
         ]
     }
 
@@ -247,6 +277,8 @@ impl Material {
             TextureSlot::SpecularColor => &mut self.specular.as_mut()?.color_texture,
             TextureSlot::SheenColor => &mut self.sheen.as_mut()?.color_texture,
             TextureSlot::SheenRoughness => &mut self.sheen.as_mut()?.roughness_texture,
+            TextureSlot::Iridescence => &mut self.iridescence.as_mut()?.texture,
+            TextureSlot::IridescenceThickness => &mut self.iridescence.as_mut()?.thickness_texture,
         })
     }
 
@@ -272,6 +304,9 @@ impl Material {
         }
         if self.sheen.is_some() {
             used.push("KHR_materials_sheen");
+        }
+        if self.iridescence.is_some() {
+            used.push("KHR_materials_iridescence");
         }
         used
     }
@@ -304,11 +339,15 @@ pub enum TextureSlot {
     SheenColor,
     /// KHR_materials_sheen roughness in alpha (linear).
     SheenRoughness,
+    /// KHR_materials_iridescence strength in red (linear).
+    Iridescence,
+    /// KHR_materials_iridescence thickness in green (linear).
+    IridescenceThickness,
 }
 
 impl TextureSlot {
     /// Number of slots.
-    pub const COUNT: usize = 12;
+    pub const COUNT: usize = 14;
 
     /// Whether its texels are sRGB-encoded colour (decoded to linear when sampled); glTF 2.0
     /// §3.9 and each extension say which.
@@ -334,6 +373,8 @@ impl TextureSlot {
             TextureSlot::SpecularColor => "specular colour",
             TextureSlot::SheenColor => "sheen colour",
             TextureSlot::SheenRoughness => "sheen roughness",
+            TextureSlot::Iridescence => "iridescence",
+            TextureSlot::IridescenceThickness => "iridescence thickness",
         }
     }
 }

@@ -24,7 +24,7 @@ pub use bounds::Aabb;
 pub use camera::Camera;
 pub use light::{Light, LightKind};
 pub use material::Material;
-pub use material::{AlphaMode, Clearcoat, Sheen, Specular, TextureRef, TextureSlot, UvTransform};
+pub use material::{AlphaMode, Clearcoat, Iridescence, Sheen, Specular, TextureRef, TextureSlot, UvTransform};
 pub use mesh::Mesh;
 pub use texture::{Image, ImageData, SamplerInfo, Texture};
 

@@ -1,12 +1,13 @@
 //! The KHR material extensions read from a material's raw JSON (the `gltf` crate types only a
-//! few of them): KHR_materials_clearcoat, KHR_materials_specular and KHR_materials_sheen. Factors outside their
+//! few of them): KHR_materials_clearcoat, KHR_materials_specular, KHR_materials_sheen and
+//! KHR_materials_iridescence. Factors outside their
 //! range are clamped with a warning naming the material; a texture that did not load leaves
 //! its factor alone, with a warning.
 
 use glam::{Vec2, Vec3};
 use gltf::json::Value;
 
-use crate::scene::material::{Clearcoat, Sheen, Specular, TextureRef, UvTransform};
+use crate::scene::material::{Clearcoat, Iridescence, Sheen, Specular, TextureRef, UvTransform};
 
 /// What reading one material's extensions needs: the texture map and where warnings go.
 pub struct Reader<'a> {
@@ -129,6 +130,23 @@ impl Reader<'_> {
             color_texture,
             roughness: self.number(ext, NAME, "sheenRoughnessFactor", 0.0, (0.0, 1.0)),
             roughness_texture,
+        }
+    }
+
+    /// KHR_materials_iridescence (its README, "Properties"); thicknesses in nanometres.
+    pub fn iridescence(&mut self, ext: &Value) -> Iridescence {
+        const NAME: &str = "KHR_materials_iridescence";
+        let (texture, _) = self.texture(ext, NAME, "iridescenceTexture");
+        let (thickness_texture, _) = self.texture(ext, NAME, "iridescenceThicknessTexture");
+        Iridescence {
+            factor: self.number(ext, NAME, "iridescenceFactor", 0.0, (0.0, 1.0)),
+            texture,
+            ior: self.number(ext, NAME, "iridescenceIor", 1.3, (1.0, f32::MAX)),
+            thickness_range: [
+                self.number(ext, NAME, "iridescenceThicknessMinimum", 100.0, (0.0, f32::MAX)),
+                self.number(ext, NAME, "iridescenceThicknessMaximum", 400.0, (0.0, f32::MAX)),
+            ],
+            thickness_texture,
         }
     }
 }

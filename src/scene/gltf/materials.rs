@@ -117,6 +117,7 @@ pub fn material(
     out.clearcoat = m.extension_value("KHR_materials_clearcoat").map(|e| reader.clearcoat(e));
     out.specular = m.extension_value("KHR_materials_specular").map(|e| reader.specular(e));
     out.sheen = m.extension_value("KHR_materials_sheen").map(|e| reader.sheen(e));
+    out.iridescence = m.extension_value("KHR_materials_iridescence").map(|e| reader.iridescence(e));
     let spec_gloss = m.pbr_specular_glossiness().map(|sg| SpecGloss {
         diffuse: Vec4::from(sg.diffuse_factor()),
         specular: Vec3::from(sg.specular_factor()),

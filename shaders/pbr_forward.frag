@@ -141,7 +141,7 @@ void main() {
                 coat_ibl = clearcoat_ibl(coat, V) * occlusion;
             }
             if (SHEEN) {
-                float keep = 1.0 - max3(sheen.color) * sheen_albedo_v;
+                float keep = max(1.0 - max3(sheen.color) * sheen_albedo_v, 0.0);
                 vec3 sheen_light = sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
                 sheen_term += sheen_light;
                 ibl.diffuse *= keep;

@@ -35,10 +35,12 @@ vec3 sheen_punctual(Sheen sh, vec3 n, vec3 V, vec3 L) {
     return sh.color * D_Charlie(saturate(dot(n, H)), alpha) * V_Neubelt(NoV, NoL) * NoL;
 }
 
-// What the base keeps under the sheen for this view and light.
+// What the base keeps under the sheen for this view and light. With the Neubelt–Pettineo
+// visibility E exceeds 1 at grazing angles (4.5 at N·V = 0.008, roughness 0.07; the extension
+// warns this visibility is not energy conserving), so the scaling is kept from going negative.
 float sheen_scaling(Sheen sh, float albedo_v, float albedo_l) {
     float m = max3(sh.color);
-    return min(1.0 - m * albedo_v, 1.0 - m * albedo_l);
+    return max(min(1.0 - m * albedo_v, 1.0 - m * albedo_l), 0.0);
 }
 
 vec3 sheen_ibl(Sheen sh, vec3 n, float albedo_v) {

@@ -287,8 +287,11 @@ pub fn layered_response(variant: BrdfVariant, s: &Surface, layers: &Layers, v: D
         if n_dot_l > 0.0 {
             let n_dot_v = s.normal.dot(v).max(1e-4);
             let m = max3(sheen.color);
+            // Kept from going negative where E > 1 (grazing; the visibility is not energy
+            // conserving, as the extension notes).
             let scaling = (1.0 - m * sheen_albedo_tabulated(n_dot_v, sheen.roughness))
-                .min(1.0 - m * sheen_albedo_tabulated(n_dot_l, sheen.roughness));
+                .min(1.0 - m * sheen_albedo_tabulated(n_dot_l, sheen.roughness))
+                .max(0.0);
             let h = (v + l).normalize();
             let lobe = D_Charlie(s.normal.dot(h).clamp(0.0, 1.0), sheen.roughness * sheen.roughness)
                 * V_Neubelt(n_dot_v, n_dot_l)
@@ -358,6 +361,18 @@ mod tests {
                 let e = sheen_albedo(mu, roughness);
                 assert!(e > 0.0 && e < 1.0, "E({mu}, {roughness}) = {e}");
             }
+        }
+        // At grazing view E exceeds 1 (the Neubelt–Pettineo visibility is not energy
+        // conserving); the layered response must still never be negative there.
+        assert!(sheen_albedo(0.01, 0.07) > 1.0);
+        let s = Surface { normal: DVec3::Z, base_color: DVec3::splat(0.5), metallic: 0.0, roughness: 0.5, f0: 0.04 };
+        let layers = Layers { sheen: Some(SheenLayer { color: DVec3::ONE, roughness: 0.07 }), ..Default::default() };
+        let v = DVec3::new((1.0f64 - 0.01 * 0.01).sqrt(), 0.0, 0.01);
+        for k in 0..16 {
+            let phi = k as f64 * 0.4;
+            let l = DVec3::new(0.6 * phi.cos(), 0.6 * phi.sin(), 0.8);
+            let r = layered_response(BrdfVariant::Khronos, &s, &layers, v, l);
+            assert!(r.min_element() >= 0.0, "negative response {r} at grazing view");
         }
     }
 

@@ -168,6 +168,11 @@ impl GpuScene {
         Ok(())
     }
 
+    /// The handle of material `index` (`MaterialHandle::index`), if it is in the scene.
+    pub fn material_handle(&self, index: usize) -> Option<MaterialHandle> {
+        self.materials.get(index).and_then(Option::as_ref).map(|_| MaterialHandle(index as u32))
+    }
+
     /// The handles of the meshes, in `Scene::meshes` order for an uploaded scene.
     pub fn mesh_handles(&self) -> Vec<MeshHandle> {
         (0..self.meshes.len()).filter(|&i| self.meshes[i].is_some()).map(|i| MeshHandle(i as u32)).collect()

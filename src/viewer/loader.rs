@@ -69,10 +69,11 @@ impl LoadedScene {
 
     /// Draws every instance with its material under `variant` through the live scene.
     pub fn select_variant(&mut self, variant: Option<usize>) -> glint::gpu::Result<()> {
-        let materials = self.gpu.material_handles();
         for handle in self.gpu.instance_handles() {
             let Some(mesh) = self.gpu.instance_mesh(handle) else { continue };
-            if let Some(&material) = self.variants.material(mesh.index(), variant).and_then(|m| materials.get(m)) {
+            if let Some(material) =
+                self.variants.material(mesh.index(), variant).and_then(|m| self.gpu.material_handle(m))
+            {
                 self.gpu.set_instance_material(handle, material)?;
             }
         }

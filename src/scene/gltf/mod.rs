@@ -170,18 +170,20 @@ fn build(container: &container::Container) -> Result<Import, String> {
         for (p, primitive) in gltf_mesh.primitives().enumerate() {
             report.primitives += 1;
             let material = primitive.material().index().unwrap_or(default_material);
-            // Tangents are generated for any normal map, the coat's included.
-            let used = &scene.materials[material];
-            let coat_normal = used.clearcoat.and_then(|c| c.normal_texture);
-            let normal_uv = used.normal_texture.or(coat_normal).map(|t| t.tex_coord);
+            let mappings =
+                variant_mappings(&primitive, &scene.variants.names, document.materials().count(), &mut warnings);
+            // Tangents are generated for any normal map (the coat's included) of any material the
+            // primitive may be drawn with, its variants' too.
+            let normal_uv = std::iter::once(material).chain(mappings.iter().map(|&(_, m)| m)).find_map(|m| {
+                let used = &scene.materials[m];
+                used.normal_texture.or(used.clearcoat.and_then(|c| c.normal_texture)).map(|t| t.tex_coord)
+            });
             let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
             if let Some(mesh) =
                 mesh::primitive(&primitive, &container.buffers, normal_uv, &mut warnings).map_err(context)?
             {
                 scene.meshes.push(mesh);
                 primitives.push((scene.meshes.len() - 1, material));
-                let mappings =
-                    variant_mappings(&primitive, &scene.variants.names, scene.materials.len(), &mut warnings);
                 scene.variants.by_mesh.push(super::variants::MeshVariants { default: material, mappings });
             }
         }

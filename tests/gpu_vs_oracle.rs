@@ -11,27 +11,7 @@ use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
 use glint::{BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap};
 
-use common::sphere_oracle::SIZE;
-
-fn lights() -> Vec<(&'static str, Light)> {
-    vec![
-        ("directional", Light::directional(Vec3::new(-0.4, -0.7, -0.6), Vec3::new(1.0, 0.95, 0.9), 3.0)),
-        ("point", Light::point(Vec3::new(1.5, 2.0, 2.5), Vec3::new(0.9, 0.95, 1.0), 20.0, Some(12.0))),
-        (
-            "spot",
-            // Aimed slightly off-centre so the cone's soft edge crosses the sphere.
-            Light::spot(
-                Vec3::new(0.3, 3.0, 1.5),
-                Vec3::new(-0.1, -3.0, -1.2),
-                Vec3::ONE,
-                40.0,
-                Some(20.0),
-                8f32.to_radians(),
-                16f32.to_radians(),
-            ),
-        ),
-    ]
-}
+use common::sphere_oracle::{lights, SIZE};
 
 fn materials() -> Vec<(&'static str, Material)> {
     vec![

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::sphere_oracle::{compare, SIZE};
+use common::sphere_oracle::{compare, lights, SIZE};
 use glam::{DVec3, Vec3};
 use glint::reference::brdf::{F_Schlick_scalar, Surface};
 use glint::reference::layers::{layered_response, Coat, Layers, SheenLayer, SpecularLayer};
@@ -14,26 +14,7 @@ use glint::reference::quadrature::integrate_about_mirror;
 use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
 use glint::scene::{Clearcoat, Iridescence, Sheen, Specular};
-use glint::{BrdfVariant, Camera, FrameSettings, Light, Material, OffscreenTarget, Renderer, Tonemap};
-
-fn lights() -> Vec<(&'static str, Light)> {
-    vec![
-        ("directional", Light::directional(Vec3::new(-0.4, -0.7, -0.6), Vec3::new(1.0, 0.95, 0.9), 3.0)),
-        ("point", Light::point(Vec3::new(1.5, 2.0, 2.5), Vec3::new(0.9, 0.95, 1.0), 20.0, Some(12.0))),
-        (
-            "spot",
-            Light::spot(
-                Vec3::new(0.3, 3.0, 1.5),
-                Vec3::new(-0.1, -3.0, -1.2),
-                Vec3::ONE,
-                40.0,
-                Some(20.0),
-                8f32.to_radians(),
-                16f32.to_radians(),
-            ),
-        ),
-    ]
-}
+use glint::{BrdfVariant, Camera, FrameSettings, Material, OffscreenTarget, Renderer, Tonemap};
 
 fn layered_materials() -> Vec<(&'static str, Material)> {
     let base = Material::new("base", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.7);

@@ -92,18 +92,11 @@ Iridescence iridescence_at(float factor, float film_ior, float thickness, Dielec
 }
 
 vec3 brdf_khronos_iridescent(Surface s, DielectricSpecular d, Iridescence ir, vec3 V, vec3 L) {
-    vec3 H = normalize(V + L);
-    float NoV = max(dot(s.normal, V), MIN_N_DOT_V);
-    float NoL = saturate(dot(s.normal, L));
-    float NoH = saturate(dot(s.normal, H));
-    float VoH = saturate(dot(V, H));
-    float alpha = s.roughness * s.roughness;
-    float specular = D_GGX(NoH, alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha);
-    float w = pow5(1.0 - VoH);
+    GgxLobe lobe = ggx_lobe(s, V, L);
+    float w = pow5(1.0 - lobe.VoH);
     vec3 f_dielectric = mix(mix(d.f0, vec3(d.f90), w), ir.f_dielectric, ir.strength);
-    vec3 f_metal = mix(F_Schlick(s.base_color, VoH), ir.f_metal, ir.strength);
-    vec3 dielectric = (1.0 - max3(f_dielectric)) * s.base_color * Fd_Lambert() + f_dielectric * specular;
-    return mix(dielectric, f_metal * specular, s.metallic);
+    vec3 f_metal = mix(F_Schlick(s.base_color, lobe.VoH), ir.f_metal, ir.strength);
+    return brdf_khronos_fresnel(s, f_dielectric, f_metal, lobe.specular);
 }
 
 // The split sum with the film: mix(F0·A + F90·B, F_irid·(A + B), strength), F_irid being
@@ -113,21 +106,7 @@ IblTerms evaluate_ibl_iridescent(Surface s, DielectricSpecular d, Iridescence ir
     vec3 f0 = mix(d.f0, s.base_color, s.metallic);
     vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
     vec3 film = mix(ir.f_dielectric, ir.f_metal, s.metallic) * (l.ab.x + l.ab.y);
-    vec3 single = mix(f0 * l.ab.x + f90 * l.ab.y, film, ir.strength);
-    vec3 multiple = vec3(0.0);
-    if ((frame.ibl_flags & IBL_MULTISCATTER) != 0u) {
-        float ess = l.ab.x + l.ab.y;
-        float ems = 1.0 - ess;
-        vec3 f_avg = f0 + (f90 - f0) / 21.0;
-        multiple = single * f_avg / (1.0 - ems * f_avg) * ems;
-    }
-    vec3 diffuse_color = s.base_color * (1.0 - s.metallic);
-    float scale = occlusion * frame.environment_intensity;
-    IblTerms t;
-    t.diffuse = diffuse_color * (1.0 - max3(single + multiple)) * l.irradiance * scale;
-    t.specular = (single * l.specular_light + multiple * l.irradiance) * scale;
-    t.lambert = diffuse_color * l.irradiance * scale;
-    return t;
+    return ibl_terms(s, l, mix(f0 * l.ab.x + f90 * l.ab.y, film, ir.strength), f0, f90, occlusion);
 }
 
 #endif

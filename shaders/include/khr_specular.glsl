@@ -21,29 +21,37 @@ DielectricSpecular dielectric_specular(float f0_ior, vec3 color, float weight) {
     return DielectricSpecular(min(f0_ior * color, vec3(1.0)) * weight, weight);
 }
 
-// brdf_khronos with the extension's dielectric Fresnel.
-vec3 brdf_khronos_specular(Surface s, DielectricSpecular d, vec3 V, vec3 L) {
+// The GGX specular lobe D·Vis of brdf_khronos for one light, and the V·H its Fresnel reads.
+struct GgxLobe {
+    float specular;
+    float VoH;
+};
+
+GgxLobe ggx_lobe(Surface s, vec3 V, vec3 L) {
     vec3 H = normalize(V + L);
     float NoV = max(dot(s.normal, V), MIN_N_DOT_V);
     float NoL = saturate(dot(s.normal, L));
-    float NoH = saturate(dot(s.normal, H));
-    float VoH = saturate(dot(V, H));
     float alpha = s.roughness * s.roughness;
-    float specular = D_GGX(NoH, alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha);
-    vec3 f_dielectric = mix(d.f0, vec3(d.f90), pow5(1.0 - VoH));
-    vec3 f_metal = F_Schlick(s.base_color, VoH);
-    vec3 dielectric = (1.0 - max3(f_dielectric)) * s.base_color * Fd_Lambert() + f_dielectric * specular;
-    vec3 metal = f_metal * specular;
-    return mix(dielectric, metal, s.metallic);
+    return GgxLobe(D_GGX(saturate(dot(s.normal, H)), alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha), saturate(dot(V, H)));
 }
 
-// The split sum with F0 = mix(dielectric_f0, base colour, metallic) and F90 = mix(specular, 1,
-// metallic) (Karis 2013: E = F0·A + F90·B); the diffuse keeps 1 − max(E) of the dielectric.
-IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, vec3 V, float occlusion) {
-    IblSamples l = ibl_samples(s.normal, V, s.roughness);
-    vec3 f0 = mix(d.f0, s.base_color, s.metallic);
-    vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
-    vec3 single = f0 * l.ab.x + f90 * l.ab.y;
+// brdf_khronos with given Fresnel terms: the dielectric keeps 1 − max(F) of its diffuse (the
+// extensions' rgb_mix), the metal reflects F_metal.
+vec3 brdf_khronos_fresnel(Surface s, vec3 f_dielectric, vec3 f_metal, float specular) {
+    vec3 dielectric = (1.0 - max3(f_dielectric)) * s.base_color * Fd_Lambert() + f_dielectric * specular;
+    return mix(dielectric, f_metal * specular, s.metallic);
+}
+
+// brdf_khronos with the extension's dielectric Fresnel.
+vec3 brdf_khronos_specular(Surface s, DielectricSpecular d, vec3 V, vec3 L) {
+    GgxLobe lobe = ggx_lobe(s, V, L);
+    vec3 f_dielectric = mix(d.f0, vec3(d.f90), pow5(1.0 - lobe.VoH));
+    return brdf_khronos_fresnel(s, f_dielectric, F_Schlick(s.base_color, lobe.VoH), lobe.specular);
+}
+
+// The IBL terms from a split-sum single-scatter albedo `single` of a lobe with Fresnel F0/F90:
+// multiple scattering (Fdez-Agüera 2019) and a diffuse that keeps 1 − max(E).
+IblTerms ibl_terms(Surface s, IblSamples l, vec3 single, vec3 f0, vec3 f90, float occlusion) {
     vec3 multiple = vec3(0.0);
     if ((frame.ibl_flags & IBL_MULTISCATTER) != 0u) {
         float ess = l.ab.x + l.ab.y;
@@ -58,6 +66,15 @@ IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, vec3 V, float oc
     t.specular = (single * l.specular_light + multiple * l.irradiance) * scale;
     t.lambert = diffuse_color * l.irradiance * scale;
     return t;
+}
+
+// The split sum with F0 = mix(dielectric_f0, base colour, metallic) and F90 = mix(specular, 1,
+// metallic) (Karis 2013: E = F0·A + F90·B).
+IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, vec3 V, float occlusion) {
+    IblSamples l = ibl_samples(s.normal, V, s.roughness);
+    vec3 f0 = mix(d.f0, s.base_color, s.metallic);
+    vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
+    return ibl_terms(s, l, f0 * l.ab.x + f90 * l.ab.y, f0, f90, occlusion);
 }
 
 #endif

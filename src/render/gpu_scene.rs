@@ -89,6 +89,8 @@ pub struct GpuScene {
     pub(crate) textures: TextureStore,
     pub(crate) material_table: MaterialTable,
     pub(crate) material_sets: GrowingDescriptorPool,
+    /// The `MATERIAL_FEATURE_*` bits of every material ever added.
+    pub(crate) features_used: u32,
     /// Drawn instances in drawing order, and per `InstanceHandle` the draw it names.
     pub(crate) draws: Vec<Draw>,
     pub(crate) handles: Vec<Option<usize>>,
@@ -128,6 +130,7 @@ impl GpuScene {
             textures: TextureStore::new(device)?,
             material_table: MaterialTable::new(device)?,
             material_sets: GrowingDescriptorPool::new(device, 64, &[sampled], "material descriptors"),
+            features_used: 0,
             draws: Vec::new(),
             handles: Vec::new(),
             lights: Vec::new(),
@@ -260,9 +263,10 @@ impl GpuScene {
         self.retired.borrow_mut().begin_frame(slot);
     }
 
-    /// Whether any of its materials uses one of the `MATERIAL_FEATURE_*` bits in `features`.
+    /// Whether any material added so far uses one of the `MATERIAL_FEATURE_*` bits in `features`
+    /// (checked per frame: a bit mask kept by `add_material`, not a scan).
     pub(crate) fn uses_features(&self, features: u32) -> bool {
-        self.materials.iter().flatten().any(|m| m.features & features != 0)
+        self.features_used & features != 0
     }
 
     /// World-space bounds of everything drawn (at rest for skinned and morphed instances).

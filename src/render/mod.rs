@@ -4,6 +4,7 @@
 
 pub(crate) mod deform;
 pub mod environment;
+mod frame_set;
 pub mod frame_settings;
 pub(crate) mod frame_targets;
 pub mod gpu_scene;
@@ -15,6 +16,7 @@ pub mod ibl;
 pub(crate) mod material_table;
 pub(crate) mod mipmaps;
 pub(crate) mod passes;
+mod readback;
 pub(crate) mod retired;
 mod scene_assets;
 mod scene_edit;
@@ -28,9 +30,9 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
+use crate::gpu::descriptors::DescriptorSetLayout;
 use crate::gpu::format::sample_count_flags;
-use crate::gpu::upload::{read_back_image, Uploader};
+use crate::gpu::upload::Uploader;
 use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, FRAMES_IN_FLIGHT};
 use crate::scene::frustum::Frustum;
 use crate::scene::{Camera, Light, Scene};
@@ -83,29 +85,7 @@ impl Renderer {
     /// A renderer on `device`. Pipelines are compiled on first use (one per sample count,
     /// BRDF and blend state), so the first frame of each kind takes longer.
     pub fn new(device: &Arc<Device>) -> Result<Self> {
-        let frame_layout = DescriptorSetLayout::new(
-            device,
-            &[
-                (
-                    si::BINDING_FRAME_UNIFORMS,
-                    vk::DescriptorType::UNIFORM_BUFFER,
-                    vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
-                ),
-                (si::BINDING_LIGHTS, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::FRAGMENT),
-                (si::BINDING_IRRADIANCE, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
-                (si::BINDING_PREFILTERED, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
-                (si::BINDING_BRDF_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
-                (si::BINDING_INSTANCES, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::VERTEX),
-                (si::BINDING_MATERIALS, vk::DescriptorType::STORAGE_BUFFER, vk::ShaderStageFlags::FRAGMENT),
-                (
-                    si::BINDING_SHEEN_PREFILTERED,
-                    vk::DescriptorType::COMBINED_IMAGE_SAMPLER,
-                    vk::ShaderStageFlags::FRAGMENT,
-                ),
-                (si::BINDING_SHEEN_LUT, vk::DescriptorType::COMBINED_IMAGE_SAMPLER, vk::ShaderStageFlags::FRAGMENT),
-            ],
-            "frame set layout",
-        )?;
+        let frame_layout = frame_set::layout(device)?;
         let fragment = vk::ShaderStageFlags::FRAGMENT;
         let sampled = vk::DescriptorType::COMBINED_IMAGE_SAMPLER;
         // One sampled texture per material texture slot, bindings in `TextureSlot` order.
@@ -356,60 +336,19 @@ impl Renderer {
             chunk.copy_from_slice(bytemuck::bytes_of(&GpuInstance::new(draw.transform, draw.material as u32)));
         }
         let frame_set = slot.descriptors.allocate(&self.frame_layout, "frame set")?;
-        write_descriptors(
+        frame_set::write(
             &self.device,
             frame_set,
-            &[
-                DescriptorWrite::UniformBuffer {
-                    binding: si::BINDING_FRAME_UNIFORMS,
-                    buffer: &slot.ring.buffer,
-                    offset: uniform_offset,
-                    range: uniform_size,
-                },
-                DescriptorWrite::StorageBuffer {
-                    binding: si::BINDING_LIGHTS,
-                    buffer: &slot.ring.buffer,
-                    offset: light_offset,
-                    range: light_size,
-                },
-                DescriptorWrite::StorageBuffer {
-                    binding: si::BINDING_INSTANCES,
-                    buffer: &slot.ring.buffer,
-                    offset: instance_offset,
-                    range: instance_size,
-                },
-                DescriptorWrite::StorageBuffer {
-                    binding: si::BINDING_MATERIALS,
-                    buffer: scene.material_table.buffer(),
-                    offset: 0,
-                    range: vk::WHOLE_SIZE,
-                },
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_IRRADIANCE,
-                    image: &self.environment.irradiance,
-                    sampler: &self.environment.cube_sampler,
-                },
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_PREFILTERED,
-                    image: &self.environment.prefiltered,
-                    sampler: &self.environment.cube_sampler,
-                },
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_BRDF_LUT,
-                    image: self.environment.lut(settings.brdf),
-                    sampler: &self.environment.lut_sampler,
-                },
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_SHEEN_PREFILTERED,
-                    image: &self.environment.sheen,
-                    sampler: &self.environment.cube_sampler,
-                },
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_SHEEN_LUT,
-                    image: self.sheen_lut.as_deref().unwrap_or(&self.no_sheen_lut),
-                    sampler: &self.environment.lut_sampler,
-                },
-            ],
+            &frame_set::FrameSetData {
+                ring: &slot.ring.buffer,
+                uniforms: (uniform_offset, uniform_size),
+                lights: (light_offset, light_size),
+                instances: (instance_offset, instance_size),
+                materials: scene.material_table.buffer(),
+                environment: &self.environment,
+                brdf: settings.brdf,
+                sheen_lut: self.sheen_lut.as_deref().unwrap_or(&self.no_sheen_lut),
+            },
         );
 
         if timed {
@@ -510,42 +449,6 @@ impl Renderer {
             self.gpu_times_ms.extend(slot.last_gpu_ms.take());
         }
         Ok(std::mem::take(&mut self.gpu_times_ms))
-    }
-
-    /// The last frame's HDR image (radiance × exposure, premultiplied alpha = coverage) as
-    /// RGBA f32, rows top to bottom.
-    pub fn read_back_hdr(&mut self) -> Result<Vec<[f32; 4]>> {
-        self.finish()?;
-        let targets = self.targets.as_ref().ok_or_else(|| Error::Unsupported("no frame was rendered yet".into()))?;
-        let bytes = read_back_image(&self.device, &targets.hdr, Access::FRAGMENT_SAMPLED)?;
-        Ok(bytes
-            .chunks_exact(8)
-            .map(|t| std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32()))
-            .collect())
-    }
-
-    /// Runs only the tone-map pass over caller-supplied linear RGBA pixels (premultiplied
-    /// alpha, rows top to bottom), returning RGBA8. For tests and tools.
-    pub fn tonemap_pixels(&mut self, pixels: &[[f32; 4]], width: u32, height: u32, op: Tonemap) -> Result<Vec<u8>> {
-        assert_eq!(pixels.len(), (width * height) as usize, "tonemap_pixels: pixel count matches size");
-        let source = Image::new(
-            &self.device,
-            ImageDesc::d2(width, height, vk::Format::R32G32B32A32_SFLOAT)
-                .usage(vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST),
-            "tonemap test source",
-        )?;
-        let mut uploader = Uploader::new(&self.device);
-        uploader.image(&source, bytemuck::cast_slice(pixels), Access::FRAGMENT_SAMPLED, "tonemap test source")?;
-        uploader.finish()?;
-        let output = OffscreenTarget::new(&self.device, width, height)?;
-
-        let (slot_index, cmd) = self.begin_slot()?;
-        let slot = &mut self.slots[slot_index];
-        let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: output.image.extent() };
-        self.tonemap.record(&ctx, &source, &output.target(), op)?;
-        self.submit_slot(slot_index, &[], &[])?;
-        self.finish()?;
-        output.read_back(&self.device)
     }
 }
 

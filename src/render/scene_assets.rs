@@ -144,11 +144,13 @@ impl GpuScene {
         write_descriptors(self.device(), set, &writes);
         let row = self.material_table.push(GpuMaterial::from(material), &mut self.retired.borrow_mut())?;
         debug_assert_eq!(row, index, "material slots and table rows stay in step");
+        let features = GpuMaterial::features(material);
+        self.features_used |= features;
         self.materials.push(Some(MaterialSlot {
             set,
             double_sided: material.double_sided,
             blend: material.alpha_mode == AlphaMode::Blend,
-            features: GpuMaterial::features(material),
+            features,
             textures: used,
         }));
         Ok(MaterialHandle(index as u32))

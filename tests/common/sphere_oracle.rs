@@ -1,6 +1,7 @@
 //! The GPU's linear HDR image of one sphere against the analytic f64 ray caster's.
 
-use glam::DVec3;
+use glam::{DVec3, Vec3};
+use glint::Light;
 
 /// Image side the sphere tests render at.
 pub const SIZE: u32 = 256;
@@ -34,4 +35,25 @@ pub fn compare(gpu: &[[f32; 4]], oracle: &glint::reference::raycast::RadianceIma
     errors.sort_by(f64::total_cmp);
     let p99 = errors[(errors.len() as f64 * 0.99) as usize];
     Errors { mean, p99, pixels: errors.len() }
+}
+
+/// One light of each type around the sphere (the spot aimed slightly off-centre so its cone's
+/// soft edge crosses it).
+pub fn lights() -> Vec<(&'static str, Light)> {
+    vec![
+        ("directional", Light::directional(Vec3::new(-0.4, -0.7, -0.6), Vec3::new(1.0, 0.95, 0.9), 3.0)),
+        ("point", Light::point(Vec3::new(1.5, 2.0, 2.5), Vec3::new(0.9, 0.95, 1.0), 20.0, Some(12.0))),
+        (
+            "spot",
+            Light::spot(
+                Vec3::new(0.3, 3.0, 1.5),
+                Vec3::new(-0.1, -3.0, -1.2),
+                Vec3::ONE,
+                40.0,
+                Some(20.0),
+                8f32.to_radians(),
+                16f32.to_radians(),
+            ),
+        ),
+    ]
 }

@@ -1,0 +1,96 @@
+//! Set 0 of the forward pass, one per frame: the frame's constants, lights and instance records
+//! (ranges of its ring), the scene's material table and the environment's IBL images.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use super::Environment;
+use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
+use crate::gpu::{Buffer, Device, Image, Result};
+use crate::settings::BrdfVariant;
+use crate::shader_interface as si;
+
+/// The frame set's layout (bindings as in shaders/include/bindings.glsl).
+pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
+    let fragment = vk::ShaderStageFlags::FRAGMENT;
+    let sampled = vk::DescriptorType::COMBINED_IMAGE_SAMPLER;
+    let storage = vk::DescriptorType::STORAGE_BUFFER;
+    DescriptorSetLayout::new(
+        device,
+        &[
+            (si::BINDING_FRAME_UNIFORMS, vk::DescriptorType::UNIFORM_BUFFER, vk::ShaderStageFlags::VERTEX | fragment),
+            (si::BINDING_LIGHTS, storage, fragment),
+            (si::BINDING_IRRADIANCE, sampled, fragment),
+            (si::BINDING_PREFILTERED, sampled, fragment),
+            (si::BINDING_BRDF_LUT, sampled, fragment),
+            (si::BINDING_INSTANCES, storage, vk::ShaderStageFlags::VERTEX),
+            (si::BINDING_MATERIALS, storage, fragment),
+            (si::BINDING_SHEEN_PREFILTERED, sampled, fragment),
+            (si::BINDING_SHEEN_LUT, sampled, fragment),
+        ],
+        "frame set layout",
+    )
+}
+
+/// What one frame's set points at; (offset, size) ranges are in `ring`.
+pub(crate) struct FrameSetData<'a> {
+    pub ring: &'a Buffer,
+    pub uniforms: (u64, u64),
+    pub lights: (u64, u64),
+    pub instances: (u64, u64),
+    pub materials: &'a Buffer,
+    pub environment: &'a Environment,
+    pub brdf: BrdfVariant,
+    pub sheen_lut: &'a Image,
+}
+
+pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData<'_>) {
+    let env = data.environment;
+    let ring = |binding, (offset, range)| DescriptorWrite::StorageBuffer { binding, buffer: data.ring, offset, range };
+    write_descriptors(
+        device,
+        set,
+        &[
+            DescriptorWrite::UniformBuffer {
+                binding: si::BINDING_FRAME_UNIFORMS,
+                buffer: data.ring,
+                offset: data.uniforms.0,
+                range: data.uniforms.1,
+            },
+            ring(si::BINDING_LIGHTS, data.lights),
+            ring(si::BINDING_INSTANCES, data.instances),
+            DescriptorWrite::StorageBuffer {
+                binding: si::BINDING_MATERIALS,
+                buffer: data.materials,
+                offset: 0,
+                range: vk::WHOLE_SIZE,
+            },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_IRRADIANCE,
+                image: &env.irradiance,
+                sampler: &env.cube_sampler,
+            },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_PREFILTERED,
+                image: &env.prefiltered,
+                sampler: &env.cube_sampler,
+            },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_BRDF_LUT,
+                image: env.lut(data.brdf),
+                sampler: &env.lut_sampler,
+            },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_SHEEN_PREFILTERED,
+                image: &env.sheen,
+                sampler: &env.cube_sampler,
+            },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_SHEEN_LUT,
+                image: data.sheen_lut,
+                sampler: &env.lut_sampler,
+            },
+        ],
+    );
+}

@@ -11,6 +11,7 @@
 #include "clearcoat.glsl"
 #include "sheen.glsl"
 #include "iridescence.glsl"
+#include "anisotropy.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
@@ -21,6 +22,7 @@ const bool CLEARCOAT = (MATERIAL_FEATURES & MATERIAL_FEATURE_CLEARCOAT) != 0u;
 const bool SPECULAR = (MATERIAL_FEATURES & MATERIAL_FEATURE_SPECULAR) != 0u;
 const bool SHEEN = (MATERIAL_FEATURES & MATERIAL_FEATURE_SHEEN) != 0u;
 const bool IRIDESCENCE = (MATERIAL_FEATURES & MATERIAL_FEATURE_IRIDESCENCE) != 0u;
+const bool ANISOTROPY = (MATERIAL_FEATURES & MATERIAL_FEATURE_ANISOTROPY) != 0u;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -32,18 +34,27 @@ layout(location = 6) flat in uint in_material_index;
 
 layout(location = 0) out vec4 out_radiance;
 
-// Normal mapping in MikkTSpace: n = normalize(T·x + B·y + N·z), B = cross(N, T)·w, with the
-// tangent-space normal scaled in x and y by the texture's scale (glTF 2.0 §3.9.3).
-vec3 mapped_normal(sampler2D tex, GpuMaterial m, uint slot, float scale, vec3 geometric, UvFrame f) {
+// The tangent frame (T, B, N) of the interpolated glTF tangent, B = cross(N, T)·w; an arbitrary
+// one about N where the mesh has no tangents.
+mat3 tangent_frame(vec3 geometric) {
     vec3 t = in_world_tangent.xyz;
     if (dot(t, t) < 1e-12) {
-        return geometric;
+        t = abs(geometric.y) < 0.999 ? cross(vec3(0.0, 1.0, 0.0), geometric) : vec3(1.0, 0.0, 0.0);
     }
     t = normalize(t - geometric * dot(geometric, t));
     vec3 b = cross(geometric, t) * (in_world_tangent.w < 0.0 ? -1.0 : 1.0);
+    return mat3(t, b, geometric);
+}
+
+// Normal mapping in MikkTSpace: n = normalize(T·x + B·y + N·z), B = cross(N, T)·w, with the
+// tangent-space normal scaled in x and y by the texture's scale (glTF 2.0 §3.9.3).
+vec3 mapped_normal(sampler2D tex, GpuMaterial m, uint slot, float scale, vec3 geometric, UvFrame f) {
+    if (dot(in_world_tangent.xyz, in_world_tangent.xyz) < 1e-12) {
+        return geometric;
+    }
     vec3 n = sample_slot(tex, m, slot, f).xyz * 2.0 - 1.0;
     n.xy *= scale;
-    return normalize(mat3(t, b, geometric) * n);
+    return normalize(tangent_frame(geometric) * n);
 }
 
 void main() {
@@ -94,6 +105,15 @@ void main() {
             float thickness = mix(m.iridescence.z, m.iridescence.w, t);
             ir = iridescence_at(saturate(factor), m.iridescence.y, thickness, ds, s.base_color, max(dot(s.normal, V), MIN_N_DOT_V));
         }
+        // KHR_materials_anisotropy at strength 0 takes the isotropic path itself, so that it draws
+        // exactly as the core material does.
+        Anisotropy an;
+        bool anisotropic = false;
+        if (ANISOTROPY && BRDF_VARIANT == BRDF_KHRONOS) {
+            an = anisotropy_at(m, sample_slot(anisotropy_texture, m, TEX_ANISOTROPY, f).rgb, tangent_frame(geometric));
+            anisotropic = an.strength > 0.0;
+        }
+        bool layered_fresnel = iridescent || specular_ext || anisotropic;
         Sheen sheen;
         float sheen_albedo_v = 0.0;
         if (SHEEN) {
@@ -111,9 +131,13 @@ void main() {
             vec3 incident = light_incident(lights[i], in_world_position, L);
             float NoL = dot(s.normal, L);
             if (NoL > 0.0) {
-                vec3 f_base = iridescent ? brdf_khronos_iridescent(s, ds, ir, V, L)
-                    : specular_ext       ? brdf_khronos_specular(s, ds, V, L)
-                                         : evaluate_brdf(BRDF_VARIANT, s, V, L);
+                vec3 f_base;
+                if (layered_fresnel) {
+                    GgxLobe lobe = anisotropic ? ggx_lobe_anisotropic(s, an, V, L) : ggx_lobe(s, V, L);
+                    f_base = iridescent ? brdf_khronos_iridescent(s, ds, ir, lobe) : brdf_khronos_specular(s, ds, lobe);
+                } else {
+                    f_base = evaluate_brdf(BRDF_VARIANT, s, V, L);
+                }
                 if (SHEEN) {
                     // The base keeps what the sheen does not reflect, for this view and light.
                     f_base *= sheen_scaling(sheen, sheen_albedo_v, sheen_albedo(NoL, sheen.roughness));
@@ -134,9 +158,15 @@ void main() {
         IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
         vec3 coat_ibl = vec3(0.0);
         if (IBL && (frame.ibl_flags & IBL_ENABLED) != 0u) {
-            ibl = iridescent     ? evaluate_ibl_iridescent(s, ds, ir, V, occlusion)
-                : specular_ext ? evaluate_ibl_specular(s, ds, V, occlusion)
-                               : evaluate_ibl(s, V, occlusion);
+            if (layered_fresnel) {
+                IblSamples l = ibl_samples(s.normal, V, s.roughness);
+                if (anisotropic) {
+                    l.specular_light = anisotropic_specular_light(s, an, V, anisotropic_bent_normal(s, an, V));
+                }
+                ibl = iridescent ? evaluate_ibl_iridescent(s, ds, ir, l, occlusion) : evaluate_ibl_specular(s, ds, l, occlusion);
+            } else {
+                ibl = evaluate_ibl(s, V, occlusion);
+            }
             if (CLEARCOAT) {
                 coat_ibl = clearcoat_ibl(coat, V) * occlusion;
             }

@@ -40,6 +40,15 @@ pub const MATERIAL_FEATURE_SPECULAR: u32 = 2;
 pub const MATERIAL_FEATURE_SHEEN: u32 = 4;
 /// KHR_materials_iridescence.
 pub const MATERIAL_FEATURE_IRIDESCENCE: u32 = 8;
+/// KHR_materials_anisotropy.
+pub const MATERIAL_FEATURE_ANISOTROPY: u32 = 16;
+/// KHR_materials_transmission (with KHR_materials_volume): drawn after the opaque pass, reading
+/// its colour.
+pub const MATERIAL_FEATURE_TRANSMISSION: u32 = 32;
+/// KHR_materials_dispersion: the refraction traced per colour channel.
+pub const MATERIAL_FEATURE_DISPERSION: u32 = 64;
+/// KHR_materials_diffuse_transmission.
+pub const MATERIAL_FEATURE_DIFFUSE_TRANSMISSION: u32 = 128;
 
 /// Descriptor sets and bindings. Set 0: per-frame data and the scene's material table; set 1:
 /// one material's textures.
@@ -53,6 +62,9 @@ pub const BINDING_BRDF_LUT: u32 = 4;
 /// KHR_materials_sheen's IBL in set 0: the Charlie-prefiltered cube and the sheen albedo LUT.
 pub const BINDING_SHEEN_PREFILTERED: u32 = 7;
 pub const BINDING_SHEEN_LUT: u32 = 8;
+/// KHR_materials_transmission in set 0: the opaque pass's colour with its mip chain (radiance ×
+/// exposure), read by transmissive draws.
+pub const BINDING_SCENE_COLOR: u32 = 9;
 /// The forward pass's per-instance records (`GpuInstance`), a storage buffer in the frame's ring.
 pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
@@ -63,7 +75,7 @@ pub const IBL_MULTISCATTER: u32 = 2;
 pub const BINDING_MATERIALS: u32 = 6;
 pub const SET_MATERIAL: u32 = 1;
 /// Textures in each material's set.
-pub const MATERIAL_TEXTURE_COUNT: u32 = 14;
+pub const MATERIAL_TEXTURE_COUNT: u32 = 19;
 /// Material textures in set 1; every binding always holds a texture (a neutral 1×1 fallback
 /// when the material has none), so the shader samples unconditionally.
 pub const BINDING_BASE_COLOR_TEXTURE: u32 = 1;
@@ -81,6 +93,11 @@ pub const BINDING_SHEEN_COLOR_TEXTURE: u32 = 11;
 pub const BINDING_SHEEN_ROUGHNESS_TEXTURE: u32 = 12;
 pub const BINDING_IRIDESCENCE_TEXTURE: u32 = 13;
 pub const BINDING_IRIDESCENCE_THICKNESS_TEXTURE: u32 = 14;
+pub const BINDING_ANISOTROPY_TEXTURE: u32 = 15;
+pub const BINDING_TRANSMISSION_TEXTURE: u32 = 16;
+pub const BINDING_THICKNESS_TEXTURE: u32 = 17;
+pub const BINDING_DIFFUSE_TRANSMISSION_TEXTURE: u32 = 18;
+pub const BINDING_DIFFUSE_TRANSMISSION_COLOR_TEXTURE: u32 = 19;
 /// `GpuMaterial::flags` bits.
 pub const MATERIAL_UNLIT: u32 = 1;
 pub const MATERIAL_ALPHA_MASK: u32 = 2;
@@ -151,6 +168,11 @@ pub const DEBUG_VIEW_LAST_DATA: u32 = DEBUG_VIEW_EMISSIVE;
 pub const DEBUG_VIEW_CLEARCOAT: u32 = 11;
 /// What KHR_materials_sheen adds: the sheen lobe (punctual + IBL).
 pub const DEBUG_VIEW_SHEEN: u32 = 12;
+/// What KHR_materials_transmission and KHR_materials_diffuse_transmission let through
+/// (punctual + IBL, attenuation by the volume included).
+pub const DEBUG_VIEW_TRANSMISSION: u32 = 13;
+/// KHR_materials_iridescence's thin-film Fresnel at the view angle (RGB).
+pub const DEBUG_VIEW_IRIDESCENCE: u32 = 14;
 
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
 pub const BINDING_BAKE_SOURCE: u32 = 0;
@@ -203,6 +225,10 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("MATERIAL_FEATURE_SPECULAR", MATERIAL_FEATURE_SPECULAR),
     ("MATERIAL_FEATURE_SHEEN", MATERIAL_FEATURE_SHEEN),
     ("MATERIAL_FEATURE_IRIDESCENCE", MATERIAL_FEATURE_IRIDESCENCE),
+    ("MATERIAL_FEATURE_ANISOTROPY", MATERIAL_FEATURE_ANISOTROPY),
+    ("MATERIAL_FEATURE_TRANSMISSION", MATERIAL_FEATURE_TRANSMISSION),
+    ("MATERIAL_FEATURE_DISPERSION", MATERIAL_FEATURE_DISPERSION),
+    ("MATERIAL_FEATURE_DIFFUSE_TRANSMISSION", MATERIAL_FEATURE_DIFFUSE_TRANSMISSION),
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),
@@ -211,6 +237,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_BRDF_LUT", BINDING_BRDF_LUT),
     ("BINDING_SHEEN_PREFILTERED", BINDING_SHEEN_PREFILTERED),
     ("BINDING_SHEEN_LUT", BINDING_SHEEN_LUT),
+    ("BINDING_SCENE_COLOR", BINDING_SCENE_COLOR),
     ("BINDING_INSTANCES", BINDING_INSTANCES),
     ("IBL_ENABLED", IBL_ENABLED),
     ("IBL_MULTISCATTER", IBL_MULTISCATTER),
@@ -230,6 +257,11 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_SHEEN_ROUGHNESS_TEXTURE", BINDING_SHEEN_ROUGHNESS_TEXTURE),
     ("BINDING_IRIDESCENCE_TEXTURE", BINDING_IRIDESCENCE_TEXTURE),
     ("BINDING_IRIDESCENCE_THICKNESS_TEXTURE", BINDING_IRIDESCENCE_THICKNESS_TEXTURE),
+    ("BINDING_ANISOTROPY_TEXTURE", BINDING_ANISOTROPY_TEXTURE),
+    ("BINDING_TRANSMISSION_TEXTURE", BINDING_TRANSMISSION_TEXTURE),
+    ("BINDING_THICKNESS_TEXTURE", BINDING_THICKNESS_TEXTURE),
+    ("BINDING_DIFFUSE_TRANSMISSION_TEXTURE", BINDING_DIFFUSE_TRANSMISSION_TEXTURE),
+    ("BINDING_DIFFUSE_TRANSMISSION_COLOR_TEXTURE", BINDING_DIFFUSE_TRANSMISSION_COLOR_TEXTURE),
     ("MATERIAL_UNLIT", MATERIAL_UNLIT),
     ("MATERIAL_ALPHA_MASK", MATERIAL_ALPHA_MASK),
     ("MATERIAL_ALPHA_BLEND", MATERIAL_ALPHA_BLEND),
@@ -258,6 +290,8 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("DEBUG_VIEW_LAST_DATA", DEBUG_VIEW_LAST_DATA),
     ("DEBUG_VIEW_CLEARCOAT", DEBUG_VIEW_CLEARCOAT),
     ("DEBUG_VIEW_SHEEN", DEBUG_VIEW_SHEEN),
+    ("DEBUG_VIEW_TRANSMISSION", DEBUG_VIEW_TRANSMISSION),
+    ("DEBUG_VIEW_IRIDESCENCE", DEBUG_VIEW_IRIDESCENCE),
     ("DEBUG_VIEW_DIFFUSE", DEBUG_VIEW_DIFFUSE),
     ("DEBUG_VIEW_SPECULAR", DEBUG_VIEW_SPECULAR),
     ("DEBUG_VIEW_LIGHTS", DEBUG_VIEW_LIGHTS),

@@ -131,6 +131,10 @@ fn rust_mirrors_match_spirv_offsets() {
             ("specular", offset_of!(GpuMaterial, specular)),
             ("sheen", offset_of!(GpuMaterial, sheen)),
             ("iridescence", offset_of!(GpuMaterial, iridescence)),
+            ("anisotropy", offset_of!(GpuMaterial, anisotropy)),
+            ("transmission", offset_of!(GpuMaterial, transmission)),
+            ("attenuation", offset_of!(GpuMaterial, attenuation)),
+            ("diffuse_transmission", offset_of!(GpuMaterial, diffuse_transmission)),
             ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
         ],
     );

@@ -13,7 +13,7 @@ use glint::reference::layers::{layered_response, Coat, Layers, SheenLayer, Specu
 use glint::reference::quadrature::integrate_about_mirror;
 use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
-use glint::scene::{Clearcoat, Iridescence, Sheen, Specular};
+use glint::scene::{Anisotropy, Clearcoat, Iridescence, Sheen, Specular};
 use glint::{BrdfVariant, Camera, FrameSettings, Material, OffscreenTarget, Renderer, Tonemap};
 
 fn layered_materials() -> Vec<(&'static str, Material)> {
@@ -90,6 +90,21 @@ fn layered_materials() -> Vec<(&'static str, Material)> {
             },
         ),
         (
+            "brushed steel",
+            Material {
+                anisotropy: Some(Anisotropy { strength: 0.8, ..Default::default() }),
+                ..Material::new("steel", Vec3::new(0.75, 0.75, 0.78), 1.0, 0.3)
+            },
+        ),
+        (
+            "anisotropy turned 1 rad on a dielectric",
+            Material {
+                anisotropy: Some(Anisotropy { strength: 0.6, rotation: 1.0, texture: None }),
+                roughness: 0.4,
+                ..base.clone()
+            },
+        ),
+        (
             "specular and coat",
             Material {
                 specular: Some(Specular { factor: 0.7, color: Vec3::new(1.0, 0.5, 2.0), ..Default::default() }),
@@ -117,7 +132,14 @@ fn layered_spheres_match_the_oracle() {
             let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
             let e = compare(&gpu, &oracle);
             // Negative control: the same sphere without its layers must not pass.
-            let core = Material { clearcoat: None, specular: None, sheen: None, iridescence: None, ..material.clone() };
+            let core = Material {
+                clearcoat: None,
+                specular: None,
+                sheen: None,
+                iridescence: None,
+                anisotropy: None,
+                ..material.clone()
+            };
             let plain = render_sphere(&sphere, &core, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
             let control = compare(&gpu, &plain);
             println!(
@@ -150,7 +172,8 @@ fn albedo(surface: &Surface, layers: &Layers, n_dot_v: f64) -> f64 {
 fn layered_directional_albedo_stays_within_the_core_bound() {
     // The core white dielectric may exceed 1 by at most F(0.04, N·V) (tests/oracle.rs: the
     // Lambert lobe is weighted per light direction); layering must not add to that. A white
-    // base under a white coat, with and without the specular extension, on an 8×8 grid.
+    // base under a white coat, with and without the specular extension, sheen and anisotropy
+    // (its direction oblique to the view's plane), on an 8×8 grid.
     let mut worst: (f64, f64, f64) = (0.0, 0.0, 0.0);
     for i in 0..8 {
         for j in 0..8 {
@@ -159,17 +182,24 @@ fn layered_directional_albedo_stays_within_the_core_bound() {
             let surface = Surface { normal: DVec3::Z, base_color: DVec3::ONE, metallic: 0.0, roughness, f0: 0.04 };
             let bound = 1.0 + F_Schlick_scalar(0.04, n_dot_v) + 1e-3;
             let cases = [
-                (0.1, None, None),
-                (0.6, Some((0.5, DVec3::new(2.0, 1.0, 0.5))), None),
-                (0.3, None, Some(0.5)),
-                (0.8, None, Some(0.1)),
+                (0.1, None, None, None),
+                (0.6, Some((0.5, DVec3::new(2.0, 1.0, 0.5))), None, None),
+                (0.3, None, Some(0.5), None),
+                (0.8, None, Some(0.1), None),
+                (0.2, None, None, Some(0.8)),
+                (0.5, Some((0.8, DVec3::ONE)), Some(0.3), Some(0.4)),
             ];
-            for (coat_roughness, specular, sheen) in cases {
+            for (coat_roughness, specular, sheen, anisotropy) in cases {
                 let layers = Layers {
                     coat: Some(Coat { factor: 1.0, roughness: coat_roughness, normal: DVec3::Z }),
                     specular: specular.map(|(weight, color)| SpecularLayer { weight, color }),
                     sheen: sheen.map(|roughness| SheenLayer { color: DVec3::ONE, roughness }),
                     iridescence: None,
+                    anisotropy: anisotropy.map(|strength| glint::reference::anisotropy::AnisotropyLayer {
+                        strength,
+                        t: DVec3::new(0.6, 0.8, 0.0),
+                        b: DVec3::new(-0.8, 0.6, 0.0),
+                    }),
                 };
                 let e = albedo(&surface, &layers, n_dot_v);
                 assert!(
@@ -232,5 +262,33 @@ fn clearcoat_and_sheen_debug_views_show_their_lobe_alone() {
             renderer.read_back_hdr().expect("read back").iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f32::max);
         assert_eq!(brightest, 0.0, "{other:?} view of a material without that lobe");
     }
+    common::assert_validation_clean(&device);
+}
+
+#[test]
+fn anisotropy_at_strength_zero_draws_the_isotropic_image_bit_for_bit() {
+    // The anisotropic pipeline variant with strength 0 against the core one, under punctual
+    // lights and an environment: the same bits (both the stored HDR values and their count).
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let env = glint::scene::environment::EnvironmentImage::from_fn(128, 64, |d| {
+        Vec3::new(0.2 + d.x.max(0.0), 0.3 + d.y.max(0.0), 0.25 + 0.5 * d.z.abs())
+    });
+    renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(&env).expect("bake"))));
+    let target = OffscreenTarget::new(&device, 128, 128).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    let all_lights: Vec<_> = lights().into_iter().map(|(_, l)| l).collect();
+    let mut images = Vec::new();
+    for anisotropy in [None, Some(Anisotropy { strength: 0.0, rotation: 0.7, texture: None })] {
+        let material = Material { anisotropy, ..Material::new("steel", Vec3::new(0.8, 0.6, 0.4), 0.4, 0.35) };
+        let scene = renderer.upload(&single_sphere(material, all_lights.clone(), 256)).expect("upload");
+        renderer.render(&scene, &camera, &all_lights, &settings, &target.target()).expect("render");
+        images.push(renderer.read_back_hdr().expect("read back"));
+    }
+    let differing = images[0].iter().zip(&images[1]).filter(|(a, b)| a != b).count();
+    let lit = images[0].iter().filter(|p| p[0] > 0.0).count();
+    assert!(lit > 5_000, "the sphere covers {lit} px");
+    assert_eq!(differing, 0, "{differing} of {lit} lit pixels differ");
     common::assert_validation_clean(&device);
 }

@@ -17,6 +17,7 @@ layout(set = SET_FRAME, binding = BINDING_PREFILTERED) uniform samplerCube prefi
 layout(set = SET_FRAME, binding = BINDING_BRDF_LUT) uniform sampler2D brdf_lut;
 layout(set = SET_FRAME, binding = BINDING_SHEEN_PREFILTERED) uniform samplerCube sheen_map;
 layout(set = SET_FRAME, binding = BINDING_SHEEN_LUT) uniform sampler2D sheen_lut;
+layout(set = SET_FRAME, binding = BINDING_SCENE_COLOR) uniform sampler2D scene_color;
 
 layout(set = SET_FRAME, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
@@ -35,6 +36,11 @@ layout(set = SET_MATERIAL, binding = BINDING_SHEEN_COLOR_TEXTURE) uniform sample
 layout(set = SET_MATERIAL, binding = BINDING_SHEEN_ROUGHNESS_TEXTURE) uniform sampler2D sheen_roughness_texture;
 layout(set = SET_MATERIAL, binding = BINDING_IRIDESCENCE_TEXTURE) uniform sampler2D iridescence_texture;
 layout(set = SET_MATERIAL, binding = BINDING_IRIDESCENCE_THICKNESS_TEXTURE) uniform sampler2D iridescence_thickness_texture;
+layout(set = SET_MATERIAL, binding = BINDING_ANISOTROPY_TEXTURE) uniform sampler2D anisotropy_texture;
+layout(set = SET_MATERIAL, binding = BINDING_TRANSMISSION_TEXTURE) uniform sampler2D transmission_texture;
+layout(set = SET_MATERIAL, binding = BINDING_THICKNESS_TEXTURE) uniform sampler2D thickness_texture;
+layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_TRANSMISSION_TEXTURE) uniform sampler2D diffuse_transmission_texture;
+layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_TRANSMISSION_COLOR_TEXTURE) uniform sampler2D diffuse_transmission_color_texture;
 
 layout(set = SET_FRAME, binding = BINDING_INSTANCES, std430) readonly buffer InstanceBlock {
     GpuInstance instances[];

@@ -43,15 +43,21 @@ struct IblSamples {
     vec3 irradiance;
 };
 
-IblSamples ibl_samples(vec3 n, vec3 V, float roughness) {
+// `lobe_normal` picks where the prefiltered cube is read (the shading normal, or
+// KHR_materials_anisotropy's bent normal); the LUT and the irradiance stay with n.
+IblSamples ibl_samples_bent(vec3 n, vec3 lobe_normal, vec3 V, float roughness) {
     float NoV = max(dot(n, V), MIN_N_DOT_V);
     IblSamples t;
     // LUT texel centres: x = N·V, y = roughness (shaders/ibl/brdf_lut.comp).
     t.ab = texture(brdf_lut, vec2(NoV, roughness)).rg;
     float max_lod = float(textureQueryLevels(prefiltered_map) - 1);
-    t.specular_light = textureLod(prefiltered_map, environment_direction(specular_dominant_direction(n, V, roughness)), roughness * max_lod).rgb;
+    t.specular_light = textureLod(prefiltered_map, environment_direction(specular_dominant_direction(lobe_normal, V, roughness)), roughness * max_lod).rgb;
     t.irradiance = texture(irradiance_map, environment_direction(n)).rgb;
     return t;
+}
+
+IblSamples ibl_samples(vec3 n, vec3 V, float roughness) {
+    return ibl_samples_bent(n, n, V, roughness);
 }
 
 IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {

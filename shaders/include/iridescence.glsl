@@ -91,8 +91,7 @@ Iridescence iridescence_at(float factor, float film_ior, float thickness, Dielec
     return ir;
 }
 
-vec3 brdf_khronos_iridescent(Surface s, DielectricSpecular d, Iridescence ir, vec3 V, vec3 L) {
-    GgxLobe lobe = ggx_lobe(s, V, L);
+vec3 brdf_khronos_iridescent(Surface s, DielectricSpecular d, Iridescence ir, GgxLobe lobe) {
     float w = pow5(1.0 - lobe.VoH);
     vec3 f_dielectric = mix(mix(d.f0, vec3(d.f90), w), ir.f_dielectric, ir.strength);
     vec3 f_metal = mix(F_Schlick(s.base_color, lobe.VoH), ir.f_metal, ir.strength);
@@ -101,8 +100,7 @@ vec3 brdf_khronos_iridescent(Surface s, DielectricSpecular d, Iridescence ir, ve
 
 // The split sum with the film: mix(F0·A + F90·B, F_irid·(A + B), strength), F_irid being
 // constant over the lobe (taken at the view angle).
-IblTerms evaluate_ibl_iridescent(Surface s, DielectricSpecular d, Iridescence ir, vec3 V, float occlusion) {
-    IblSamples l = ibl_samples(s.normal, V, s.roughness);
+IblTerms evaluate_ibl_iridescent(Surface s, DielectricSpecular d, Iridescence ir, IblSamples l, float occlusion) {
     vec3 f0 = mix(d.f0, s.base_color, s.metallic);
     vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
     vec3 film = mix(ir.f_dielectric, ir.f_metal, s.metallic) * (l.ab.x + l.ab.y);

@@ -42,9 +42,9 @@ vec3 brdf_khronos_fresnel(Surface s, vec3 f_dielectric, vec3 f_metal, float spec
     return mix(dielectric, f_metal * specular, s.metallic);
 }
 
-// brdf_khronos with the extension's dielectric Fresnel.
-vec3 brdf_khronos_specular(Surface s, DielectricSpecular d, vec3 V, vec3 L) {
-    GgxLobe lobe = ggx_lobe(s, V, L);
+// brdf_khronos with the extension's dielectric Fresnel, over an isotropic (ggx_lobe) or
+// anisotropic (ggx_lobe_anisotropic) lobe.
+vec3 brdf_khronos_specular(Surface s, DielectricSpecular d, GgxLobe lobe) {
     vec3 f_dielectric = mix(d.f0, vec3(d.f90), pow5(1.0 - lobe.VoH));
     return brdf_khronos_fresnel(s, f_dielectric, F_Schlick(s.base_color, lobe.VoH), lobe.specular);
 }
@@ -70,8 +70,7 @@ IblTerms ibl_terms(Surface s, IblSamples l, vec3 single, vec3 f0, vec3 f90, floa
 
 // The split sum with F0 = mix(dielectric_f0, base colour, metallic) and F90 = mix(specular, 1,
 // metallic) (Karis 2013: E = F0·A + F90·B).
-IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, vec3 V, float occlusion) {
-    IblSamples l = ibl_samples(s.normal, V, s.roughness);
+IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, IblSamples l, float occlusion) {
     vec3 f0 = mix(d.f0, s.base_color, s.metallic);
     vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
     return ibl_terms(s, l, f0 * l.ab.x + f90 * l.ab.y, f0, f90, occlusion);

@@ -27,6 +27,11 @@ const uint TEX_SHEEN_COLOR = 10u;
 const uint TEX_SHEEN_ROUGHNESS = 11u;
 const uint TEX_IRIDESCENCE = 12u;
 const uint TEX_IRIDESCENCE_THICKNESS = 13u;
+const uint TEX_ANISOTROPY = 14u;
+const uint TEX_TRANSMISSION = 15u;
+const uint TEX_THICKNESS = 16u;
+const uint TEX_DIFFUSE_TRANSMISSION = 17u;
+const uint TEX_DIFFUSE_TRANSMISSION_COLOR = 18u;
 
 // Both UV sets and their screen-space derivatives.
 struct UvFrame {

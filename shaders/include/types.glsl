@@ -57,12 +57,18 @@ struct GpuMaterial {
     float dielectric_f0;    // from KHR_materials_ior; 0.04 by default
     uint _pad0;
     uint _pad1;
-    uvec4 tex_coords[4];    // UV set of texture slot i (TEX_*) at [i / 4][i % 4]
+    uvec4 tex_coords[5];    // UV set of texture slot i (TEX_*) at [i / 4][i % 4]
     vec4 clearcoat;         // KHR_materials_clearcoat: x factor, y perceptual roughness, z normal scale
     vec4 specular;          // KHR_materials_specular: rgb colour factor, a strength factor
     vec4 sheen;             // KHR_materials_sheen: rgb colour factor, a perceptual roughness factor
     vec4 iridescence;       // KHR_materials_iridescence: factor, film IOR, thickness min, max (nm)
-    vec4 uv_transforms[28];
+    vec4 anisotropy;        // KHR_materials_anisotropy: x strength, y cos, z sin of the rotation,
+                            // w 1 with a direction texture
+    vec4 transmission;      // x transmission factor, y thickness (mesh units; 0 thin-walled),
+                            // z attenuation distance (0: none), w dispersion (20 / Abbe number)
+    vec4 attenuation;       // KHR_materials_volume: rgb attenuation colour
+    vec4 diffuse_transmission; // rgb colour factor, a factor
+    vec4 uv_transforms[38];
 };
 
 #endif

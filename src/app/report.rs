@@ -69,11 +69,8 @@ pub fn describe(path: &Path, import: &Import) -> String {
     for (name, count) in &per_extension {
         out_line!(out, "    {name}: {count} of {} materials", materials.len());
     }
-    for m in materials
-        .iter()
-        .filter(|m| m.clearcoat.is_some() || m.specular.is_some() || m.sheen.is_some() || m.iridescence.is_some())
-    {
-        out_line!(out, "    '{}': {}", m.name, extension_values(m).join("; "));
+    for line in material_extension_lines(materials) {
+        out_line!(out, "    {line}");
     }
     let variants = &import.scene.variants.names;
     out_line!(out, "  material variants {}", variants.len());
@@ -89,6 +86,17 @@ pub fn describe(path: &Path, import: &Import) -> String {
         out_line!(out, "    {w}");
     }
     out
+}
+
+/// One line per material that uses KHR material extensions: `'name': values`.
+pub fn material_extension_lines(materials: &[glint::Material]) -> Vec<String> {
+    materials
+        .iter()
+        .filter_map(|m| {
+            let values = extension_values(m);
+            (!values.is_empty()).then(|| format!("'{}': {}", m.name, values.join("; ")))
+        })
+        .collect()
 }
 
 /// A material's extension parameters as written (factors, and which textures are set).
@@ -133,6 +141,42 @@ fn extension_values(m: &glint::Material) -> Vec<String> {
             i.thickness_range[0],
             i.thickness_range[1],
             texture(i.thickness_texture, "thickness")
+        ));
+    }
+    if let Some(a) = m.anisotropy {
+        values.push(format!(
+            "anisotropy {:.3}, rotation {:.3} rad{}",
+            a.strength,
+            a.rotation,
+            texture(a.texture, "direction")
+        ));
+    }
+    if let Some(t) = m.transmission {
+        values.push(format!("transmission {:.3}{}", t.factor, texture(t.texture, "transmission")));
+    }
+    if let Some(v) = m.volume {
+        let distance = if v.attenuation_distance.is_finite() {
+            format!("{}", v.attenuation_distance)
+        } else {
+            "infinite".to_string()
+        };
+        values.push(format!(
+            "volume thickness {:.3}{}, attenuation colour {:.3?} at {distance}",
+            v.thickness,
+            texture(v.thickness_texture, "thickness"),
+            v.attenuation_color.to_array()
+        ));
+    }
+    if m.dispersion > 0.0 {
+        values.push(format!("dispersion {:.3} (Abbe number {:.1})", m.dispersion, 20.0 / m.dispersion));
+    }
+    if let Some(d) = m.diffuse_transmission {
+        values.push(format!(
+            "diffuse transmission {:.3}{}, colour {:.3?}{}",
+            d.factor,
+            texture(d.texture, "transmission"),
+            d.color.to_array(),
+            texture(d.color_texture, "colour")
         ));
     }
     values

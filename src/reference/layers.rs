@@ -69,6 +69,7 @@ pub struct Layers {
     pub specular: Option<SpecularLayer>,
     pub sheen: Option<SheenLayer>,
     pub iridescence: Option<IridescenceLayer>,
+    pub anisotropy: Option<super::anisotropy::AnisotropyLayer>,
 }
 
 fn schlick(f0: f64, cos: f64) -> f64 {
@@ -277,6 +278,10 @@ pub fn layered_response(variant: BrdfVariant, s: &Surface, layers: &Layers, v: D
         DVec3::ZERO
     } else {
         let f = match (layers.iridescence, layers.specular, variant) {
+            (None, specular, BrdfVariant::Khronos) if layers.anisotropy.is_some_and(|a| a.strength > 0.0) => {
+                let a = layers.anisotropy.expect("matched");
+                super::anisotropy::brdf_anisotropic(s, &a, specular.as_ref(), v, l)
+            }
             (Some(film), specular, BrdfVariant::Khronos) => brdf_iridescent(s, &film, specular.as_ref(), v, l),
             (None, Some(layer), BrdfVariant::Khronos) => brdf_specular(s, &layer, v, l),
             _ => brdf(variant, s, v, l),
@@ -332,6 +337,7 @@ mod tests {
             specular: Some(SpecularLayer { weight: 1.0, color: DVec3::ONE }),
             sheen: Some(SheenLayer { color: DVec3::ZERO, roughness: 0.5 }),
             iridescence: Some(IridescenceLayer { factor: 0.0, ior: 1.3, thickness: 300.0 }),
+            anisotropy: None,
         };
         let layered = layered_response(BrdfVariant::Khronos, &s, &neutral, v, l);
         assert!((layered - core).abs().max_element() < 1e-12, "{layered} vs {core}");

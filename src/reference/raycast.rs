@@ -114,6 +114,9 @@ pub fn render_sphere(
                         ior: i.ior as f64,
                         thickness: i.thickness_range[1] as f64,
                     }),
+                    anisotropy: material
+                        .anisotropy
+                        .map(|a| sphere_anisotropy(normal, a.strength as f64, a.rotation as f64)),
                 };
                 let v = -direction;
                 let base = shade_layered(variant, &surface(normal), &layers, position, v, lights);
@@ -125,4 +128,15 @@ pub fn render_sphere(
         }
     }
     RadianceImage { width, height, pixels }
+}
+
+/// KHR_materials_anisotropy on the untextured sphere: its tangent runs along the parallels,
+/// t = normalize((n.z, 0, −n.x)) (the direction of increasing azimuth, as `Mesh::uv_sphere`
+/// winds it and as the shader's frame without mesh tangents builds it), b = n × t; the direction
+/// (1, 0) turned by `rotation` counter-clockwise towards b.
+fn sphere_anisotropy(normal: DVec3, strength: f64, rotation: f64) -> super::anisotropy::AnisotropyLayer {
+    let tangent = DVec3::new(normal.z, 0.0, -normal.x).normalize_or(DVec3::X);
+    let bitangent = normal.cross(tangent);
+    let t = (tangent * rotation.cos() + bitangent * rotation.sin()).normalize();
+    super::anisotropy::AnisotropyLayer { strength: strength.clamp(0.0, 1.0), t, b: normal.cross(t).normalize() }
 }

@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4};
 
-use crate::scene::{AlphaMode, Light, LightKind, Material};
+use crate::scene::{AlphaMode, Light, LightKind, Material, TextureSlot};
 use crate::shader_interface as si;
 
 /// std140 `FrameUniforms`.
@@ -87,14 +87,18 @@ pub struct GpuMaterial {
     pub dielectric_f0: f32,
     pub _pad0: u32,
     pub _pad1: u32,
-    pub tex_coords: [[u32; 4]; 4],
+    pub tex_coords: [[u32; 4]; 5],
     pub clearcoat: [f32; 4],
     pub specular: [f32; 4],
     pub sheen: [f32; 4],
     pub iridescence: [f32; 4],
-    pub uv_transforms: [[f32; 4]; 28],
+    pub anisotropy: [f32; 4],
+    pub transmission: [f32; 4],
+    pub attenuation: [f32; 4],
+    pub diffuse_transmission: [f32; 4],
+    pub uv_transforms: [[f32; 4]; 2 * TextureSlot::COUNT],
 }
-const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 640);
+const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 880);
 
 impl GpuMaterial {
     /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
@@ -112,14 +116,26 @@ impl GpuMaterial {
         if m.iridescence.is_some() {
             features |= si::MATERIAL_FEATURE_IRIDESCENCE;
         }
+        if m.anisotropy.is_some() {
+            features |= si::MATERIAL_FEATURE_ANISOTROPY;
+        }
+        if m.transmission.is_some() {
+            features |= si::MATERIAL_FEATURE_TRANSMISSION;
+            if m.dispersion > 0.0 && m.volume.is_some_and(|v| v.thickness > 0.0) {
+                features |= si::MATERIAL_FEATURE_DISPERSION;
+            }
+        }
+        if m.diffuse_transmission.is_some() {
+            features |= si::MATERIAL_FEATURE_DIFFUSE_TRANSMISSION;
+        }
         features
     }
 }
 
 impl From<&Material> for GpuMaterial {
     fn from(m: &Material) -> Self {
-        let mut uv_transforms = [[0.0; 4]; 28];
-        let mut tex_coords = [[0u32; 4]; 4];
+        let mut uv_transforms = [[0.0; 4]; 2 * TextureSlot::COUNT];
+        let mut tex_coords = [[0u32; 4]; 5];
         for (i, (_, slot)) in m.texture_slots().iter().enumerate() {
             let matrix = slot.map(|t| t.transform.matrix()).unwrap_or(glam::Mat3::IDENTITY);
             // Rows of the 3×2 affine UV transform (the matrix is column-major).
@@ -131,6 +147,14 @@ impl From<&Material> for GpuMaterial {
         let specular = m.specular.unwrap_or_default();
         let sheen = m.sheen.unwrap_or_default();
         let iridescence = m.iridescence.unwrap_or_default();
+        let anisotropy = m.anisotropy.unwrap_or_default();
+        let transmission = m.transmission.unwrap_or_default();
+        let volume = m.volume.unwrap_or_default();
+        let diffuse_transmission = m.diffuse_transmission.unwrap_or_default();
+        let (rotation_sin, rotation_cos) = anisotropy.rotation.sin_cos();
+        // An infinite attenuation distance (no absorption) travels as 0.
+        let attenuation_distance =
+            if volume.attenuation_distance.is_finite() { volume.attenuation_distance } else { 0.0 };
         let mut flags = 0;
         if m.unlit {
             flags |= si::MATERIAL_UNLIT;
@@ -168,6 +192,10 @@ impl From<&Material> for GpuMaterial {
                 iridescence.thickness_range[0],
                 iridescence.thickness_range[1],
             ],
+            anisotropy: [anisotropy.strength, rotation_cos, rotation_sin, anisotropy.texture.map_or(0.0, |_| 1.0)],
+            transmission: [transmission.factor, volume.thickness, attenuation_distance, m.dispersion],
+            attenuation: volume.attenuation_color.extend(0.0).to_array(),
+            diffuse_transmission: diffuse_transmission.color.extend(diffuse_transmission.factor).to_array(),
             uv_transforms,
         }
     }

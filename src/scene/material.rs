@@ -2,6 +2,8 @@
 
 use glam::{Mat3, Vec2, Vec3, Vec4};
 
+pub use super::material_transport::{Anisotropy, DiffuseTransmission, Transmission, Volume};
+
 /// KHR_texture_transform: uv' = T(offset) · R(rotation) · S(scale) · uv.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UvTransform {
@@ -97,6 +99,19 @@ pub struct Material {
     pub sheen: Option<Sheen>,
     /// KHR_materials_iridescence: a thin film between the surface and the air.
     pub iridescence: Option<Iridescence>,
+    /// KHR_materials_anisotropy: a specular lobe stretched along a direction on the surface.
+    pub anisotropy: Option<Anisotropy>,
+    /// KHR_materials_transmission: the dielectric lets light through instead of scattering it
+    /// diffusely.
+    pub transmission: Option<Transmission>,
+    /// KHR_materials_volume: the transmissive surface bounds a refracting, absorbing volume
+    /// (thin-walled without it).
+    pub volume: Option<Volume>,
+    /// KHR_materials_dispersion: the volume's IOR spread over wavelength, as 20 / Abbe number
+    /// (0: none).
+    pub dispersion: f32,
+    /// KHR_materials_diffuse_transmission: light scattered diffusely through the surface.
+    pub diffuse_transmission: Option<DiffuseTransmission>,
 }
 
 /// KHR_materials_iridescence: a dielectric thin film whose interference tints the Fresnel
@@ -221,6 +236,11 @@ impl Default for Material {
             specular: None,
             sheen: None,
             iridescence: None,
+            anisotropy: None,
+            transmission: None,
+            volume: None,
+            dispersion: 0.0,
+            diffuse_transmission: None,
         }
     }
 }
@@ -243,6 +263,10 @@ impl Material {
         let specular = self.specular.unwrap_or_default();
         let sheen = self.sheen.unwrap_or_default();
         let iridescence = self.iridescence.unwrap_or_default();
+        let anisotropy = self.anisotropy.unwrap_or_default();
+        let transmission = self.transmission.unwrap_or_default();
+        let volume = self.volume.unwrap_or_default();
+        let diffuse_transmission = self.diffuse_transmission.unwrap_or_default();
         [
             (TextureSlot::BaseColor, self.base_color_texture),
             (TextureSlot::MetallicRoughness, self.metallic_roughness_texture),
@@ -258,6 +282,11 @@ impl Material {
             (TextureSlot::SheenRoughness, sheen.roughness_texture),
             (TextureSlot::Iridescence, iridescence.texture),
             (TextureSlot::IridescenceThickness, iridescence.thickness_texture),
+            (TextureSlot::Anisotropy, anisotropy.texture),
+            (TextureSlot::Transmission, transmission.texture),
+            (TextureSlot::Thickness, volume.thickness_texture),
+            (TextureSlot::DiffuseTransmission, diffuse_transmission.texture),
+            (TextureSlot::DiffuseTransmissionColor, diffuse_transmission.color_texture),
         ]
     }
 
@@ -279,6 +308,11 @@ impl Material {
             TextureSlot::SheenRoughness => &mut self.sheen.as_mut()?.roughness_texture,
             TextureSlot::Iridescence => &mut self.iridescence.as_mut()?.texture,
             TextureSlot::IridescenceThickness => &mut self.iridescence.as_mut()?.thickness_texture,
+            TextureSlot::Anisotropy => &mut self.anisotropy.as_mut()?.texture,
+            TextureSlot::Transmission => &mut self.transmission.as_mut()?.texture,
+            TextureSlot::Thickness => &mut self.volume.as_mut()?.thickness_texture,
+            TextureSlot::DiffuseTransmission => &mut self.diffuse_transmission.as_mut()?.texture,
+            TextureSlot::DiffuseTransmissionColor => &mut self.diffuse_transmission.as_mut()?.color_texture,
         })
     }
 
@@ -307,6 +341,21 @@ impl Material {
         }
         if self.iridescence.is_some() {
             used.push("KHR_materials_iridescence");
+        }
+        if self.anisotropy.is_some() {
+            used.push("KHR_materials_anisotropy");
+        }
+        if self.transmission.is_some() {
+            used.push("KHR_materials_transmission");
+        }
+        if self.volume.is_some() {
+            used.push("KHR_materials_volume");
+        }
+        if self.dispersion > 0.0 {
+            used.push("KHR_materials_dispersion");
+        }
+        if self.diffuse_transmission.is_some() {
+            used.push("KHR_materials_diffuse_transmission");
         }
         used
     }
@@ -343,18 +392,32 @@ pub enum TextureSlot {
     Iridescence,
     /// KHR_materials_iridescence thickness in green (linear).
     IridescenceThickness,
+    /// KHR_materials_anisotropy direction in red-green, strength in blue (linear).
+    Anisotropy,
+    /// KHR_materials_transmission share in red (linear).
+    Transmission,
+    /// KHR_materials_volume thickness in green (linear).
+    Thickness,
+    /// KHR_materials_diffuse_transmission share in alpha (linear).
+    DiffuseTransmission,
+    /// KHR_materials_diffuse_transmission colour (sRGB).
+    DiffuseTransmissionColor,
 }
 
 impl TextureSlot {
     /// Number of slots.
-    pub const COUNT: usize = 14;
+    pub const COUNT: usize = 19;
 
     /// Whether its texels are sRGB-encoded colour (decoded to linear when sampled); glTF 2.0
     /// §3.9 and each extension say which.
     pub fn is_srgb(self) -> bool {
         matches!(
             self,
-            TextureSlot::BaseColor | TextureSlot::Emissive | TextureSlot::SpecularColor | TextureSlot::SheenColor
+            TextureSlot::BaseColor
+                | TextureSlot::Emissive
+                | TextureSlot::SpecularColor
+                | TextureSlot::SheenColor
+                | TextureSlot::DiffuseTransmissionColor
         )
     }
 
@@ -375,6 +438,11 @@ impl TextureSlot {
             TextureSlot::SheenRoughness => "sheen roughness",
             TextureSlot::Iridescence => "iridescence",
             TextureSlot::IridescenceThickness => "iridescence thickness",
+            TextureSlot::Anisotropy => "anisotropy",
+            TextureSlot::Transmission => "transmission",
+            TextureSlot::Thickness => "thickness",
+            TextureSlot::DiffuseTransmission => "diffuse transmission",
+            TextureSlot::DiffuseTransmissionColor => "diffuse transmission colour",
         }
     }
 }

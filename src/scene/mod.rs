@@ -11,6 +11,7 @@ pub mod gltf;
 pub mod ktx2;
 pub mod light;
 pub mod material;
+mod material_transport;
 pub mod mesh;
 pub mod orbit;
 pub mod pick;
@@ -24,7 +25,10 @@ pub use bounds::Aabb;
 pub use camera::Camera;
 pub use light::{Light, LightKind};
 pub use material::Material;
-pub use material::{AlphaMode, Clearcoat, Iridescence, Sheen, Specular, TextureRef, TextureSlot, UvTransform};
+pub use material::{
+    AlphaMode, Anisotropy, Clearcoat, DiffuseTransmission, Iridescence, Sheen, Specular, TextureRef, TextureSlot,
+    Transmission, UvTransform, Volume,
+};
 pub use mesh::Mesh;
 pub use texture::{Image, ImageData, SamplerInfo, Texture};
 

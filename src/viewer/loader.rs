@@ -56,15 +56,31 @@ pub struct LoadedScene {
     pub lights: Vec<Light>,
     /// KHR_materials_variants: which material each mesh draws under each variant.
     pub variants: glint::scene::variants::MaterialVariants,
+    /// One line per material that uses KHR material extensions: its name and their values.
+    pub materials: Vec<String>,
 }
 
 /// What the viewer keeps of a CPU scene before its upload.
-pub type Inspected = (Picker, Aabb, Vec<Camera>, Vec<Light>, glint::scene::variants::MaterialVariants);
+pub struct Inspected {
+    pub picker: Picker,
+    pub bounds: Aabb,
+    pub cameras: Vec<Camera>,
+    pub lights: Vec<Light>,
+    pub variants: glint::scene::variants::MaterialVariants,
+    pub materials: Vec<String>,
+}
 
 impl LoadedScene {
     /// The CPU-side data of `scene` (before its upload).
     pub fn inspect(scene: &Scene) -> Inspected {
-        (Picker::new(scene), scene.bounds(), scene.cameras.clone(), scene.lights.clone(), scene.variants.clone())
+        Inspected {
+            picker: Picker::new(scene),
+            bounds: scene.bounds(),
+            cameras: scene.cameras.clone(),
+            lights: scene.lights.clone(),
+            variants: scene.variants.clone(),
+            materials: crate::app::report::material_extension_lines(&scene.materials),
+        }
     }
 
     /// Draws every instance with its material under `variant` through the live scene.
@@ -156,7 +172,8 @@ fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>
                 log::warn!("{}: {warning}", path.display());
             }
             let info = describe(path, &import);
-            let (picker, bounds, cameras, lights, variants) = LoadedScene::inspect(&import.scene);
+            let Inspected { picker, bounds, cameras, lights, variants, materials } =
+                LoadedScene::inspect(&import.scene);
             let gpu = uploader
                 .upload_consuming(import.scene)
                 .with_context(|| format!("'{}': uploading it failed", path.display()))?;
@@ -172,6 +189,7 @@ fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>
                 cameras,
                 lights,
                 variants,
+                materials,
             })))
         }
         Request::Environment(name) => {

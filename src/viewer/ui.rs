@@ -100,6 +100,8 @@ pub struct SceneSummary<'a> {
     /// The scene's material variant names and the one drawn.
     pub variants: &'a [String],
     pub variant: Option<usize>,
+    /// The materials that use KHR material extensions, one line each with their values.
+    pub materials: &'a [String],
 }
 
 impl ViewState {
@@ -164,6 +166,13 @@ pub fn panel(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary<'_>)
         egui::ScrollArea::vertical().show(ui, |ui| {
             status_line(ui, state, scene);
             ui.collapsing("Scene", |ui| scene_section(ui, scene, &mut actions));
+            if !scene.materials.is_empty() {
+                ui.collapsing("Materials", |ui| {
+                    for line in scene.materials {
+                        ui.label(line);
+                    }
+                });
+            }
             ui.collapsing("Environment", |ui| environment_section(ui, state, &mut actions));
             if !state.animation.clips.is_empty() || scene.has_skins {
                 egui::CollapsingHeader::new("Animation").default_open(true).show(ui, |ui| {

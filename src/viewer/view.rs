@@ -16,7 +16,7 @@ use winit::window::{Window, WindowAttributes};
 
 use super::command::{render_command, ViewDescription};
 use super::controls::{Command, Controls};
-use super::loader::{Loaded, LoadedScene, Loader, Request};
+use super::loader::{Inspected, Loaded, LoadedScene, Loader, Request};
 use super::overlay::Overlay;
 use super::ui::{self, AnimationState, SceneSummary, UiAction, ViewState};
 use super::ViewArgs;
@@ -85,7 +85,8 @@ impl View {
             scene: None,
         };
         let session = setup::start_with(args.scene.scene.as_deref(), &options, start)?;
-        let (picker, bounds, cameras, cpu_lights, variants) = inspected.expect("start_with inspects the scene");
+        let Inspected { picker, bounds, cameras, lights: cpu_lights, variants, materials } =
+            inspected.expect("start_with inspects the scene");
         let device = session.device.clone();
         // SAFETY: the window outlives the surface: `window` is the last field of View and the
         // surface is dropped with the swapchain before it.
@@ -118,6 +119,7 @@ impl View {
             cameras,
             lights: scene_lights,
             variants,
+            materials,
         };
         let environment = renderer.environment();
         let view = Self {
@@ -320,6 +322,7 @@ impl View {
                 has_skins: !self.scene.gpu.rig.skins.is_empty(),
                 variants: &self.scene.variants.names,
                 variant: self.state.variant,
+                materials: &self.scene.materials,
                 name: &self.scene.name,
                 info: &self.scene.info,
                 cameras: self.scene.cameras.len(),

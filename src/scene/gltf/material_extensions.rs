@@ -1,13 +1,16 @@
 //! The KHR material extensions read from a material's raw JSON (the `gltf` crate types only a
-//! few of them): KHR_materials_clearcoat, KHR_materials_specular, KHR_materials_sheen and
-//! KHR_materials_iridescence. Factors outside their
+//! few of them): clearcoat, specular, sheen, iridescence, anisotropy, transmission, volume,
+//! dispersion and diffuse transmission. Factors outside their
 //! range are clamped with a warning naming the material; a texture that did not load leaves
 //! its factor alone, with a warning.
 
 use glam::{Vec2, Vec3};
 use gltf::json::Value;
 
-use crate::scene::material::{Clearcoat, Iridescence, Sheen, Specular, TextureRef, UvTransform};
+use crate::scene::material::{
+    Anisotropy, Clearcoat, DiffuseTransmission, Iridescence, Sheen, Specular, TextureRef, Transmission, UvTransform,
+    Volume,
+};
 
 /// What reading one material's extensions needs: the texture map and where warnings go.
 pub struct Reader<'a> {
@@ -147,6 +150,63 @@ impl Reader<'_> {
                 self.number(ext, NAME, "iridescenceThicknessMaximum", 400.0, (0.0, f32::MAX)),
             ],
             thickness_texture,
+        }
+    }
+
+    /// KHR_materials_anisotropy (its README, "Properties").
+    pub fn anisotropy(&mut self, ext: &Value) -> Anisotropy {
+        const NAME: &str = "KHR_materials_anisotropy";
+        let (texture, _) = self.texture(ext, NAME, "anisotropyTexture");
+        Anisotropy {
+            strength: self.number(ext, NAME, "anisotropyStrength", 0.0, (0.0, 1.0)),
+            rotation: self.number(ext, NAME, "anisotropyRotation", 0.0, (f32::MIN, f32::MAX)),
+            texture,
+        }
+    }
+
+    /// KHR_materials_transmission (its README, "Properties").
+    pub fn transmission(&mut self, ext: &Value) -> Transmission {
+        const NAME: &str = "KHR_materials_transmission";
+        let (texture, _) = self.texture(ext, NAME, "transmissionTexture");
+        Transmission { factor: self.number(ext, NAME, "transmissionFactor", 0.0, (0.0, 1.0)), texture }
+    }
+
+    /// KHR_materials_volume (its README, "Properties"): a distance of 0 or less is invalid
+    /// (the schema's exclusive minimum) and read as infinite.
+    pub fn volume(&mut self, ext: &Value) -> Volume {
+        const NAME: &str = "KHR_materials_volume";
+        let (thickness_texture, _) = self.texture(ext, NAME, "thicknessTexture");
+        let mut distance = self.number(ext, NAME, "attenuationDistance", f32::INFINITY, (0.0, f32::INFINITY));
+        if distance <= 0.0 {
+            self.warnings.push(format!(
+                "material '{}': {NAME}.attenuationDistance must be positive; no attenuation",
+                self.material
+            ));
+            distance = f32::INFINITY;
+        }
+        Volume {
+            thickness: self.number(ext, NAME, "thicknessFactor", 0.0, (0.0, f32::MAX)),
+            thickness_texture,
+            attenuation_distance: distance,
+            attenuation_color: self.color(ext, NAME, "attenuationColor", Vec3::ONE, (0.0, 1.0)),
+        }
+    }
+
+    /// KHR_materials_dispersion (its README, "Properties"): 20 / Abbe number, 0 for none.
+    pub fn dispersion(&mut self, ext: &Value) -> f32 {
+        self.number(ext, "KHR_materials_dispersion", "dispersion", 0.0, (0.0, f32::MAX))
+    }
+
+    /// KHR_materials_diffuse_transmission (its README, "Properties").
+    pub fn diffuse_transmission(&mut self, ext: &Value) -> DiffuseTransmission {
+        const NAME: &str = "KHR_materials_diffuse_transmission";
+        let (texture, _) = self.texture(ext, NAME, "diffuseTransmissionTexture");
+        let (color_texture, _) = self.texture(ext, NAME, "diffuseTransmissionColorTexture");
+        DiffuseTransmission {
+            factor: self.number(ext, NAME, "diffuseTransmissionFactor", 0.0, (0.0, 1.0)),
+            texture,
+            color: self.color(ext, NAME, "diffuseTransmissionColorFactor", Vec3::ONE, (0.0, 1.0)),
+            color_texture,
         }
     }
 }

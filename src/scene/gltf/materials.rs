@@ -118,6 +118,12 @@ pub fn material(
     out.specular = m.extension_value("KHR_materials_specular").map(|e| reader.specular(e));
     out.sheen = m.extension_value("KHR_materials_sheen").map(|e| reader.sheen(e));
     out.iridescence = m.extension_value("KHR_materials_iridescence").map(|e| reader.iridescence(e));
+    out.anisotropy = m.extension_value("KHR_materials_anisotropy").map(|e| reader.anisotropy(e));
+    out.transmission = m.extension_value("KHR_materials_transmission").map(|e| reader.transmission(e));
+    out.volume = m.extension_value("KHR_materials_volume").map(|e| reader.volume(e));
+    out.dispersion = m.extension_value("KHR_materials_dispersion").map_or(0.0, |e| reader.dispersion(e));
+    out.diffuse_transmission =
+        m.extension_value("KHR_materials_diffuse_transmission").map(|e| reader.diffuse_transmission(e));
     let spec_gloss = m.pbr_specular_glossiness().map(|sg| SpecGloss {
         diffuse: Vec4::from(sg.diffuse_factor()),
         specular: Vec3::from(sg.specular_factor()),

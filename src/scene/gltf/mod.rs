@@ -173,10 +173,15 @@ fn build(container: &container::Container) -> Result<Import, String> {
             let mappings =
                 variant_mappings(&primitive, &scene.variants.names, document.materials().count(), &mut warnings);
             // Tangents are generated for any normal map (the coat's included) of any material the
-            // primitive may be drawn with, its variants' too.
+            // primitive may be drawn with, its variants' too, and for anisotropy, whose direction
+            // lives in the tangent frame (through the normal map's UV set, else its own).
             let normal_uv = std::iter::once(material).chain(mappings.iter().map(|&(_, m)| m)).find_map(|m| {
                 let used = &scene.materials[m];
-                used.normal_texture.or(used.clearcoat.and_then(|c| c.normal_texture)).map(|t| t.tex_coord)
+                let anisotropy = used.anisotropy.map(|a| a.texture.map_or(0, |t| t.tex_coord));
+                used.normal_texture
+                    .or(used.clearcoat.and_then(|c| c.normal_texture))
+                    .map(|t| t.tex_coord)
+                    .or(anisotropy)
             });
             let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
             if let Some(mesh) =

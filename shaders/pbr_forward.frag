@@ -12,6 +12,7 @@
 #include "sheen.glsl"
 #include "iridescence.glsl"
 #include "anisotropy.glsl"
+#include "transmission.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
@@ -23,6 +24,9 @@ const bool SPECULAR = (MATERIAL_FEATURES & MATERIAL_FEATURE_SPECULAR) != 0u;
 const bool SHEEN = (MATERIAL_FEATURES & MATERIAL_FEATURE_SHEEN) != 0u;
 const bool IRIDESCENCE = (MATERIAL_FEATURES & MATERIAL_FEATURE_IRIDESCENCE) != 0u;
 const bool ANISOTROPY = (MATERIAL_FEATURES & MATERIAL_FEATURE_ANISOTROPY) != 0u;
+const bool TRANSMISSION = (MATERIAL_FEATURES & MATERIAL_FEATURE_TRANSMISSION) != 0u;
+const bool DISPERSION = (MATERIAL_FEATURES & MATERIAL_FEATURE_DISPERSION) != 0u;
+const bool DIFFUSE_TRANSMISSION = (MATERIAL_FEATURES & MATERIAL_FEATURE_DIFFUSE_TRANSMISSION) != 0u;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -57,6 +61,27 @@ vec3 mapped_normal(sampler2D tex, GpuMaterial m, uint slot, float scale, vec3 ge
     return normalize(tangent_frame(geometric) * n);
 }
 
+// KHR_materials_transmission / _volume / _dispersion / _diffuse_transmission inputs.
+Transmission transmission_inputs(GpuMaterial m, UvFrame f) {
+    Transmission t;
+    t.factor = TRANSMISSION ? saturate(m.transmission.x * sample_slot(transmission_texture, m, TEX_TRANSMISSION, f).r) : 0.0;
+    // thicknessFactor is in the mesh's space: scaled by the instance's scale along the normal,
+    // 1 / |M⁻ᵀ n| for the unit object-space normal n (the vertex stage's unnormalised normal).
+    float thickness = m.transmission.y * sample_slot(thickness_texture, m, TEX_THICKNESS, f).g;
+    t.thickness = thickness / max(length(in_world_normal), 1e-6);
+    t.attenuation_color = m.attenuation.rgb;
+    t.attenuation_distance = m.transmission.z;
+    t.dispersion = m.transmission.w;
+    t.ior = ior_from_f0(m.dielectric_f0);
+    t.diffuse = 0.0;
+    t.diffuse_color = vec3(1.0);
+    if (DIFFUSE_TRANSMISSION) {
+        t.diffuse = saturate(m.diffuse_transmission.a * sample_slot(diffuse_transmission_texture, m, TEX_DIFFUSE_TRANSMISSION, f).a);
+        t.diffuse_color = m.diffuse_transmission.rgb * sample_slot(diffuse_transmission_color_texture, m, TEX_DIFFUSE_TRANSMISSION_COLOR, f).rgb;
+    }
+    return t;
+}
+
 void main() {
     UvFrame f = uv_frame(in_uv0, in_uv1);
     GpuMaterial m = materials[in_material_index];
@@ -81,6 +106,7 @@ void main() {
         s.metallic = saturate(m.metallic * mr.b);
         s.roughness = clamp_roughness(m.roughness * mr.g);
         s.f0 = m.dielectric_f0;
+        s.diffuse_scale = 1.0;
 
         DielectricSpecular ds = dielectric_specular(s.f0, vec3(1.0), 1.0);
         bool specular_ext = SPECULAR && BRDF_VARIANT == BRDF_KHRONOS;
@@ -113,7 +139,13 @@ void main() {
             an = anisotropy_at(m, sample_slot(anisotropy_texture, m, TEX_ANISOTROPY, f).rgb, tangent_frame(geometric));
             anisotropic = an.strength > 0.0;
         }
-        bool layered_fresnel = iridescent || specular_ext || anisotropic;
+        bool transmissive = (TRANSMISSION || DIFFUSE_TRANSMISSION) && BRDF_VARIANT == BRDF_KHRONOS;
+        Transmission tr;
+        if (transmissive) {
+            tr = transmission_inputs(m, f);
+            s.diffuse_scale = (1.0 - tr.factor) * (1.0 - tr.diffuse);
+        }
+        bool layered_fresnel = iridescent || specular_ext || anisotropic || transmissive;
         Sheen sheen;
         float sheen_albedo_v = 0.0;
         if (SHEEN) {
@@ -126,9 +158,24 @@ void main() {
         vec3 punctual = vec3(0.0);
         vec3 coat_punctual = vec3(0.0);
         vec3 sheen_term = vec3(0.0);  // DEBUG_VIEW_SHEEN
+        vec3 transmission_term = vec3(0.0);  // DEBUG_VIEW_TRANSMISSION
+        // Seen through a volume, a light is lit from where the refracted view ray leaves it.
+        vec3 volume_exit = vec3(0.0);
+        vec3 volume_transmittance = vec3(1.0);
+        if (transmissive) {
+            volume_exit = volume_ray(s.normal, V, tr, tr.ior);
+            volume_transmittance = volume_attenuation(tr, length(volume_exit));
+        }
         for (uint i = 0u; i < frame.light_count; ++i) {
             vec3 L;
             vec3 incident = light_incident(lights[i], in_world_position, L);
+            if (transmissive) {
+                vec3 L_exit;
+                vec3 incident_exit = light_incident(lights[i], in_world_position + volume_exit, L_exit);
+                vec3 through = transmitted_punctual(s, tr, ds, V, L_exit, incident_exit * volume_transmittance);
+                punctual += through;
+                transmission_term += through;
+            }
             float NoL = dot(s.normal, L);
             if (NoL > 0.0) {
                 vec3 f_base;
@@ -155,9 +202,10 @@ void main() {
         }
         float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
         float occlusion = 1.0 + m.occlusion_strength * (ao - 1.0);
-        IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0));
+        IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0), 0.0);
         vec3 coat_ibl = vec3(0.0);
-        if (IBL && (frame.ibl_flags & IBL_ENABLED) != 0u) {
+        bool ibl_on = IBL && (frame.ibl_flags & IBL_ENABLED) != 0u;
+        if (ibl_on) {
             if (layered_fresnel) {
                 IblSamples l = ibl_samples(s.normal, V, s.roughness);
                 if (anisotropic) {
@@ -170,14 +218,32 @@ void main() {
             if (CLEARCOAT) {
                 coat_ibl = clearcoat_ibl(coat, V) * occlusion;
             }
-            if (SHEEN) {
-                float keep = max(1.0 - max3(sheen.color) * sheen_albedo_v, 0.0);
-                vec3 sheen_light = sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
-                sheen_term += sheen_light;
-                ibl.diffuse *= keep;
-                ibl.specular = ibl.specular * keep + sheen_light;
-                ibl.lambert *= keep;
+        }
+        if (transmissive) {
+            // What the dielectric lets past its specular lobe goes through: the opaque scene (or
+            // the environment) behind, and the environment's irradiance from the far side.
+            float below = ibl.below;
+            if (!ibl_on) {
+                // No environment, so no split-sum LUT: the Fresnel at the view angle.
+                float NoV = max(dot(s.normal, V), MIN_N_DOT_V);
+                below = (1.0 - s.metallic) * (1.0 - max3(mix(ds.f0, vec3(ds.f90), pow5(1.0 - NoV))));
             }
+            vec3 through = below * tr.factor * transmitted_background(s, tr, V, in_world_position, DISPERSION, ibl_on);
+            if (ibl_on && DIFFUSE_TRANSMISSION) {
+                vec3 far_irradiance = texture(irradiance_map, environment_direction(-s.normal)).rgb;
+                through += below * (1.0 - tr.factor) * tr.diffuse * tr.diffuse_color * far_irradiance
+                    * frame.environment_intensity * occlusion;
+            }
+            ibl.diffuse += through;
+            transmission_term += through;
+        }
+        if (ibl_on && SHEEN) {
+            float keep = max(1.0 - max3(sheen.color) * sheen_albedo_v, 0.0);
+            vec3 sheen_light = sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
+            sheen_term += sheen_light;
+            ibl.diffuse *= keep;
+            ibl.specular = ibl.specular * keep + sheen_light;
+            ibl.lambert *= keep;
         }
         vec3 coat_term = vec3(0.0);
         if (CLEARCOAT) {
@@ -203,11 +269,14 @@ void main() {
             case DEBUG_VIEW_IBL: radiance = ibl.diffuse + ibl.specular; break;
             case DEBUG_VIEW_CLEARCOAT: radiance = coat_term; break;
             case DEBUG_VIEW_SHEEN: radiance = sheen_term; break;
+            case DEBUG_VIEW_TRANSMISSION: radiance = transmission_term; break;
+            case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;
             default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }
     }
     // Material data views are shown as values, not scaled by exposure.
-    bool data_view = frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA;
+    bool data_view = (frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA)
+        || frame.debug_view == DEBUG_VIEW_IRIDESCENCE;
     float exposure = data_view ? 1.0 : frame.exposure;
     out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

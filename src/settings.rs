@@ -82,6 +82,12 @@ pub enum DebugView {
     Clearcoat,
     /// KHR_materials_sheen's lobe (punctual + IBL).
     Sheen,
+    /// What KHR_materials_transmission and KHR_materials_diffuse_transmission let through
+    /// (punctual + what lies behind, volume attenuation included).
+    Transmission,
+    /// KHR_materials_iridescence's thin-film Fresnel at the view angle, × its strength (data:
+    /// no lighting, no exposure).
+    Iridescence,
 }
 
 impl DebugView {
@@ -101,11 +107,13 @@ impl DebugView {
             DebugView::Emissive => si::DEBUG_VIEW_EMISSIVE,
             DebugView::Clearcoat => si::DEBUG_VIEW_CLEARCOAT,
             DebugView::Sheen => si::DEBUG_VIEW_SHEEN,
+            DebugView::Transmission => si::DEBUG_VIEW_TRANSMISSION,
+            DebugView::Iridescence => si::DEBUG_VIEW_IRIDESCENCE,
         }
     }
 
     /// Every view, in menu order.
-    pub const ALL: [DebugView; 13] = [
+    pub const ALL: [DebugView; 15] = [
         DebugView::None,
         DebugView::BaseColor,
         DebugView::Normal,
@@ -119,10 +127,13 @@ impl DebugView {
         DebugView::Lights,
         DebugView::Clearcoat,
         DebugView::Sheen,
+        DebugView::Transmission,
+        DebugView::Iridescence,
     ];
 
     /// Views of material data rather than radiance.
     pub fn is_data(self) -> bool {
         (si::DEBUG_VIEW_FIRST_DATA..=si::DEBUG_VIEW_LAST_DATA).contains(&self.shader_id())
+            || self == DebugView::Iridescence
     }
 }

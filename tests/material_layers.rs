@@ -200,6 +200,7 @@ fn layered_directional_albedo_stays_within_the_core_bound() {
                         t: DVec3::new(0.6, 0.8, 0.0),
                         b: DVec3::new(-0.8, 0.6, 0.0),
                     }),
+                    transmission: None,
                 };
                 let e = albedo(&surface, &layers, n_dot_v);
                 assert!(

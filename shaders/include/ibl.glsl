@@ -21,6 +21,7 @@ struct IblTerms {
     vec3 diffuse;    // Fresnel-weighted Lambert part
     vec3 specular;   // single + multiple scattering
     vec3 lambert;    // irradiance × diffuse colour, unweighted (DEBUG_VIEW_DIFFUSE)
+    float below;     // what the dielectric lets past its specular lobe: (1 − metallic)(1 − max E)
 };
 
 // Where the prefiltered cube is read. The split sum prefilters with n = v = r, but the true
@@ -82,6 +83,7 @@ IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
     t.diffuse = diffuse_color * (1.0 - (single + multiple)) * irradiance * scale;
     t.specular = (single * specular_light + multiple * irradiance) * scale;
     t.lambert = diffuse_color * irradiance * scale;
+    t.below = (1.0 - s.metallic) * (1.0 - max3(single + multiple));
     return t;
 }
 

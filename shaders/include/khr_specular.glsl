@@ -38,7 +38,7 @@ GgxLobe ggx_lobe(Surface s, vec3 V, vec3 L) {
 // brdf_khronos with given Fresnel terms: the dielectric keeps 1 − max(F) of its diffuse (the
 // extensions' rgb_mix), the metal reflects F_metal.
 vec3 brdf_khronos_fresnel(Surface s, vec3 f_dielectric, vec3 f_metal, float specular) {
-    vec3 dielectric = (1.0 - max3(f_dielectric)) * s.base_color * Fd_Lambert() + f_dielectric * specular;
+    vec3 dielectric = (1.0 - max3(f_dielectric)) * s.base_color * Fd_Lambert() * s.diffuse_scale + f_dielectric * specular;
     return mix(dielectric, f_metal * specular, s.metallic);
 }
 
@@ -62,7 +62,8 @@ IblTerms ibl_terms(Surface s, IblSamples l, vec3 single, vec3 f0, vec3 f90, floa
     vec3 diffuse_color = s.base_color * (1.0 - s.metallic);
     float scale = occlusion * frame.environment_intensity;
     IblTerms t;
-    t.diffuse = diffuse_color * (1.0 - max3(single + multiple)) * l.irradiance * scale;
+    t.below = (1.0 - s.metallic) * (1.0 - max3(single + multiple));
+    t.diffuse = diffuse_color * (1.0 - max3(single + multiple)) * l.irradiance * scale * s.diffuse_scale;
     t.specular = (single * l.specular_light + multiple * l.irradiance) * scale;
     t.lambert = diffuse_color * l.irradiance * scale;
     return t;

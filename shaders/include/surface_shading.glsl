@@ -16,6 +16,9 @@ struct Surface {
     float metallic;
     float roughness;    // perceptual, already clamped with clamp_roughness
     float f0;           // dielectric reflectance at normal incidence (0.04 for IOR 1.5)
+    // The share of the dielectric's diffuse that is reflected, (1 − transmission)(1 − diffuse
+    // transmission); read by the extensions' BRDFs only (1 without them).
+    float diffuse_scale;
 };
 
 // glTF 2.0 Appendix B: f = (1-m)·mix(diffuse, spec, F_d) + m·F_m·spec, where F_d is the

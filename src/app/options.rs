@@ -73,6 +73,10 @@ pub enum DebugViewArg {
     Clearcoat,
     /// KHR_materials_sheen's lobe
     Sheen,
+    /// light through KHR_materials_transmission / _diffuse_transmission
+    Transmission,
+    /// KHR_materials_iridescence's thin-film Fresnel (data)
+    Iridescence,
 }
 
 impl From<DebugViewArg> for glint::DebugView {
@@ -91,6 +95,8 @@ impl From<DebugViewArg> for glint::DebugView {
             DebugViewArg::Emissive => glint::DebugView::Emissive,
             DebugViewArg::Clearcoat => glint::DebugView::Clearcoat,
             DebugViewArg::Sheen => glint::DebugView::Sheen,
+            DebugViewArg::Transmission => glint::DebugView::Transmission,
+            DebugViewArg::Iridescence => glint::DebugView::Iridescence,
         }
     }
 }

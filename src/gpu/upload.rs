@@ -241,6 +241,20 @@ fn record_image_upload(
             &[image_region(extent, layers)],
         )
     };
+    record_mip_chain(device, cmd, image, extent, mips, final_access);
+}
+
+/// Fills levels 1.. of `image` (a 2D colour image with linear-blit support) from level 0 by
+/// successive linear blits, then moves every level to `final_access`. Every level is in
+/// `TRANSFER_DST_OPTIMAL` before, level 0 holding the texels.
+pub fn record_mip_chain(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    image: vk::Image,
+    extent: vk::Extent2D,
+    mips: u32,
+    final_access: Access,
+) {
     let size = |level: u32| vk::Offset3D {
         x: (extent.width >> level).max(1) as i32,
         y: (extent.height >> level).max(1) as i32,

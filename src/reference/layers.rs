@@ -70,6 +70,7 @@ pub struct Layers {
     pub sheen: Option<SheenLayer>,
     pub iridescence: Option<IridescenceLayer>,
     pub anisotropy: Option<super::anisotropy::AnisotropyLayer>,
+    pub transmission: Option<super::transmission::TransmissionLayer>,
 }
 
 fn schlick(f0: f64, cos: f64) -> f64 {
@@ -274,6 +275,10 @@ pub fn coat_blend(coat: &Coat, v: DVec3) -> f64 {
 /// (KHR_materials_specular applies to the Khronos one).
 pub fn layered_response(variant: BrdfVariant, s: &Surface, layers: &Layers, v: DVec3, l: DVec3) -> DVec3 {
     let n_dot_l = s.normal.dot(l);
+    if let (Some(t), BrdfVariant::Khronos) = (layers.transmission, variant) {
+        // Transmission with the core and specular lobes only (the other layers are not combined).
+        return super::transmission::transmission_response(s, &t, layers.specular.as_ref(), v, l);
+    }
     let mut base = if n_dot_l <= 0.0 {
         DVec3::ZERO
     } else {
@@ -338,6 +343,7 @@ mod tests {
             sheen: Some(SheenLayer { color: DVec3::ZERO, roughness: 0.5 }),
             iridescence: Some(IridescenceLayer { factor: 0.0, ior: 1.3, thickness: 300.0 }),
             anisotropy: None,
+            transmission: None,
         };
         let layered = layered_response(BrdfVariant::Khronos, &s, &neutral, v, l);
         assert!((layered - core).abs().max_element() < 1e-12, "{layered} vs {core}");

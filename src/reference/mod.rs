@@ -11,3 +11,4 @@ pub mod quadrature;
 pub mod raycast;
 pub mod skinning;
 pub mod tonemap;
+pub mod transmission;

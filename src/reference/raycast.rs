@@ -117,6 +117,14 @@ pub fn render_sphere(
                     anisotropy: material
                         .anisotropy
                         .map(|a| sphere_anisotropy(normal, a.strength as f64, a.rotation as f64)),
+                    transmission: (material.transmission.is_some() || material.diffuse_transmission.is_some()).then(
+                        || super::transmission::TransmissionLayer {
+                            factor: material.transmission.map_or(0.0, |t| (t.factor as f64).clamp(0.0, 1.0)),
+                            ior: material.ior as f64,
+                            diffuse: material.diffuse_transmission.map_or(0.0, |d| (d.factor as f64).clamp(0.0, 1.0)),
+                            diffuse_color: material.diffuse_transmission.map_or(DVec3::ONE, |d| d.color.as_dvec3()),
+                        },
+                    ),
                 };
                 let v = -direction;
                 let base = shade_layered(variant, &surface(normal), &layers, position, v, lights);

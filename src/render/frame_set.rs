@@ -28,6 +28,7 @@ pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
             (si::BINDING_MATERIALS, storage, fragment),
             (si::BINDING_SHEEN_PREFILTERED, sampled, fragment),
             (si::BINDING_SHEEN_LUT, sampled, fragment),
+            (si::BINDING_SCENE_COLOR, sampled, fragment),
         ],
         "frame set layout",
     )
@@ -43,6 +44,9 @@ pub(crate) struct FrameSetData<'a> {
     pub environment: &'a Environment,
     pub brdf: BrdfVariant,
     pub sheen_lut: &'a Image,
+    /// The opaque draws' colour (KHR_materials_transmission), or a 1×1 placeholder.
+    pub scene_color: &'a Image,
+    pub scene_color_sampler: &'a crate::gpu::sampler::Sampler,
 }
 
 pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData<'_>) {
@@ -90,6 +94,11 @@ pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData
                 binding: si::BINDING_SHEEN_LUT,
                 image: data.sheen_lut,
                 sampler: &env.lut_sampler,
+            },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_SCENE_COLOR,
+                image: data.scene_color,
+                sampler: data.scene_color_sampler,
             },
         ],
     );

@@ -15,6 +15,9 @@ pub struct FrameTargets {
     pub msaa_color: Option<Image>,
     pub depth: Image,
     pub hdr: Image,
+    /// KHR_materials_transmission: the opaque draws' colour with its mip chain, made the first
+    /// time a frame of this size draws a transmissive material.
+    pub scene_color: Option<Image>,
     pub samples: vk::SampleCountFlags,
 }
 
@@ -43,7 +46,19 @@ impl FrameTargets {
             ),
             "hdr resolve",
         )?;
-        Ok(Self { msaa_color, depth, hdr, samples })
+        Ok(Self { msaa_color, depth, hdr, scene_color: None, samples })
+    }
+
+    /// The scene colour image (HDR_FORMAT, full mips, sampled and blitted), created on first use.
+    pub fn ensure_scene_color(&mut self, device: &Arc<Device>) -> Result<&Image> {
+        if self.scene_color.is_none() {
+            let extent = self.hdr.extent();
+            let desc = ImageDesc::d2(extent.width, extent.height, HDR_FORMAT).full_mips().usage(
+                vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_SRC | vk::ImageUsageFlags::TRANSFER_DST,
+            );
+            self.scene_color = Some(Image::new(device, desc, "scene colour")?);
+        }
+        Ok(self.scene_color.as_ref().expect("created above"))
     }
 
     pub fn matches(&self, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> bool {

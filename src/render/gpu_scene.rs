@@ -71,6 +71,14 @@ pub(crate) struct Draw {
 }
 
 impl Draw {
+    /// Whether its material transmits (KHR_materials_transmission): drawn after the opaque
+    /// draws, reading their colour.
+    pub fn transmissive(&self) -> bool {
+        self.features & si::MATERIAL_FEATURE_TRANSMISSION != 0
+    }
+}
+
+impl Draw {
     /// Places the draw at `transform` (world from object).
     pub fn place(&mut self, transform: Mat4) {
         self.transform = transform;

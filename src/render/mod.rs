@@ -33,7 +33,7 @@ use ash::vk;
 use crate::gpu::descriptors::DescriptorSetLayout;
 use crate::gpu::format::sample_count_flags;
 use crate::gpu::upload::Uploader;
-use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, FRAMES_IN_FLIGHT};
+use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, Sampler, SamplerDesc, FRAMES_IN_FLIGHT};
 use crate::scene::frustum::Frustum;
 use crate::scene::{Camera, Light, Scene};
 use crate::settings::Tonemap;
@@ -73,6 +73,9 @@ pub struct Renderer {
     /// LUT is bound until then.
     sheen_lut: Option<Arc<Image>>,
     no_sheen_lut: Image,
+    /// Bound as the scene colour in frames without a transmissive draw (1×1 black).
+    no_scene_color: Image,
+    scene_color_sampler: Sampler,
     /// The IBL set the forward pass binds (the black placeholder when there is none).
     environment: Arc<Environment>,
     placeholder_environment: Arc<Environment>,
@@ -104,10 +107,19 @@ impl Renderer {
         )?;
         let mut uploader = Uploader::new(device);
         uploader.image(&no_sheen_lut, &[0u8; 4], Access::FRAGMENT_SAMPLED, "no sheen LUT")?;
+        let no_scene_color = Image::new(
+            device,
+            ImageDesc::d2(1, 1, frame_targets::HDR_FORMAT)
+                .usage(vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST),
+            "no scene colour",
+        )?;
+        uploader.image(&no_scene_color, &[0u8; 8], Access::FRAGMENT_SAMPLED, "no scene colour")?;
         uploader.finish()?;
         Ok(Self {
             sheen_lut: None,
             no_sheen_lut,
+            no_scene_color,
+            scene_color_sampler: Sampler::new(device, SamplerDesc::trilinear_clamp(), "scene colour sampler")?,
             deform: deform::DeformPass::new(device)?,
             forward,
             tonemap,
@@ -328,6 +340,11 @@ impl Renderer {
         let (light_offset, light_size) = slot.ring.push(light_bytes)?;
         let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
         let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
+        let targets = self.targets.as_mut().expect("frame targets were created above");
+        let scene_color = match plan.transmissive_from {
+            Some(_) => Some(targets.ensure_scene_color(&self.device)?),
+            None => None,
+        };
         // The visible instances' records, written straight into the mapped ring.
         let record_size = std::mem::size_of::<GpuInstance>();
         let (instance_offset, instance_size, destination) = slot.ring.reserve(plan.order.len().max(1) * record_size)?;
@@ -348,6 +365,8 @@ impl Renderer {
                 environment: &self.environment,
                 brdf: settings.brdf,
                 sheen_lut: self.sheen_lut.as_deref().unwrap_or(&self.no_sheen_lut),
+                scene_color: scene_color.unwrap_or(&self.no_scene_color),
+                scene_color_sampler: &self.scene_color_sampler,
             },
         );
 
@@ -369,6 +388,7 @@ impl Renderer {
             settings.brdf,
             clear,
             (skybox, self.environment.enabled),
+            targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;
         self.last_frame = FrameStats {
             draw_calls: plan.batches.len(),

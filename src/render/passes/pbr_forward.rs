@@ -12,7 +12,7 @@ use super::{flipped_viewport, full_scissor, FrameCtx};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::DescriptorSetLayout;
 use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
-use crate::gpu::{Device, Result};
+use crate::gpu::{Device, Image, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::GpuScene;
 use crate::render::gpu_types::Vertex;
@@ -133,6 +133,7 @@ impl PbrForwardPass {
         brdf: BrdfVariant,
         clear: [f32; 4],
         (skybox, ibl): (bool, bool),
+        scene_color: Option<&Image>,
     ) -> Result<()> {
         let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, features: 0 };
         // Every (blend, features) variant this frame draws, created before recording starts.
@@ -174,9 +175,168 @@ impl PbrForwardPass {
         if let Some(msaa) = &targets.msaa_color {
             barriers.push(ImageBarrier::new(msaa, Access::UNDEFINED, Access::COLOR_ATTACHMENT));
         }
+        let split = plan.transmissive_from.filter(|_| scene_color.is_some());
+        if let (Some(_), Some(scene_color)) = (split, scene_color) {
+            // Last frame's copy is not needed; the layout is what the first half's sets declare.
+            barriers.push(ImageBarrier::new(scene_color, Access::UNDEFINED, Access::FRAGMENT_SAMPLED));
+        }
         image_barriers(device, cmd, &barriers);
 
-        let clear_color = vk::ClearValue { color: vk::ClearColorValue { float32: clear } };
+        // With a transmissive draw in view the pass runs in two halves: the opaque draws, the
+        // scene colour copied out of them, then the rest (which reads it) over the same
+        // attachments, loaded.
+        let first_half = split.unwrap_or(plan.batches.len());
+        let attachments = Attachments { targets, shared_depth, clear, continued: split.is_some() };
+        // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
+        // frame's submission completes (owners defer destruction past it).
+        unsafe {
+            attachments.begin(device, cmd, ctx.extent, false);
+            if let Some(pipeline) = skybox_pipeline {
+                self.bind(cmd, pipeline, frame_set);
+                device.raw.cmd_draw(cmd, 3, 1, 0, 0);
+            }
+            self.draw_batches(cmd, scene, plan, &plan.batches[..first_half], &variants, frame_set);
+            device.raw.cmd_end_rendering(cmd);
+        }
+        if let (Some(first), Some(scene_color)) = (split, scene_color) {
+            super::scene_color::record(device, cmd, &targets.hdr, scene_color);
+            // The second half loads what the first wrote.
+            let mut barriers = Vec::new();
+            if let Some(msaa) = &targets.msaa_color {
+                barriers.push(ImageBarrier::new(msaa, Access::COLOR_ATTACHMENT, Access::COLOR_ATTACHMENT));
+            }
+            match shared_depth {
+                Some(depth) if !multisampled => barriers.push(shared_barrier(depth, shared_access, shared_access)),
+                Some(depth) => {
+                    barriers.push(shared_barrier(depth, shared_access, shared_access));
+                    barriers.push(ImageBarrier::new(
+                        &targets.depth,
+                        Access::DEPTH_ATTACHMENT,
+                        Access::DEPTH_ATTACHMENT,
+                    ));
+                }
+                None => {
+                    barriers.push(ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_ATTACHMENT))
+                }
+            }
+            image_barriers(device, cmd, &barriers);
+            // SAFETY: as above.
+            unsafe {
+                attachments.begin(device, cmd, ctx.extent, true);
+                self.draw_batches(cmd, scene, plan, &plan.batches[first..], &variants, frame_set);
+                device.raw.cmd_end_rendering(cmd);
+            }
+        }
+        let mut barriers = vec![ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)];
+        if let Some(depth) = shared_depth {
+            barriers.push(shared_barrier(depth, shared_access, depth.final_access));
+        }
+        image_barriers(device, cmd, &barriers);
+        Ok(())
+    }
+
+    /// Binds a pipeline with the frame set (set 0) it shares with every other one.
+    ///
+    /// # Safety
+    /// `cmd` is recording inside the pass's rendering.
+    unsafe fn bind(&self, cmd: vk::CommandBuffer, pipeline: vk::Pipeline, frame_set: vk::DescriptorSet) {
+        let device = &self.device;
+        device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
+        device.raw.cmd_bind_descriptor_sets(
+            cmd,
+            vk::PipelineBindPoint::GRAPHICS,
+            self.layout.raw(),
+            si::SET_FRAME,
+            &[frame_set],
+            &[],
+        );
+    }
+
+    /// Records `batches` (a range of `plan.batches`) with the pipelines of `variants`.
+    ///
+    /// # Safety
+    /// `cmd` is recording inside the pass's rendering; everything the draws reference lives
+    /// until the frame completes.
+    unsafe fn draw_batches(
+        &self,
+        cmd: vk::CommandBuffer,
+        scene: &GpuScene,
+        plan: &DrawPlan,
+        batches: &[Batch],
+        variants: &[((bool, u32), vk::Pipeline)],
+        frame_set: vk::DescriptorSet,
+    ) {
+        let device = &self.device;
+        let mut bound_pipeline = vk::Pipeline::null();
+        let mut bound_mesh = usize::MAX;
+        let mut bound_material = usize::MAX;
+        for batch in batches {
+            let draw = &scene.draws[plan.order[batch.first as usize]];
+            let pipeline = variants
+                .iter()
+                .find(|(v, _)| *v == (draw.blend, draw.features))
+                .map(|(_, p)| *p)
+                .expect("created above");
+            if pipeline != bound_pipeline {
+                self.bind(cmd, pipeline, frame_set);
+                bound_pipeline = pipeline;
+                bound_material = usize::MAX;
+            }
+            if draw.material != bound_material {
+                device.raw.cmd_bind_descriptor_sets(
+                    cmd,
+                    vk::PipelineBindPoint::GRAPHICS,
+                    self.layout.raw(),
+                    si::SET_MATERIAL,
+                    &[scene.material_set(draw.material)],
+                    &[],
+                );
+                bound_material = draw.material;
+            }
+            let mesh = scene.mesh(draw.mesh).expect("a drawn mesh is not removed");
+            if let Some(deform) = &draw.deform {
+                // Posed vertices from the deformation pre-pass, private to this draw.
+                device.raw.cmd_bind_vertex_buffers(cmd, 0, &[deform.output.raw()], &[0]);
+                device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
+                bound_mesh = usize::MAX;
+            } else if draw.mesh != bound_mesh {
+                device.raw.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw()], &[0]);
+                device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
+                bound_mesh = draw.mesh;
+            }
+            let cull = if draw.double_sided { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK };
+            device.raw.cmd_set_cull_mode(cmd, cull);
+            // glTF 2.0 §3.7.4: a negative-determinant transform reverses the winding.
+            let front = if draw.mirrored { vk::FrontFace::CLOCKWISE } else { vk::FrontFace::COUNTER_CLOCKWISE };
+            device.raw.cmd_set_front_face(cmd, front);
+            // gl_InstanceIndex = firstInstance + i indexes the batch's instance records.
+            device.raw.cmd_draw_indexed(cmd, mesh.index_count, batch.count, 0, 0, batch.first);
+        }
+    }
+}
+
+/// The forward pass's attachments for one rendering: cleared for the first (or only) half,
+/// loaded for the second; stored between halves.
+struct Attachments<'a> {
+    targets: &'a FrameTargets,
+    shared_depth: Option<&'a SharedDepth>,
+    clear: [f32; 4],
+    /// The pass runs in two halves: the first must keep its multisampled colour and depth.
+    continued: bool,
+}
+
+impl Attachments<'_> {
+    /// # Safety
+    /// `cmd` is recording outside any rendering; the attachments are in their attachment layouts.
+    unsafe fn begin(&self, device: &Device, cmd: vk::CommandBuffer, extent: vk::Extent2D, second_half: bool) {
+        let targets = self.targets;
+        let load = if second_half { vk::AttachmentLoadOp::LOAD } else { vk::AttachmentLoadOp::CLEAR };
+        let keep = if self.continued && !second_half {
+            vk::AttachmentStoreOp::STORE
+        } else {
+            vk::AttachmentStoreOp::DONT_CARE
+        };
+        let clear_color = vk::ClearValue { color: vk::ClearColorValue { float32: self.clear } };
         let color_attachment = match &targets.msaa_color {
             Some(msaa) => vk::RenderingAttachmentInfo::default()
                 .image_view(msaa.view())
@@ -184,13 +344,13 @@ impl PbrForwardPass {
                 .resolve_mode(vk::ResolveModeFlags::AVERAGE)
                 .resolve_image_view(targets.hdr.view())
                 .resolve_image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-                .load_op(vk::AttachmentLoadOp::CLEAR)
-                .store_op(vk::AttachmentStoreOp::DONT_CARE)
+                .load_op(load)
+                .store_op(keep)
                 .clear_value(clear_color),
             None => vk::RenderingAttachmentInfo::default()
                 .image_view(targets.hdr.view())
                 .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-                .load_op(vk::AttachmentLoadOp::CLEAR)
+                .load_op(load)
                 .store_op(vk::AttachmentStoreOp::STORE)
                 .clear_value(clear_color),
         };
@@ -198,10 +358,11 @@ impl PbrForwardPass {
         let mut depth_attachment = vk::RenderingAttachmentInfo::default()
             .image_view(targets.depth.view())
             .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::CLEAR)
-            .store_op(vk::AttachmentStoreOp::DONT_CARE)
+            .load_op(load)
+            .store_op(keep)
             .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 0.0, stencil: 0 } });
-        match shared_depth {
+        let multisampled = targets.msaa_color.is_some();
+        match self.shared_depth {
             // SAMPLE_ZERO: the one depth resolve mode every Vulkan 1.2 device supports.
             Some(depth) if multisampled => {
                 depth_attachment = depth_attachment
@@ -216,86 +377,13 @@ impl PbrForwardPass {
         }
         let color_attachments = [color_attachment];
         let rendering = vk::RenderingInfo::default()
-            .render_area(full_scissor(ctx.extent))
+            .render_area(full_scissor(extent))
             .layer_count(1)
             .color_attachments(&color_attachments)
             .depth_attachment(&depth_attachment);
-
-        // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
-        // frame's submission completes (owners defer destruction past it).
-        unsafe {
-            device.raw.cmd_begin_rendering(cmd, &rendering);
-            device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
-            device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
-            // Binds a pipeline with the frame set (set 0) it shares with every other one.
-            let bind = |pipeline: vk::Pipeline| {
-                device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
-                device.raw.cmd_bind_descriptor_sets(
-                    cmd,
-                    vk::PipelineBindPoint::GRAPHICS,
-                    self.layout.raw(),
-                    si::SET_FRAME,
-                    &[frame_set],
-                    &[],
-                );
-            };
-            if let Some(pipeline) = skybox_pipeline {
-                bind(pipeline);
-                device.raw.cmd_draw(cmd, 3, 1, 0, 0);
-            }
-            let mut bound_pipeline = vk::Pipeline::null();
-            let mut bound_mesh = usize::MAX;
-            let mut bound_material = usize::MAX;
-            for batch in &plan.batches {
-                let draw = &scene.draws[plan.order[batch.first as usize]];
-                let pipeline = variants
-                    .iter()
-                    .find(|(v, _)| *v == (draw.blend, draw.features))
-                    .map(|(_, p)| *p)
-                    .expect("created above");
-                if pipeline != bound_pipeline {
-                    bind(pipeline);
-                    bound_pipeline = pipeline;
-                    bound_material = usize::MAX;
-                }
-                if draw.material != bound_material {
-                    device.raw.cmd_bind_descriptor_sets(
-                        cmd,
-                        vk::PipelineBindPoint::GRAPHICS,
-                        self.layout.raw(),
-                        si::SET_MATERIAL,
-                        &[scene.material_set(draw.material)],
-                        &[],
-                    );
-                    bound_material = draw.material;
-                }
-                let mesh = scene.mesh(draw.mesh).expect("a drawn mesh is not removed");
-                if let Some(deform) = &draw.deform {
-                    // Posed vertices from the deformation pre-pass, private to this draw.
-                    device.raw.cmd_bind_vertex_buffers(cmd, 0, &[deform.output.raw()], &[0]);
-                    device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
-                    bound_mesh = usize::MAX;
-                } else if draw.mesh != bound_mesh {
-                    device.raw.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw()], &[0]);
-                    device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
-                    bound_mesh = draw.mesh;
-                }
-                let cull = if draw.double_sided { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK };
-                device.raw.cmd_set_cull_mode(cmd, cull);
-                // glTF 2.0 §3.7.4: a negative-determinant transform reverses the winding.
-                let front = if draw.mirrored { vk::FrontFace::CLOCKWISE } else { vk::FrontFace::COUNTER_CLOCKWISE };
-                device.raw.cmd_set_front_face(cmd, front);
-                // gl_InstanceIndex = firstInstance + i indexes the batch's instance records.
-                device.raw.cmd_draw_indexed(cmd, mesh.index_count, batch.count, 0, 0, batch.first);
-            }
-            device.raw.cmd_end_rendering(cmd);
-        }
-        let mut barriers = vec![ImageBarrier::new(&targets.hdr, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)];
-        if let Some(depth) = shared_depth {
-            barriers.push(shared_barrier(depth, shared_access, depth.final_access));
-        }
-        image_barriers(device, cmd, &barriers);
-        Ok(())
+        device.raw.cmd_begin_rendering(cmd, &rendering);
+        device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(extent)]);
+        device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(extent)]);
     }
 }
 
@@ -313,6 +401,9 @@ pub struct Batch {
 pub struct DrawPlan {
     pub order: Vec<usize>,
     pub batches: Vec<Batch>,
+    /// With a transmissive draw in view: the first batch after the opaque ones (the scene
+    /// colour is copied before it).
+    pub transmissive_from: Option<usize>,
 }
 
 impl DrawPlan {
@@ -329,6 +420,8 @@ impl DrawPlan {
                 let previous = &scene.draws[order[position - 1]];
                 let same = !draw.blend
                     && !previous.blend
+                    && !draw.transmissive()
+                    && !previous.transmissive()
                     && draw.deform.is_none()
                     && previous.deform.is_none()
                     && draw.mesh == previous.mesh
@@ -342,26 +435,38 @@ impl DrawPlan {
             }
             batches.push(Batch { first: position as u32, count: 1 });
         }
-        Self { order, batches }
+        let transmissive_from = order.iter().any(|&i| scene.draws[i].transmissive()).then(|| {
+            let first_after_opaque = batches.iter().position(|b| {
+                let draw = &scene.draws[order[b.first as usize]];
+                draw.blend || draw.transmissive()
+            });
+            first_after_opaque.expect("a transmissive draw has a batch")
+        });
+        Self { order, batches, transmissive_from }
     }
 }
 
-/// Opaque and masked draws in scene order, then blended draws farthest first; with a frustum,
-/// only the draws whose world bounds it intersects. Skinned and morphed draws are always kept:
-/// their posed vertices (and so their bounds) exist only on the GPU.
+/// Opaque and masked draws in scene order, then transmissive and then blended draws, each
+/// farthest first; with a frustum, only the draws whose world bounds it intersects. Skinned and
+/// morphed draws are always kept: their posed vertices (and so their bounds) exist only on the GPU.
 fn draw_order(scene: &GpuScene, view: Mat4, frustum: Option<&Frustum>) -> Vec<usize> {
     let visible = |i: usize| {
         let draw = &scene.draws[i];
         draw.deform.is_some() || frustum.is_none_or(|f| f.intersects(&draw.world_bounds))
     };
-    let mut order: Vec<usize> = (0..scene.draws.len()).filter(|&i| !scene.draws[i].blend && visible(i)).collect();
-    let mut blended: Vec<(f32, usize)> = (0..scene.draws.len())
-        .filter(|&i| scene.draws[i].blend && visible(i))
-        .map(|i| (view.transform_point3(scene.draws[i].center).z, i))
-        .collect();
-    // View space looks down −Z: the most negative z is the farthest.
-    blended.sort_by(|a, b| a.0.total_cmp(&b.0));
-    order.extend(blended.into_iter().map(|(_, i)| i));
+    let opaque = |i: usize| !scene.draws[i].blend && !scene.draws[i].transmissive();
+    let mut order: Vec<usize> = (0..scene.draws.len()).filter(|&i| opaque(i) && visible(i)).collect();
+    let back_to_front = |keep: &dyn Fn(usize) -> bool| {
+        let mut sorted: Vec<(f32, usize)> = (0..scene.draws.len())
+            .filter(|&i| keep(i) && visible(i))
+            .map(|i| (view.transform_point3(scene.draws[i].center).z, i))
+            .collect();
+        // View space looks down −Z: the most negative z is the farthest.
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        sorted.into_iter().map(|(_, i)| i)
+    };
+    order.extend(back_to_front(&|i| !scene.draws[i].blend && scene.draws[i].transmissive()));
+    order.extend(back_to_front(&|i| scene.draws[i].blend));
     order
 }
 

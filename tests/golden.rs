@@ -71,11 +71,33 @@ const CASES: &[Case] = &[
     // SheenCloth −15.93 dB against Cycles (−15.39 without sheen; the peers reach −18.2 to −21.6,
     // and the sheen's purple at grazing angles shows in both): blessed after a look at both.
     Case { name: "sheen_cloth", file: "SheenCloth/glTF/SheenCloth.gltf", max_mean_flip: 0.01, args: &[] },
-    // IridescenceLamp −13.39 dB against Cycles (−13.22 without the film; peers' median −13.30);
-    // the shade's purple-to-green interior matches the Sample Viewer's image.
+    // IridescenceLamp −13.48 dB against Cycles (−13.22 with neither the film nor the glass's
+    // transmission; peers' median −13.30); the shade's purple-to-green interior matches the
+    // Sample Viewer's image.
     Case {
         name: "iridescence_lamp",
         file: "IridescenceLamp/glTF/IridescenceLamp.gltf",
+        max_mean_flip: 0.01,
+        args: &[],
+    },
+    // TransmissionTest −15.45 dB against Cycles (−14.35 opaque; peers' median −15.34) and
+    // AttenuationTest −20.45 dB (−12.22 opaque; peers' median −20.36), blessed after a look at
+    // the Cycles images side by side.
+    Case {
+        name: "transmission",
+        file: "TransmissionTest/glTF-Binary/TransmissionTest.glb",
+        max_mean_flip: 0.01,
+        args: &[],
+    },
+    Case { name: "attenuation", file: "AttenuationTest/glTF/AttenuationTest.gltf", max_mean_flip: 0.01, args: &[] },
+    // AnisotropyStrengthTest −14.59 dB against Cycles (−18.50 isotropic; peers' median −16.83):
+    // the extension's α_t = mix(α, 1, strength²) stretches even a mirror (roughness 0) at
+    // strength 1, which the Cycles image (and every peer's) does not show — its roughness-0
+    // column is the same at every strength. The punctual lobe is held to the f64 oracle
+    // (tests/material_layers.rs); this golden keeps the environment-lit look.
+    Case {
+        name: "anisotropy",
+        file: "AnisotropyStrengthTest/glTF/AnisotropyStrengthTest.gltf",
         max_mean_flip: 0.01,
         args: &[],
     },

@@ -439,3 +439,67 @@ fn out_of_range_and_missing_extension_inputs_fall_back_with_warnings() {
         panic!("required clearcoat and specular are refused: {e}");
     }
 }
+
+#[test]
+fn transport_extensions_load_as_written_and_every_ratified_material_extension_is_accepted() {
+    // The test models' JSON, read here by hand: AttenuationTest's volume, TransmissionTest's
+    // transmission, AnisotropyStrengthTest's strengths.
+    let assets = common::assets();
+    let attenuation = load(&assets.join("models/AttenuationTest/glTF/AttenuationTest.gltf")).expect("load").scene;
+    let volumes: Vec<_> = attenuation.materials.iter().filter_map(|m| m.volume).collect();
+    assert!(volumes.iter().any(|v| v.thickness_texture.is_some()), "a thickness texture");
+    assert!(volumes.iter().any(|v| v.attenuation_distance.is_finite() && v.attenuation_distance > 0.0));
+    assert!(attenuation.materials.iter().filter(|m| m.volume.is_some()).all(|m| m.transmission.is_some()));
+    let transmission =
+        load(&assets.join("models/TransmissionTest/glTF-Binary/TransmissionTest.glb")).expect("load").scene;
+    assert!(transmission.materials.iter().any(|m| m.transmission.is_some_and(|t| t.texture.is_some())));
+    let anisotropy =
+        load(&assets.join("models/AnisotropyStrengthTest/glTF/AnisotropyStrengthTest.gltf")).expect("load").scene;
+    let mut strengths: Vec<f32> =
+        anisotropy.materials.iter().filter_map(|m| m.anisotropy.map(|a| a.strength)).collect();
+    strengths.dedup();
+    assert_eq!(strengths.len(), 7 * 7, "one material per sphere");
+    assert!(strengths.iter().all(|s| (0.0..=1.0).contains(s)));
+
+    // Out of range and missing inputs, and all of them required.
+    let file = tiny_with_material(
+        r#""KHR_materials_transmission": {"transmissionFactor": 1.5},
+          "KHR_materials_volume": {"thicknessFactor": 0.2, "attenuationDistance": -3,
+            "attenuationColor": [0.5, 2.0, 0.25], "thicknessTexture": {"index": 9}},
+          "KHR_materials_dispersion": {"dispersion": 0.4},
+          "KHR_materials_anisotropy": {"anisotropyStrength": -0.5, "anisotropyRotation": 1.25},
+          "KHR_materials_diffuse_transmission": {"diffuseTransmissionFactor": 0.3,
+            "diffuseTransmissionColorFactor": [1, 0.5, 0.25]}"#,
+    );
+    let required = String::from_utf8(file).unwrap().replace(
+        r#""extensionsRequired": ["KHR_mesh_quantization"]"#,
+        r#""extensionsRequired": ["KHR_mesh_quantization", "KHR_materials_transmission", "KHR_materials_volume",
+            "KHR_materials_dispersion", "KHR_materials_anisotropy", "KHR_materials_diffuse_transmission",
+            "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_specular",
+            "KHR_materials_iridescence", "KHR_materials_variants", "KHR_materials_ior",
+            "KHR_materials_emissive_strength", "KHR_materials_unlit"]"#,
+    );
+    let import = load_slice(required.as_bytes(), None, Path::new("glass.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    let m = &import.scene.materials[0];
+    assert_eq!(m.transmission.map(|t| t.factor), Some(1.0));
+    let volume = m.volume.expect("volume");
+    assert_eq!((volume.thickness, volume.thickness_texture), (0.2, None));
+    assert_eq!(volume.attenuation_distance, f32::INFINITY);
+    assert_eq!(volume.attenuation_color, Vec3::new(0.5, 1.0, 0.25));
+    assert_eq!(m.dispersion, 0.4);
+    let anisotropy = m.anisotropy.expect("anisotropy");
+    assert_eq!((anisotropy.strength, anisotropy.rotation), (0.0, 1.25));
+    let diffuse = m.diffuse_transmission.expect("diffuse transmission");
+    assert_eq!((diffuse.factor, diffuse.color), (0.3, Vec3::new(1.0, 0.5, 0.25)));
+    let warnings = import.report.warnings.join("\n");
+    for expected in [
+        "transmissionFactor = 1.5",
+        "attenuationDistance must be positive",
+        "attenuationColor",
+        "texture Some(9)",
+        "anisotropyStrength = -0.5",
+    ] {
+        assert!(warnings.contains(expected), "no warning with {expected:?} in:\n{warnings}");
+    }
+    assert!(warnings.contains("'varnish'"), "the warnings name the material:\n{warnings}");
+}

@@ -65,7 +65,8 @@ fn handle_edits_render_like_the_edited_scene() {
     assert!(!live.set_instance_transform(handles[5], moved));
     assert_eq!(live.instance_count(), baked.instances.len());
     live.set_material_factors(materials[edited_material], recoloured).expect("set factors");
-    assert_eq!(live.pending_update_bytes(), 640, "one material row (a GpuMaterial) is written, not the table");
+    let row = std::mem::size_of::<glint::render::gpu_types::GpuMaterial>();
+    assert_eq!(live.pending_update_bytes(), row, "one material row (a GpuMaterial) is written, not the table");
     let baked_gpu = renderer.upload(&baked).expect("upload the baked scene");
     let unedited_gpu = renderer.upload(&scene).expect("upload");
 

@@ -253,3 +253,40 @@ fn glass_shows_what_is_behind_it_weighted_by_one_minus_the_split_sum_albedo() {
     }
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn dispersion_splits_the_colours_of_what_is_refracted() {
+    // A volumetric glass sphere before a wall that is white left of x = 0 and black right of
+    // it (emissive, so every channel is equal): without dispersion every pixel of the sphere
+    // stays grey (R = B); with dispersion (1: Abbe number 20; 3: 6.7) red and blue refract
+    // through different points and the edge's image fringes, the more the larger the spread.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, 128, 128).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.0, 0.0, 4.0), Vec3::ZERO, 40f32.to_radians());
+    let mut fringes = Vec::new();
+    for dispersion in [0.0f32, 1.0, 3.0] {
+        let sphere =
+            Material { volume: Some(Volume { thickness: 1.5, ..Default::default() }), dispersion, ..glass(0.0) };
+        let mut scene = single_sphere(sphere, vec![], 256);
+        scene.materials.push(Material { emissive: Vec3::ONE, ..Material::new("white", Vec3::ZERO, 0.0, 1.0) });
+        let mut half = wall_quad(2.0);
+        for p in &mut half.positions {
+            p.x = p.x.min(0.0);
+        }
+        scene.meshes.push(half);
+        let behind = Mat4::from_translation(Vec3::new(0.0, 0.0, -2.0));
+        scene.instances.push(Instance { mesh: 1, material: 1, transform: behind });
+        let gpu_scene = renderer.upload(&scene).expect("upload");
+        let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+        renderer.render(&gpu_scene, &camera, &[], &settings, &target.target()).expect("render");
+        let hdr = renderer.read_back_hdr().expect("read back");
+        let fringe = hdr.iter().map(|p| (p[0] - p[2]).abs()).fold(0.0f32, f32::max);
+        println!("dispersion {dispersion}: largest |R − B| {fringe:.4}");
+        fringes.push(fringe);
+    }
+    assert!(fringes[0] < 1e-4, "colour fringes without dispersion: {}", fringes[0]);
+    assert!(fringes[1] > 0.01, "no colour fringes with dispersion 1: {}", fringes[1]);
+    assert!(fringes[2] > 2.0 * fringes[1], "fringes do not grow with the spread: {fringes:?}");
+    common::assert_validation_clean(&device);
+}

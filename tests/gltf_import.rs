@@ -503,3 +503,23 @@ fn transport_extensions_load_as_written_and_every_ratified_material_extension_is
     }
     assert!(warnings.contains("'varnish'"), "the warnings name the material:\n{warnings}");
 }
+
+#[test]
+fn normal_and_occlusion_textures_keep_their_texture_transforms() {
+    // TextureTransformMultiTest's JSON: NormalTest1Mat / OcclusionTest1Mat transform their
+    // textures (offset 0.705, 0.285; rotation π/2; scale 0.35) on UV set 1.
+    let assets = common::assets();
+    let scene = load(&assets.join("models/TextureTransformMultiTest/glTF-Binary/TextureTransformMultiTest.glb"))
+        .expect("load")
+        .scene;
+    let by_name = |name: &str| scene.materials.iter().find(|m| m.name == name).unwrap_or_else(|| panic!("{name}"));
+    for reference in [by_name("NormalTest1Mat").normal_texture, by_name("OcclusionTest1Mat").occlusion_texture] {
+        let r = reference.expect("a texture");
+        assert_eq!(r.tex_coord, 1);
+        assert!((r.transform.offset - glam::Vec2::new(0.705, 0.285)).length() < 1e-4, "{:?}", r.transform);
+        assert!((r.transform.rotation - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
+        assert!((r.transform.scale - glam::Vec2::splat(0.35)).length() < 1e-6);
+    }
+    let plain = by_name("NormalSampleMat").normal_texture.expect("a texture");
+    assert_eq!((plain.tex_coord, plain.transform), (0, glint::scene::UvTransform::default()));
+}

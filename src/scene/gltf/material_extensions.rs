@@ -12,6 +12,24 @@ use crate::scene::material::{
     Volume,
 };
 
+/// A KHR_texture_transform object (its README: offset, rotation, scale, and the UV set it
+/// overrides), from raw JSON.
+pub fn texture_transform(t: &Value) -> (UvTransform, Option<u32>) {
+    let pair = |key: &str, default: Vec2| {
+        t.get(key)
+            .and_then(Value::as_array)
+            .filter(|a| a.len() == 2)
+            .and_then(|a| Some(Vec2::new(a[0].as_f64()? as f32, a[1].as_f64()? as f32)))
+            .unwrap_or(default)
+    };
+    let transform = UvTransform {
+        offset: pair("offset", Vec2::ZERO),
+        rotation: t.get("rotation").and_then(Value::as_f64).unwrap_or(0.0) as f32,
+        scale: pair("scale", Vec2::ONE),
+    };
+    (transform, t.get("texCoord").and_then(Value::as_u64).map(|set| set as u32))
+}
+
 /// What reading one material's extensions needs: the texture map and where warnings go.
 pub struct Reader<'a> {
     pub material: &'a str,
@@ -74,21 +92,9 @@ impl Reader<'_> {
         let mut tex_coord = info.get("texCoord").and_then(Value::as_u64).unwrap_or(0) as u32;
         let mut transform = UvTransform::default();
         if let Some(t) = info.get("extensions").and_then(|e| e.get("KHR_texture_transform")) {
-            let pair = |key: &str, default: Vec2| {
-                t.get(key)
-                    .and_then(Value::as_array)
-                    .filter(|a| a.len() == 2)
-                    .and_then(|a| Some(Vec2::new(a[0].as_f64()? as f32, a[1].as_f64()? as f32)))
-                    .unwrap_or(default)
-            };
-            transform = UvTransform {
-                offset: pair("offset", Vec2::ZERO),
-                rotation: t.get("rotation").and_then(Value::as_f64).unwrap_or(0.0) as f32,
-                scale: pair("scale", Vec2::ONE),
-            };
-            if let Some(set) = t.get("texCoord").and_then(Value::as_u64) {
-                tex_coord = set as u32;
-            }
+            let (parsed, set) = texture_transform(t);
+            transform = parsed;
+            tex_coord = set.unwrap_or(tex_coord);
         }
         (Some(TextureRef { texture, tex_coord, transform }), scale)
     }

@@ -72,6 +72,18 @@ fn texture_ref(
     Some(TextureRef { texture: scene_texture, tex_coord, transform })
 }
 
+/// A texture reference whose KHR_texture_transform is raw JSON (normal and occlusion textures).
+fn raw_ref(
+    texture: gltf::Texture<'_>,
+    tex_coord: u32,
+    transform: Option<&gltf::json::Value>,
+    map: &[Option<usize>],
+) -> Option<TextureRef> {
+    let scene_texture = (*map.get(texture.index())?)?;
+    let (transform, set) = transform.map(super::material_extensions::texture_transform).unwrap_or_default();
+    Some(TextureRef { texture: scene_texture, tex_coord: set.unwrap_or(tex_coord), transform })
+}
+
 fn info_ref(info: Option<gltf::texture::Info<'_>>, map: &[Option<usize>]) -> Option<TextureRef> {
     let info = info?;
     texture_ref(info.texture(), info.tex_coord(), info.texture_transform(), map)
@@ -99,12 +111,16 @@ pub fn material(
         ior: m.ior().unwrap_or(1.5),
         ..Default::default()
     };
+    // The crate types KHR_texture_transform on textureInfo only: the normal and occlusion
+    // textures' transforms come from their raw JSON.
     if let Some(normal) = m.normal_texture() {
-        out.normal_texture = texture_ref(normal.texture(), normal.tex_coord(), None, map);
+        out.normal_texture =
+            raw_ref(normal.texture(), normal.tex_coord(), normal.extension_value("KHR_texture_transform"), map);
         out.normal_scale = normal.scale();
     }
     if let Some(occlusion) = m.occlusion_texture() {
-        out.occlusion_texture = texture_ref(occlusion.texture(), occlusion.tex_coord(), None, map);
+        let transform = occlusion.extension_value("KHR_texture_transform");
+        out.occlusion_texture = raw_ref(occlusion.texture(), occlusion.tex_coord(), transform, map);
         out.occlusion_strength = occlusion.strength();
     }
     out.alpha_mode = match m.alpha_mode() {

@@ -293,3 +293,49 @@ fn anisotropy_at_strength_zero_draws_the_isotropic_image_bit_for_bit() {
     assert_eq!(differing, 0, "{differing} of {lit} lit pixels differ");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn coat_and_sheen_stay_within_the_white_furnace_and_a_film_of_no_thickness_is_no_film() {
+    // In a uniform environment of radiance 1 a white sphere under a white coat and a white
+    // sheen reflects 1 within the core furnace's tolerance (tests/ibl_furnace.rs: 0.98–1.005);
+    // an iridescent film of thickness 0 draws the plain Fresnel's image.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let uniform = glint::scene::environment::EnvironmentImage::uniform(256, 128, Vec3::ONE);
+    renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(&uniform).expect("bake"))));
+    let target = OffscreenTarget::new(&device, 128, 128).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.0, 0.0, 3.5), Vec3::ZERO, 45f32.to_radians());
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, background: None, ..Default::default() };
+    let mut render = |material: Material| {
+        let scene = renderer.upload(&single_sphere(material, vec![], 256)).expect("upload");
+        renderer.render(&scene, &camera, &[], &settings, &target.target()).expect("render");
+        renderer.read_back_hdr().expect("read back")
+    };
+    let mut failures = Vec::new();
+    for (coat_roughness, sheen_roughness, base_roughness) in [(0.1, 0.3, 0.5), (0.5, 0.8, 0.2), (0.3, 1.0, 1.0)] {
+        let material = Material {
+            clearcoat: Some(Clearcoat { factor: 1.0, roughness: coat_roughness, ..Default::default() }),
+            sheen: Some(Sheen { color: Vec3::ONE, roughness: sheen_roughness, ..Default::default() }),
+            ..Material::new("white", Vec3::ONE, 0.0, base_roughness)
+        };
+        let hdr = render(material);
+        let covered: Vec<f64> =
+            hdr.iter().filter(|p| p[3] >= 1.0).flat_map(|p| [p[0], p[1], p[2]]).map(f64::from).collect();
+        assert!(covered.len() > 3 * 3000, "sphere too small");
+        let mean = covered.iter().sum::<f64>() / covered.len() as f64;
+        println!("coat {coat_roughness} + sheen {sheen_roughness} over roughness {base_roughness}: {mean:.4}");
+        if !(0.98..=1.005).contains(&mean) {
+            failures.push(format!("coat {coat_roughness} sheen {sheen_roughness} base {base_roughness}: {mean:.4}"));
+        }
+    }
+    assert!(failures.is_empty(), "furnace failures: {failures:?}");
+    let base = Material::new("red", Vec3::new(0.8, 0.3, 0.2), 0.0, 0.3);
+    let plain = render(base.clone());
+    let film = Iridescence { factor: 1.0, thickness_range: [0.0, 0.0], ..Default::default() };
+    let filmed = render(Material { iridescence: Some(film), ..base });
+    let worst =
+        plain.iter().zip(&filmed).flat_map(|(a, b)| (0..4).map(move |c| (a[c] - b[c]).abs())).fold(0.0, f32::max);
+    println!("film of thickness 0 against none: largest difference {worst:e}");
+    assert!(worst < 1e-5, "a film of no thickness changes the image by {worst}");
+    common::assert_validation_clean(&device);
+}

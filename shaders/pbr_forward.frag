@@ -228,7 +228,11 @@ void main() {
                 float NoV = max(dot(s.normal, V), MIN_N_DOT_V);
                 below = (1.0 - s.metallic) * (1.0 - max3(mix(ds.f0, vec3(ds.f90), pow5(1.0 - NoV))));
             }
-            vec3 through = below * tr.factor * transmitted_background(s, tr, V, in_world_position, DISPERSION, ibl_on);
+            vec3 through = vec3(0.0);
+            if (TRANSMISSION) {
+                // Only transmissive pipelines draw after the scene colour exists.
+                through = below * tr.factor * transmitted_background(s, tr, V, in_world_position, DISPERSION, ibl_on);
+            }
             if (ibl_on && DIFFUSE_TRANSMISSION) {
                 vec3 far_irradiance = texture(irradiance_map, environment_direction(-s.normal)).rgb;
                 through += below * (1.0 - tr.factor) * tr.diffuse * tr.diffuse_color * far_irradiance
@@ -269,7 +273,11 @@ void main() {
             case DEBUG_VIEW_IBL: radiance = ibl.diffuse + ibl.specular; break;
             case DEBUG_VIEW_CLEARCOAT: radiance = coat_term; break;
             case DEBUG_VIEW_SHEEN: radiance = sheen_term; break;
-            case DEBUG_VIEW_TRANSMISSION: radiance = transmission_term; break;
+            // Glass shows what it lets through; everything else is drawn as usual, so that the
+            // scene colour behind the glass is the real one.
+            case DEBUG_VIEW_TRANSMISSION:
+                radiance = transmissive ? transmission_term : emitted + punctual + ibl.diffuse + ibl.specular;
+                break;
             case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;
             default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }

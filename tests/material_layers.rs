@@ -11,7 +11,7 @@ use glam::{DVec3, Vec3};
 use glint::reference::brdf::{F_Schlick_scalar, Surface};
 use glint::reference::layers::{layered_response, Coat, Layers, SheenLayer, SpecularLayer};
 use glint::reference::quadrature::integrate_about_mirror;
-use glint::reference::raycast::{render_sphere, Sphere};
+use glint::reference::raycast::{render_sphere, render_sphere_framed, Sphere};
 use glint::scene::demo::single_sphere;
 use glint::scene::{Anisotropy, Clearcoat, Iridescence, Sheen, Specular};
 use glint::{BrdfVariant, Camera, FrameSettings, Material, OffscreenTarget, Renderer, Tonemap};
@@ -337,5 +337,43 @@ fn coat_and_sheen_stay_within_the_white_furnace_and_a_film_of_no_thickness_is_no
         plain.iter().zip(&filmed).flat_map(|(a, b)| (0..4).map(move |c| (a[c] - b[c]).abs())).fold(0.0, f32::max);
     println!("film of thickness 0 against none: largest difference {worst:e}");
     assert!(worst < 1e-5, "a film of no thickness changes the image by {worst}");
+    common::assert_validation_clean(&device);
+}
+
+#[test]
+fn anisotropy_follows_the_mesh_tangent_frame_and_its_bitangent_sign() {
+    // The sphere with authored tangents along the parallels and w = −1 (B = −N × T): the
+    // direction turned by 1 rad towards that B, against the oracle with the same frame; the
+    // oracle with w = +1 (the direction turned the other way) must not match.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
+    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    let material = Material {
+        anisotropy: Some(Anisotropy { strength: 0.9, rotation: 1.0, texture: None }),
+        ..Material::new("steel", Vec3::new(0.7, 0.7, 0.75), 1.0, 0.25)
+    };
+    let (_, light) = lights().into_iter().next().expect("a light");
+    let mut scene = single_sphere(material.clone(), vec![light], 512);
+    let mesh = &mut scene.meshes[0];
+    mesh.tangents = mesh.normals.iter().map(|n| Vec3::new(n.z, 0.0, -n.x).normalize_or(Vec3::X).extend(-1.0)).collect();
+    let gpu_scene = renderer.upload(&scene).expect("upload");
+    renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
+    let gpu = renderer.read_back_hdr().expect("read back");
+    let oracle =
+        |w| render_sphere_framed(&sphere, &material, &[light], &camera, (SIZE, SIZE), BrdfVariant::Khronos, 1.0, w);
+    let e = compare(&gpu, &oracle(-1.0));
+    let flipped = compare(&gpu, &oracle(1.0));
+    println!(
+        "w = −1: mean {:.3} %, p99 {:.3} % (against w = +1: mean {:.2} %, p99 {:.2} %)",
+        e.mean * 100.0,
+        e.p99 * 100.0,
+        flipped.mean * 100.0,
+        flipped.p99 * 100.0
+    );
+    assert!(e.mean <= 0.005 && e.p99 <= 0.03, "over the limits");
+    assert!(flipped.mean > 0.005 || flipped.p99 > 0.03, "the bitangent sign does not show");
     common::assert_validation_clean(&device);
 }

@@ -96,7 +96,12 @@ fn thin_transmissive_spheres_match_the_oracle() {
 }
 
 /// Mean over covered pixels, and the mean of the 4×4 centre, of a 128² render.
-fn furnace_render(renderer: &mut Renderer, material: Material, transform: Mat4, skybox: bool) -> (f64, [f64; 3]) {
+fn furnace_render(
+    renderer: &mut Renderer,
+    material: Material,
+    transform: Mat4,
+    (skybox, msaa): (bool, u32),
+) -> (f64, [f64; 3]) {
     let device = renderer.device().clone();
     let target = OffscreenTarget::new(&device, 128, 128).expect("target");
     let camera = Camera::look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 45f32.to_radians());
@@ -105,7 +110,7 @@ fn furnace_render(renderer: &mut Renderer, material: Material, transform: Mat4, 
     let gpu_scene = renderer.upload(&scene).expect("upload");
     let settings = FrameSettings {
         tonemap: Tonemap::Linear,
-        msaa: 1,
+        msaa,
         background: None,
         skybox: skybox.then_some(0.0),
         ..Default::default()
@@ -146,12 +151,23 @@ fn clear_glass_vanishes_in_a_white_furnace_and_its_volume_attenuates_by_beer_lam
     for roughness in [0.0, 0.5, 1.0] {
         // Through the environment fallback (transparent background) and through the opaque
         // pass's colour (the skybox behind).
-        for skybox in [false, true] {
-            let (mean, _) = furnace_render(&mut renderer, glass(roughness), Mat4::IDENTITY, skybox);
-            println!("thin glass, roughness {roughness}, skybox {skybox}: {mean:.4}");
+        // With 4× MSAA the split pass stores, resolves and reloads its multisampled targets.
+        for (skybox, msaa) in [(false, 1), (true, 1), (true, 4)] {
+            let (mean, _) = furnace_render(&mut renderer, glass(roughness), Mat4::IDENTITY, (skybox, msaa));
+            println!("thin glass, roughness {roughness}, skybox {skybox}, {msaa}× MSAA: {mean:.4}");
             if !(0.98..=1.005).contains(&mean) {
-                failures.push(format!("roughness {roughness} skybox {skybox}: {mean:.4}"));
+                failures.push(format!("roughness {roughness} skybox {skybox} msaa {msaa}: {mean:.4}"));
             }
+        }
+        // Diffuse transmission: the far side's irradiance (1) replaces the near side's.
+        let leaf = Material {
+            diffuse_transmission: Some(DiffuseTransmission { factor: 0.6, ..Default::default() }),
+            ..Material::new("white leaf", Vec3::ONE, 0.0, roughness)
+        };
+        let (mean, _) = furnace_render(&mut renderer, leaf, Mat4::IDENTITY, (false, 1));
+        println!("diffuse transmission 0.6, roughness {roughness}: {mean:.4}");
+        if !(0.98..=1.005).contains(&mean) {
+            failures.push(format!("diffuse transmission, roughness {roughness}: {mean:.4}"));
         }
     }
     // Beer–Lambert: through the centre the path is the thickness (× the instance's scale);
@@ -165,7 +181,7 @@ fn clear_glass_vanishes_in_a_white_furnace_and_its_volume_attenuates_by_beer_lam
     };
     for scale in [1.0f32, 1.5] {
         let material = Material { volume: Some(volume), ..glass(0.0) };
-        let (_, c) = furnace_render(&mut renderer, material, Mat4::from_scale(Vec3::splat(scale)), false);
+        let (_, c) = furnace_render(&mut renderer, material, Mat4::from_scale(Vec3::splat(scale)), (false, 1));
         let p = scale as f64;
         let expected = (1.0 - 0.5f64.powf(p)) / (1.0 - 0.8f64.powf(p));
         let ratio = (1.0 - c[0]) / (1.0 - c[1]);
@@ -288,5 +304,34 @@ fn dispersion_splits_the_colours_of_what_is_refracted() {
     assert!(fringes[0] < 1e-4, "colour fringes without dispersion: {}", fringes[0]);
     assert!(fringes[1] > 0.01, "no colour fringes with dispersion 1: {}", fringes[1]);
     assert!(fringes[2] > 2.0 * fringes[1], "fringes do not grow with the spread: {fringes:?}");
+    common::assert_validation_clean(&device);
+}
+
+#[test]
+fn glass_keeps_what_is_behind_it_upright() {
+    // Behind a thin glass sphere (no net refraction) a wall red above y = 0 and blue below: the
+    // upper part of the sphere must show red and the lower part blue, in the image as behind.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, 128, 128).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.0, 0.0, 4.0), Vec3::ZERO, 40f32.to_radians());
+    let mut scene = single_sphere(glass(0.05), vec![], 256);
+    for (i, (colour, y)) in
+        [(Vec3::new(2.0, 0.0, 0.0), 2.0f32), (Vec3::new(0.0, 0.0, 2.0), -2.0)].into_iter().enumerate()
+    {
+        scene.materials.push(Material { emissive: colour, ..Material::new("wall", Vec3::ZERO, 0.0, 1.0) });
+        scene.meshes.push(wall_quad(2.0));
+        let place = Mat4::from_translation(Vec3::new(0.0, y, -3.0));
+        scene.instances.push(Instance { mesh: 1 + i, material: 1 + i, transform: place });
+    }
+    let gpu_scene = renderer.upload(&scene).expect("upload");
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    renderer.render(&gpu_scene, &camera, &[], &settings, &target.target()).expect("render");
+    let hdr = renderer.read_back_hdr().expect("read back");
+    let at = |y: u32| hdr[(y * 128 + 64) as usize];
+    let (upper, lower) = (at(44), at(84));
+    println!("upper {upper:?}, lower {lower:?}");
+    assert!(upper[0] > 1.5 && upper[2] < 0.05, "the sphere's upper part shows {upper:?}");
+    assert!(lower[2] > 1.5 && lower[0] < 0.05, "the sphere's lower part shows {lower:?}");
     common::assert_validation_clean(&device);
 }

@@ -10,8 +10,9 @@
 //                                 layer = specular_brdf(α))
 // Thin-walled (thickness 0): specular_btdf is GGX at the light mirrored through the surface,
 // H_T = normalize(v + l − 2(n·l)n), so there is no net refraction, only the blur of rough
-// microfacet pairs, "modulated by the IOR" (the extension gives no formula: α is scaled by
-// clamp(2·ior − 2, 0, 1) as the Khronos Sample Viewer does). With a volume the view ray is
+// microfacet pairs, "modulated by the IOR" (the extension gives no formula; the Khronos Sample
+// Viewer's: α × clamp(2·ior − 2, 0, 1) for punctual light, the perceptual roughness × the same
+// for the blur of what is behind). With a volume the view ray is
 // refracted once at entry and runs `thickness` (in world units) straight through; the medium
 // attenuates by Beer–Lambert, T = attenuationColor^(distance / attenuationDistance).
 // Dispersion spreads the IOR over the three channels by the extension's real-time recipe,
@@ -38,9 +39,14 @@ float ior_from_f0(float f0) {
     return (1.0 + r) / (1.0 - r);
 }
 
-// The roughness the transmitted image is blurred with at this IOR.
+// The IOR's scale of the transmitted lobe's width.
+float ior_blur(float ior) {
+    return saturate(ior * 2.0 - 2.0);
+}
+
+// The perceptual roughness the transmitted image is blurred with at this IOR.
 float transmission_roughness(float roughness, float ior) {
-    return roughness * saturate(ior * 2.0 - 2.0);
+    return roughness * ior_blur(ior);
 }
 
 // The path through the volume from the entry point (zero when thin-walled).
@@ -58,14 +64,13 @@ vec3 volume_attenuation(Transmission t, float distance) {
     return pow(t.attenuation_color, vec3(distance / t.attenuation_distance));
 }
 
-// The thin-walled specular BTDF times |n·l| for a light behind the surface: D·Vis at the
-// mirrored light, and the V·H_T its Fresnel reads.
-GgxLobe btdf_thin(vec3 n, vec3 V, vec3 L, float roughness) {
+// The thin-walled specular BTDF times |n·l| for a light behind the surface: D·Vis (width α)
+// at the mirrored light, and the V·H_T its Fresnel reads.
+GgxLobe btdf_thin(vec3 n, vec3 V, vec3 L, float alpha) {
     vec3 l_mirror = L - 2.0 * dot(n, L) * n;
     vec3 H = normalize(l_mirror + V);
     float NoL = saturate(dot(n, l_mirror));
     float NoV = max(dot(n, V), MIN_N_DOT_V);
-    float alpha = roughness * roughness;
     float lobe = D_GGX(saturate(dot(n, H)), alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha) * NoL;
     return GgxLobe(lobe, saturate(dot(V, H)));
 }
@@ -77,7 +82,9 @@ vec3 transmitted_punctual(Surface s, Transmission t, DielectricSpecular d, vec3 
     if (NoL >= 0.0) {
         return vec3(0.0);
     }
-    GgxLobe lobe = btdf_thin(s.normal, V, L, clamp_roughness(transmission_roughness(s.roughness, t.ior)));
+    // α ≥ MIN_ROUGHNESS² keeps D finite where the IOR narrows the lobe to nothing.
+    float alpha = max(s.roughness * s.roughness * ior_blur(t.ior), MIN_ROUGHNESS * MIN_ROUGHNESS);
+    GgxLobe lobe = btdf_thin(s.normal, V, L, alpha);
     float keep = 1.0 - max3(mix(d.f0, vec3(d.f90), pow5(1.0 - lobe.VoH)));
     vec3 specular = t.factor * s.base_color * lobe.specular;
     vec3 diffuse = (1.0 - t.factor) * t.diffuse * t.diffuse_color * Fd_Lambert() * -NoL;

@@ -79,6 +79,23 @@ pub fn render_sphere(
     variant: BrdfVariant,
     exposure: f64,
 ) -> RadianceImage {
+    render_sphere_framed(sphere, material, lights, camera, (width, height), variant, exposure, 1.0)
+}
+
+/// `render_sphere` for a mesh whose tangents run along the parallels with bitangent sign
+/// `bitangent_sign` (glTF TANGENT.w: B = w·(N × T)); `render_sphere` is sign +1, the frame the
+/// shader builds for a mesh without tangents.
+#[allow(clippy::too_many_arguments)]
+pub fn render_sphere_framed(
+    sphere: &Sphere,
+    material: &Material,
+    lights: &[Light],
+    camera: &Camera,
+    (width, height): (u32, u32),
+    variant: BrdfVariant,
+    exposure: f64,
+    bitangent_sign: f64,
+) -> RadianceImage {
     let eye = camera.eye.as_dvec3();
     let surface = |normal| Surface {
         normal,
@@ -116,7 +133,7 @@ pub fn render_sphere(
                     }),
                     anisotropy: material
                         .anisotropy
-                        .map(|a| sphere_anisotropy(normal, a.strength as f64, a.rotation as f64)),
+                        .map(|a| sphere_anisotropy(normal, a.strength as f64, a.rotation as f64, bitangent_sign)),
                     transmission: (material.transmission.is_some() || material.diffuse_transmission.is_some()).then(
                         || super::transmission::TransmissionLayer {
                             factor: material.transmission.map_or(0.0, |t| (t.factor as f64).clamp(0.0, 1.0)),
@@ -141,10 +158,11 @@ pub fn render_sphere(
 /// KHR_materials_anisotropy on the untextured sphere: its tangent runs along the parallels,
 /// t = normalize((n.z, 0, −n.x)) (the direction of increasing azimuth, as `Mesh::uv_sphere`
 /// winds it and as the shader's frame without mesh tangents builds it), b = n × t; the direction
-/// (1, 0) turned by `rotation` counter-clockwise towards b.
-fn sphere_anisotropy(normal: DVec3, strength: f64, rotation: f64) -> super::anisotropy::AnisotropyLayer {
+/// (1, 0) turned by `rotation` counter-clockwise, from the tangent towards the bitangent
+/// B = w·(n × t) (glTF 2.0 §3.7.2.1).
+fn sphere_anisotropy(normal: DVec3, strength: f64, rotation: f64, w: f64) -> super::anisotropy::AnisotropyLayer {
     let tangent = DVec3::new(normal.z, 0.0, -normal.x).normalize_or(DVec3::X);
-    let bitangent = normal.cross(tangent);
+    let bitangent = normal.cross(tangent) * w;
     let t = (tangent * rotation.cos() + bitangent * rotation.sin()).normalize();
     super::anisotropy::AnisotropyLayer { strength: strength.clamp(0.0, 1.0), t, b: normal.cross(t).normalize() }
 }

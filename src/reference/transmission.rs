@@ -8,7 +8,7 @@
 //! H_T = normalize(v − 2(n·l)n + l), divided by 4|n·l||n·v|; diffuse_btdf = dtColor/π on the
 //! far side. fresnel_mix weights the base by 1 − F at the direction's half vector (H_T through
 //! the surface). The extension leaves the IOR's effect on the blur open ("modulated by the
-//! IOR"): α is that of roughness × clamp(2·ior − 2, 0, 1), as the Khronos Sample Viewer has it.
+//! IOR"): α × clamp(2·ior − 2, 0, 1), as the Khronos Sample Viewer has it.
 
 #![allow(non_snake_case)] // names follow the specifications' notation
 
@@ -80,8 +80,8 @@ pub fn transmission_response(
     let l_mirror = l - 2.0 * n.dot(l) * n;
     let h_t = (v + l_mirror).normalize();
     let abs_nl = -nl;
-    let roughness = clamp_roughness(s.roughness * (2.0 * layer.ior - 2.0).clamp(0.0, 1.0));
-    let alpha = roughness * roughness;
+    let min_alpha = clamp_roughness(0.0).powi(2);
+    let alpha = (s.roughness * s.roughness * (2.0 * layer.ior - 2.0).clamp(0.0, 1.0)).max(min_alpha);
     let btdf = D_T(n.dot(h_t), alpha) * G1_T(abs_nl, alpha) * G1_T(nv, alpha) / (4.0 * abs_nl * nv);
     let keep = 1.0 - fresnel(v.dot(h_t)).max_element();
     let base = layer.factor * btdf * s.base_color + (1.0 - layer.factor) * layer.diffuse * layer.diffuse_color / PI;

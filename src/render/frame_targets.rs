@@ -27,9 +27,8 @@ impl FrameTargets {
         let msaa_color = if samples == vk::SampleCountFlags::TYPE_1 {
             None
         } else {
-            let desc = ImageDesc::d2(w, h, HDR_FORMAT)
-                .samples(samples)
-                .usage(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT);
+            // Not transient: a pass split for transmission stores and reloads it.
+            let desc = ImageDesc::d2(w, h, HDR_FORMAT).samples(samples).usage(vk::ImageUsageFlags::COLOR_ATTACHMENT);
             Some(Image::new(device, desc, "msaa colour")?)
         };
         let depth = Image::new(

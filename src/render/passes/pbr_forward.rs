@@ -30,6 +30,23 @@ const DEPTH_RESOLVE: Access = Access {
     layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
 };
 
+/// The multisampled depth as the first half of a split pass leaves it with a depth resolve:
+/// tested and written by the fragment tests, and read by the SAMPLE_ZERO resolve, which runs in
+/// the colour-attachment-output stage as a colour attachment read.
+const DEPTH_RESOLVED_FROM: Access = Access {
+    stage: vk::PipelineStageFlags2::from_raw(
+        vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
+            | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw()
+            | vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT.as_raw(),
+    ),
+    access: vk::AccessFlags2::from_raw(
+        vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw()
+            | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw()
+            | vk::AccessFlags2::COLOR_ATTACHMENT_READ.as_raw(),
+    ),
+    layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+};
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct PipelineKey {
     samples: vk::SampleCountFlags,
@@ -209,11 +226,7 @@ impl PbrForwardPass {
                 Some(depth) if !multisampled => barriers.push(shared_barrier(depth, shared_access, shared_access)),
                 Some(depth) => {
                     barriers.push(shared_barrier(depth, shared_access, shared_access));
-                    barriers.push(ImageBarrier::new(
-                        &targets.depth,
-                        Access::DEPTH_ATTACHMENT,
-                        Access::DEPTH_ATTACHMENT,
-                    ));
+                    barriers.push(ImageBarrier::new(&targets.depth, DEPTH_RESOLVED_FROM, Access::DEPTH_ATTACHMENT));
                 }
                 None => {
                     barriers.push(ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_ATTACHMENT))

@@ -126,7 +126,11 @@ pub fn primitive(
             if has_uv {
                 mesh = generate_tangents(mesh.unindexed(), uv_set);
             } else {
-                warnings.push("a normal-mapped primitive has no texture coordinates; normal map ignored".into());
+                warnings.push(
+                    "a primitive whose normal map or anisotropy needs tangents has no texture coordinates; \
+                     it is shaded with the interpolated normal and an arbitrary tangent"
+                        .into(),
+                );
             }
         }
     }

@@ -13,9 +13,11 @@
 #include "iridescence.glsl"
 #include "anisotropy.glsl"
 #include "transmission.glsl"
+#include "shadows.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
+layout(constant_id = SPEC_SHADOWS) const bool SHADOWS = false;
 // The material extensions this pipeline evaluates; a material without any draws with 0u and
 // runs only the core shading (llvmpipe would run every branch of a runtime test).
 layout(constant_id = SPEC_MATERIAL_FEATURES) const uint MATERIAL_FEATURES = 0u;
@@ -166,9 +168,17 @@ void main() {
             volume_exit = volume_ray(s.normal, V, tr, tr.ior);
             volume_transmittance = volume_attenuation(tr, length(volume_exit));
         }
+        float shadowed_lights = 0.0;  // DEBUG_VIEW_SHADOWS
+        float visibility_sum = 0.0;
         for (uint i = 0u; i < frame.light_count; ++i) {
             vec3 L;
             vec3 incident = light_incident(lights[i], in_world_position, L);
+            if (SHADOWS && lights[i].shadow != SHADOW_NONE) {
+                float visibility = shadow_visibility(lights[i], in_world_position, geometric, L);
+                incident *= visibility;
+                visibility_sum += visibility;
+                shadowed_lights += 1.0;
+            }
             if (transmissive) {
                 vec3 L_exit;
                 vec3 incident_exit = light_incident(lights[i], in_world_position + volume_exit, L_exit);
@@ -278,13 +288,16 @@ void main() {
             case DEBUG_VIEW_TRANSMISSION:
                 radiance = transmissive ? transmission_term : emitted + punctual + ibl.diffuse + ibl.specular;
                 break;
+            case DEBUG_VIEW_SHADOWS:
+                radiance = (shadowed_lights > 0.0 ? visibility_sum / shadowed_lights : 1.0) * cascade_tint(in_world_position);
+                break;
             case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;
             default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }
     }
     // Material data views are shown as values, not scaled by exposure.
     bool data_view = (frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA)
-        || frame.debug_view == DEBUG_VIEW_IRIDESCENCE;
+        || frame.debug_view == DEBUG_VIEW_IRIDESCENCE || frame.debug_view == DEBUG_VIEW_SHADOWS;
     float exposure = data_view ? 1.0 : frame.exposure;
     out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

@@ -88,6 +88,9 @@ pub enum DebugView {
     /// KHR_materials_iridescence's thin-film Fresnel at the view angle, × its strength (data:
     /// no lighting, no exposure).
     Iridescence,
+    /// How lit each point is by the lights' shadow maps (1 lit, 0 shadowed; the mean over the
+    /// lights that cast), tinted per directional cascade near to far: red, green, blue, yellow.
+    Shadows,
 }
 
 impl DebugView {
@@ -109,11 +112,12 @@ impl DebugView {
             DebugView::Sheen => si::DEBUG_VIEW_SHEEN,
             DebugView::Transmission => si::DEBUG_VIEW_TRANSMISSION,
             DebugView::Iridescence => si::DEBUG_VIEW_IRIDESCENCE,
+            DebugView::Shadows => si::DEBUG_VIEW_SHADOWS,
         }
     }
 
     /// Every view, in menu order.
-    pub const ALL: [DebugView; 15] = [
+    pub const ALL: [DebugView; 16] = [
         DebugView::None,
         DebugView::BaseColor,
         DebugView::Normal,
@@ -129,11 +133,13 @@ impl DebugView {
         DebugView::Sheen,
         DebugView::Transmission,
         DebugView::Iridescence,
+        DebugView::Shadows,
     ];
 
     /// Views of material data rather than radiance.
     pub fn is_data(self) -> bool {
         (si::DEBUG_VIEW_FIRST_DATA..=si::DEBUG_VIEW_LAST_DATA).contains(&self.shader_id())
             || self == DebugView::Iridescence
+            || self == DebugView::Shadows
     }
 }

@@ -50,6 +50,20 @@ pub const MATERIAL_FEATURE_DISPERSION: u32 = 64;
 /// KHR_materials_diffuse_transmission.
 pub const MATERIAL_FEATURE_DIFFUSE_TRANSMISSION: u32 = 128;
 
+/// pbr_forward.frag: whether lights sample their shadow maps (off: the shading of a frame
+/// without shadows, unchanged).
+pub const SPEC_SHADOWS: u32 = 3;
+/// shadow.frag: alpha-test casters (MASK by their cutoff, BLEND by coverage 0.5).
+pub const SPEC_SHADOW_ALPHA_TEST: u32 = 0;
+/// `GpuLight::shadow` of a light without a shadow map.
+pub const SHADOW_NONE: u32 = 0xffff_ffff;
+/// Shadow-map layers a frame can use: a directional light takes SHADOW_CASCADES, a spot light
+/// one, a point light six; lights past the budget cast no shadow.
+pub const MAX_SHADOW_LAYERS: u32 = 32;
+pub const SHADOW_CASCADES: u32 = 4;
+/// Default shadow-map edge, texels.
+pub const DEFAULT_SHADOW_SIZE: u32 = 2048;
+
 /// Descriptor sets and bindings. Set 0: per-frame data and the scene's material table; set 1:
 /// one material's textures.
 pub const SET_FRAME: u32 = 0;
@@ -65,6 +79,10 @@ pub const BINDING_SHEEN_LUT: u32 = 8;
 /// KHR_materials_transmission in set 0: the opaque pass's colour with its mip chain (radiance ×
 /// exposure), read by transmissive draws.
 pub const BINDING_SCENE_COLOR: u32 = 9;
+/// Shadows in set 0: every shadow-map layer (a D32 2D array, compared) and each layer's
+/// `GpuShadow` (its light-space matrix).
+pub const BINDING_SHADOW_MAPS: u32 = 10;
+pub const BINDING_SHADOWS: u32 = 11;
 /// The forward pass's per-instance records (`GpuInstance`), a storage buffer in the frame's ring.
 pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
@@ -173,6 +191,9 @@ pub const DEBUG_VIEW_SHEEN: u32 = 12;
 pub const DEBUG_VIEW_TRANSMISSION: u32 = 13;
 /// KHR_materials_iridescence's thin-film Fresnel at the view angle (RGB).
 pub const DEBUG_VIEW_IRIDESCENCE: u32 = 14;
+/// How lit each point is by the lights' shadow maps (white lit, black shadowed), tinted per
+/// directional cascade (red, green, blue, yellow from near to far).
+pub const DEBUG_VIEW_SHADOWS: u32 = 15;
 
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
 pub const BINDING_BAKE_SOURCE: u32 = 0;
@@ -229,6 +250,14 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("MATERIAL_FEATURE_TRANSMISSION", MATERIAL_FEATURE_TRANSMISSION),
     ("MATERIAL_FEATURE_DISPERSION", MATERIAL_FEATURE_DISPERSION),
     ("MATERIAL_FEATURE_DIFFUSE_TRANSMISSION", MATERIAL_FEATURE_DIFFUSE_TRANSMISSION),
+    ("SPEC_SHADOWS", SPEC_SHADOWS),
+    ("SPEC_SHADOW_ALPHA_TEST", SPEC_SHADOW_ALPHA_TEST),
+    ("SHADOW_NONE", SHADOW_NONE),
+    ("MAX_SHADOW_LAYERS", MAX_SHADOW_LAYERS),
+    ("SHADOW_CASCADES", SHADOW_CASCADES),
+    ("BINDING_SHADOW_MAPS", BINDING_SHADOW_MAPS),
+    ("BINDING_SHADOWS", BINDING_SHADOWS),
+    ("DEBUG_VIEW_SHADOWS", DEBUG_VIEW_SHADOWS),
     ("SET_FRAME", SET_FRAME),
     ("BINDING_FRAME_UNIFORMS", BINDING_FRAME_UNIFORMS),
     ("BINDING_LIGHTS", BINDING_LIGHTS),

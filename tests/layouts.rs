@@ -90,9 +90,11 @@ fn rust_mirrors_match_spirv_offsets() {
             ("inverse_view_proj", offset_of!(FrameUniforms, inverse_view_proj)),
             ("environment_rotation", offset_of!(FrameUniforms, environment_rotation)),
             ("debug_view", offset_of!(FrameUniforms, debug_view)),
+            ("cascade_count", offset_of!(FrameUniforms, cascade_count)),
+            ("cascade_blend", offset_of!(FrameUniforms, cascade_blend)),
             ("_pad0", offset_of!(FrameUniforms, _pad0)),
-            ("_pad1", offset_of!(FrameUniforms, _pad1)),
-            ("_pad2", offset_of!(FrameUniforms, _pad2)),
+            ("camera_forward", offset_of!(FrameUniforms, camera_forward)),
+            ("cascade_splits", offset_of!(FrameUniforms, cascade_splits)),
         ],
     );
     check(
@@ -107,8 +109,8 @@ fn rust_mirrors_match_spirv_offsets() {
             ("intensity", offset_of!(GpuLight, intensity)),
             ("spot_scale", offset_of!(GpuLight, spot_scale)),
             ("spot_offset", offset_of!(GpuLight, spot_offset)),
+            ("shadow", offset_of!(GpuLight, shadow)),
             ("_pad0", offset_of!(GpuLight, _pad0)),
-            ("_pad1", offset_of!(GpuLight, _pad1)),
         ],
     );
     check(

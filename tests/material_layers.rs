@@ -278,7 +278,9 @@ fn anisotropy_at_strength_zero_draws_the_isotropic_image_bit_for_bit() {
     renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(&env).expect("bake"))));
     let target = OffscreenTarget::new(&device, 128, 128).expect("target");
     let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
-    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    // Without shadows: the sphere's self-shadowing terminator is filtered by comparisons that
+    // another pipeline variant's compiled code may round to the other side by one ulp.
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, shadows: false, ..Default::default() };
     let all_lights: Vec<_> = lights().into_iter().map(|(_, l)| l).collect();
     let mut images = Vec::new();
     for anisotropy in [None, Some(Anisotropy { strength: 0.0, rotation: 0.7, texture: None })] {

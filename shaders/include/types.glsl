@@ -15,9 +15,11 @@ struct FrameUniforms {
     mat4 inverse_view_proj; // clip → world, for the skybox's view rays
     vec4 environment_rotation; // x: cos, y: sin of the rotation about +Y; z: skybox LOD
     uint debug_view;        // DEBUG_VIEW_*
+    uint cascade_count;     // directional shadow cascades in use (0: no shadows this frame)
+    float cascade_blend;    // fraction of each cascade blended into the next at its far end
     uint _pad0;
-    uint _pad1;
-    uint _pad2;
+    vec4 camera_forward;    // xyz: unit view direction (cascades are chosen by view depth)
+    vec4 cascade_splits;    // view depth of each cascade's far end
 };
 
 // One KHR_lights_punctual light (std430).
@@ -30,8 +32,15 @@ struct GpuLight {
     float intensity;        // lux (directional) or candela (point, spot)
     float spot_scale;       // 1 / max(0.001, cos(inner) - cos(outer))
     float spot_offset;      // -cos(outer) * spot_scale
+    uint shadow;            // first shadow-map layer (SHADOW_NONE: casts no shadow)
     float _pad0;
-    float _pad1;
+};
+
+// One shadow-map layer (std430): world → light clip space, and the world size of a texel
+// (x; per unit of distance from the light when y = 1, a perspective layer).
+struct GpuShadow {
+    mat4 view_proj;
+    vec4 params;
 };
 
 // One drawn instance of the forward pass (std430, mirrored by gpu_types::GpuInstance): the

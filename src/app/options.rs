@@ -77,6 +77,8 @@ pub enum DebugViewArg {
     Transmission,
     /// KHR_materials_iridescence's thin-film Fresnel (data)
     Iridescence,
+    /// how lit each point is by the shadow maps, tinted per directional cascade (data)
+    Shadows,
 }
 
 impl From<DebugViewArg> for glint::DebugView {
@@ -97,6 +99,7 @@ impl From<DebugViewArg> for glint::DebugView {
             DebugViewArg::Sheen => glint::DebugView::Sheen,
             DebugViewArg::Transmission => glint::DebugView::Transmission,
             DebugViewArg::Iridescence => glint::DebugView::Iridescence,
+            DebugViewArg::Shadows => glint::DebugView::Shadows,
         }
     }
 }
@@ -201,6 +204,15 @@ pub struct FrameOptions {
     /// instanced)
     #[arg(long)]
     pub no_instancing: bool,
+
+    /// Lights cast no shadows (every punctual light casts them by default)
+    #[arg(long)]
+    pub no_shadows: bool,
+
+    /// Edge of each shadow map in texels (64–8192)
+    #[arg(long, value_name = "N", default_value_t = glint::shader_interface::DEFAULT_SHADOW_SIZE,
+          value_parser = clap::value_parser!(u32).range(64..=8192))]
+    pub shadow_size: u32,
 
     /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
     /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z

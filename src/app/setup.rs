@@ -118,6 +118,8 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         debug_view: options.debug_view.into(),
         frustum_culling: !options.no_culling,
         instancing: !options.no_instancing,
+        shadows: !options.no_shadows,
+        shadow_size: options.shadow_size,
         skybox: if options.no_skybox {
             None
         } else if options.skybox || options.skybox_blur.is_some() || start.skybox_by_default {

@@ -29,6 +29,10 @@ pub struct ImageDesc {
     pub mutable_format: bool,
     /// A cube map: six square layers, CUBE_COMPATIBLE, default view of type CUBE.
     pub cube: bool,
+    /// Layers of a 2D array image (1 for a plain 2D image).
+    pub array_layers: u32,
+    /// The default view is a 2D array (even of one layer), for `sampler2DArray*` bindings.
+    pub array: bool,
 }
 
 impl ImageDesc {
@@ -42,18 +46,24 @@ impl ImageDesc {
             mip_levels: 1,
             mutable_format: false,
             cube: false,
+            array_layers: 1,
+            array: false,
         }
+    }
+    /// A `layers`-layer 2D array image.
+    pub fn d2_array(width: u32, height: u32, layers: u32, format: vk::Format) -> Self {
+        Self { array_layers: layers.max(1), array: true, ..Self::d2(width, height, format) }
     }
     /// A size × size cube map.
     pub fn cube(size: u32, format: vk::Format) -> Self {
         Self { cube: true, ..Self::d2(size, size, format) }
     }
-    /// The number of array layers: 6 for a cube map, otherwise 1.
+    /// The number of array layers: 6 for a cube map, otherwise `array_layers`.
     pub fn layers(&self) -> u32 {
         if self.cube {
             6
         } else {
-            1
+            self.array_layers
         }
     }
     /// Sets `mutable_format`, so the image can also be viewed as a storage image in its format's UNORM twin.
@@ -153,7 +163,13 @@ impl Image {
         let mut view_usage = vk::ImageViewUsageCreateInfo::default().usage(desc.usage & !vk::ImageUsageFlags::STORAGE);
         let mut view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
-            .view_type(if desc.cube { vk::ImageViewType::CUBE } else { vk::ImageViewType::TYPE_2D })
+            .view_type(if desc.cube {
+                vk::ImageViewType::CUBE
+            } else if desc.array {
+                vk::ImageViewType::TYPE_2D_ARRAY
+            } else {
+                vk::ImageViewType::TYPE_2D
+            })
             .format(desc.format)
             .subresource_range(full_range(desc.aspect(), desc.mip_levels));
         if desc.mutable_format {
@@ -226,6 +242,22 @@ impl ImageView {
             .subresource_range(full_range(image.desc.aspect(), mip_count).base_mip_level(base_mip))
             .push_next(&mut view_usage);
         // SAFETY: the image is alive and bound; the range lies within its levels.
+        let raw = unsafe { device.raw.create_image_view(&info, None) }.context("vkCreateImageView")?;
+        device.set_name(raw, name);
+        device.count_created(ObjectKind::ImageView);
+        Ok(Self { raw, device: device.clone() })
+    }
+
+    /// A 2D view of one array layer of `image` (all its levels), e.g. to render into it.
+    pub fn layer(device: &Arc<Device>, image: &Image, layer: u32, name: &str) -> Result<Self> {
+        let info = vk::ImageViewCreateInfo::default()
+            .image(image.raw)
+            .view_type(vk::ImageViewType::TYPE_2D)
+            .format(image.desc.format)
+            .subresource_range(
+                full_range(image.desc.aspect(), image.desc.mip_levels).base_array_layer(layer).layer_count(1),
+            );
+        // SAFETY: the image is alive and bound; the layer lies within it.
         let raw = unsafe { device.raw.create_image_view(&info, None) }.context("vkCreateImageView")?;
         device.set_name(raw, name);
         device.count_created(ObjectKind::ImageView);

@@ -71,6 +71,9 @@ pub struct GraphicsPipelineDesc {
     pub depth_test: bool,
     /// (constant_id, value) for the fragment stage.
     pub fragment_specialization: Vec<(u32, u32)>,
+    /// A shadow-map pipeline: depth only (no colour attachment), conventional depth (LESS,
+    /// cleared to 1) and a dynamic depth bias.
+    pub shadow_caster: bool,
 }
 
 pub struct Pipeline {
@@ -141,13 +144,14 @@ impl Pipeline {
             .polygon_mode(vk::PolygonMode::FILL)
             .cull_mode(desc.cull_mode)
             .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
+            .depth_bias_enable(desc.shadow_caster)
             .line_width(1.0);
         let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
         // Reverse-Z: depth cleared to 0, nearer fragments have larger depth.
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth_format.is_some() && desc.depth_test)
             .depth_write_enable(desc.depth_format.is_some() && desc.depth_test && !desc.blend)
-            .depth_compare_op(vk::CompareOp::GREATER);
+            .depth_compare_op(if desc.shadow_caster { vk::CompareOp::LESS } else { vk::CompareOp::GREATER });
         let blend_attachments = [if desc.blend {
             vk::PipelineColorBlendAttachmentState::default()
                 .blend_enable(true)
@@ -161,15 +165,19 @@ impl Pipeline {
         } else {
             vk::PipelineColorBlendAttachmentState::default().color_write_mask(vk::ColorComponentFlags::RGBA)
         }];
-        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
+        let color_count = if desc.shadow_caster { 0 } else { 1 };
+        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments[..color_count]);
         let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        if desc.shadow_caster {
+            dynamic_states.push(vk::DynamicState::DEPTH_BIAS);
+        }
         if desc.dynamic_cull {
             dynamic_states.extend([vk::DynamicState::CULL_MODE, vk::DynamicState::FRONT_FACE]);
         }
         let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
         let color_formats = [desc.color_format];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
-            .color_attachment_formats(&color_formats)
+            .color_attachment_formats(&color_formats[..color_count])
             .depth_attachment_format(desc.depth_format.unwrap_or(vk::Format::UNDEFINED));
 
         let info = vk::GraphicsPipelineCreateInfo::default()

@@ -18,6 +18,8 @@ pub struct SamplerDesc {
     pub address_v: vk::SamplerAddressMode,
     /// Maximum anisotropy (whole samples); 0 or 1 disables anisotropic filtering.
     pub max_anisotropy: u32,
+    /// A depth-comparison sampler (`sampler*Shadow` in GLSL) with this operator.
+    pub compare: Option<vk::CompareOp>,
 }
 
 impl SamplerDesc {
@@ -29,6 +31,7 @@ impl SamplerDesc {
             address_u: vk::SamplerAddressMode::CLAMP_TO_EDGE,
             address_v: vk::SamplerAddressMode::CLAMP_TO_EDGE,
             max_anisotropy: 0,
+            compare: None,
         }
     }
 
@@ -58,6 +61,8 @@ impl Sampler {
             .address_mode_u(desc.address_u)
             .address_mode_v(desc.address_v)
             .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .compare_enable(desc.compare.is_some())
+            .compare_op(desc.compare.unwrap_or(vk::CompareOp::ALWAYS))
             .anisotropy_enable(anisotropy)
             .max_anisotropy(if anisotropy { desc.max_anisotropy as f32 } else { 1.0 })
             // Without mipmapping the sampler stays on level 0 (glTF NEAREST / LINEAR min filters).

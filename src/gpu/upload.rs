@@ -11,7 +11,7 @@ use super::command::submit_and_wait;
 use super::device::Device;
 use super::error::{Error, Result};
 use super::format::bytes_per_texel;
-use super::image::Image;
+use super::image::{full_range, Image};
 
 enum Copy {
     Buffer {
@@ -291,6 +291,27 @@ pub fn record_mip_chain(
         })
         .collect();
     barriers(device, cmd, &finals);
+}
+
+/// Clears every layer of a depth image (TRANSFER_DST usage) to `depth` and leaves it in
+/// `final_access`; waits for the GPU.
+pub fn clear_depth(device: &Arc<Device>, image: &Image, depth: f32, final_access: Access) -> Result<()> {
+    submit_and_wait(device, "clear depth", |cmd| {
+        image_barriers(device, cmd, &[ImageBarrier::new(image, Access::UNDEFINED, Access::TRANSFER_DST)]);
+        let range = full_range(vk::ImageAspectFlags::DEPTH, image.desc.mip_levels);
+        // SAFETY: the image is alive and in TRANSFER_DST_OPTIMAL; cmd is recording.
+        unsafe {
+            device.raw.cmd_clear_depth_stencil_image(
+                cmd,
+                image.raw,
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &vk::ClearDepthStencilValue { depth, stencil: 0 },
+                &[range],
+            )
+        };
+        image_barriers(device, cmd, &[ImageBarrier::new(image, Access::TRANSFER_DST, final_access)]);
+        Ok(())
+    })
 }
 
 /// Mip 0 of `layers` layers, tightly packed one after another.

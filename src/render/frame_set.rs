@@ -29,6 +29,8 @@ pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
             (si::BINDING_SHEEN_PREFILTERED, sampled, fragment),
             (si::BINDING_SHEEN_LUT, sampled, fragment),
             (si::BINDING_SCENE_COLOR, sampled, fragment),
+            (si::BINDING_SHADOW_MAPS, sampled, fragment),
+            (si::BINDING_SHADOWS, storage, fragment),
         ],
         "frame set layout",
     )
@@ -47,6 +49,10 @@ pub(crate) struct FrameSetData<'a> {
     /// The opaque draws' colour (KHR_materials_transmission), or a 1×1 placeholder.
     pub scene_color: &'a Image,
     pub scene_color_sampler: &'a crate::gpu::sampler::Sampler,
+    /// Every shadow-map layer (or a lit placeholder) and each layer's matrix (in `ring`).
+    pub shadow_maps: &'a Image,
+    pub shadow_sampler: &'a crate::gpu::sampler::Sampler,
+    pub shadows: (u64, u64),
 }
 
 pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData<'_>) {
@@ -100,6 +106,12 @@ pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData
                 image: data.scene_color,
                 sampler: data.scene_color_sampler,
             },
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_SHADOW_MAPS,
+                image: data.shadow_maps,
+                sampler: data.shadow_sampler,
+            },
+            ring(si::BINDING_SHADOWS, data.shadows),
         ],
     );
 }

@@ -34,6 +34,11 @@ pub struct FrameSettings {
     pub frustum_culling: bool,
     /// Draw runs of consecutive objects with the same mesh and material as one instanced draw.
     pub instancing: bool,
+    /// Every punctual light casts shadows (cascaded for directional lights, one map for a spot
+    /// light, six for a point light) from the scene's opaque, masked and blended objects.
+    pub shadows: bool,
+    /// Edge of each shadow map in texels.
+    pub shadow_size: u32,
 }
 
 /// What one frame shows: the camera, the lights and the per-frame settings.
@@ -73,6 +78,8 @@ impl Default for FrameSettings {
             debug_view: crate::settings::DebugView::None,
             frustum_culling: true,
             instancing: true,
+            shadows: true,
+            shadow_size: crate::shader_interface::DEFAULT_SHADOW_SIZE,
         }
     }
 }

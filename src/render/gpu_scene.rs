@@ -36,6 +36,8 @@ pub(crate) struct MaterialSlot {
     pub set: vk::DescriptorSet,
     pub double_sided: bool,
     pub blend: bool,
+    /// alphaMode MASK: casts shadows through the alpha test.
+    pub alpha_masked: bool,
     /// `MATERIAL_FEATURE_*` bits: the pipeline variant its draws use.
     pub features: u32,
     /// The texture indices its set binds (for `remove_texture`'s use check).
@@ -52,6 +54,8 @@ pub(crate) struct Draw {
     /// A mirroring transform (negative determinant) reverses the winding.
     pub mirrored: bool,
     pub blend: bool,
+    /// Its material is alphaMode MASK (shadow casters are alpha-tested).
+    pub alpha_masked: bool,
     /// Its material's `MATERIAL_FEATURE_*` bits (which pipeline variant draws it).
     pub features: u32,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.

@@ -21,11 +21,22 @@ pub struct FrameUniforms {
     pub inverse_view_proj: [[f32; 4]; 4],
     pub environment_rotation: [f32; 4],
     pub debug_view: u32,
+    pub cascade_count: u32,
+    pub cascade_blend: f32,
     pub _pad0: u32,
-    pub _pad1: u32,
-    pub _pad2: u32,
+    pub camera_forward: [f32; 4],
+    pub cascade_splits: [f32; 4],
 }
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 192);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 224);
+
+/// std430 `GpuShadow`: one shadow-map layer.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct GpuShadow {
+    pub view_proj: [[f32; 4]; 4],
+    pub params: [f32; 4],
+}
+const _: () = assert!(std::mem::size_of::<GpuShadow>() == 80);
 
 /// std430 `GpuLight`.
 #[repr(C)]
@@ -39,8 +50,8 @@ pub struct GpuLight {
     pub intensity: f32,
     pub spot_scale: f32,
     pub spot_offset: f32,
+    pub shadow: u32,
     pub _pad0: f32,
-    pub _pad1: f32,
 }
 const _: () = assert!(std::mem::size_of::<GpuLight>() == 64);
 
@@ -66,8 +77,8 @@ impl From<&Light> for GpuLight {
             intensity: light.intensity,
             spot_scale,
             spot_offset,
+            shadow: si::SHADOW_NONE,
             _pad0: 0.0,
-            _pad1: 0.0,
         }
     }
 }

@@ -4,6 +4,7 @@
 
 pub(crate) mod deform;
 pub mod environment;
+mod frame_data;
 mod frame_set;
 pub mod frame_settings;
 pub(crate) mod frame_targets;
@@ -22,6 +23,7 @@ mod scene_assets;
 mod scene_edit;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod shaders;
+pub(crate) mod shadows;
 pub mod target;
 pub(crate) mod textures;
 pub mod uploader;
@@ -42,11 +44,12 @@ pub use environment::Environment;
 pub use frame_settings::{FrameSettings, FrameStats, FrameView};
 use frame_targets::FrameTargets;
 pub use gpu_scene::GpuScene;
-use gpu_types::{FrameUniforms, GpuInstance, GpuLight};
+use gpu_types::GpuInstance;
 pub use handles::{ColorSpace, InstanceHandle, LightHandle, MaterialHandle, MeshHandle, TextureHandle};
 use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
+use shadows::{ShadowPass, ShadowPlan};
 pub use scene_edit::MaterialFactors;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget, SharedDepth};
 pub use uploader::SceneUploader;
@@ -68,6 +71,9 @@ pub struct Renderer {
     last_record_ms: f64,
     /// Per slot: frame targets replaced while that slot's frame was recorded.
     retired: Vec<Vec<FrameTargets>>,
+    /// Per slot: images (shadow maps) replaced while that slot's frame was recorded.
+    retired_images: Vec<Vec<Image>>,
+    shadows: ShadowPass,
     /// KHR_materials_sheen's albedo LUT E(N·V, sheen roughness): independent of the
     /// environment, baked the first time a scene with a sheen material is drawn; a 1×1 zero
     /// LUT is bound until then.
@@ -130,6 +136,8 @@ impl Renderer {
             last_frame: FrameStats::default(),
             last_record_ms: 0.0,
             retired: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
+            retired_images: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
+            shadows: ShadowPass::new(device, &scene_layout)?,
             environment: placeholder_environment.clone(),
             placeholder_environment,
             uploader: SceneUploader {
@@ -268,6 +276,7 @@ impl Renderer {
         // caller's to have waited for.
         self.slots[frame].begin_external(&self.device)?;
         self.retired[frame].clear();
+        self.retired_images[frame].clear();
         self.record_passes(cmd, frame, scene, view, target, samples, None, false)
     }
 
@@ -308,36 +317,21 @@ impl Renderer {
                 ibl::brdf_lut::bake_lut(&self.device, shaders::SHEEN_LUT_COMP, &[], si::SHEEN_LUT_SIZE, "sheen LUT")?;
             self.sheen_lut = Some(Arc::new(lut));
         }
-        let slot = &mut self.slots[slot_index];
-        // Per-frame data from the slot's ring.
         let aspect = target.extent.width as f32 / target.extent.height as f32;
-        let view_proj = camera.projection(aspect) * camera.view();
-        let rotation = settings.environment_rotation_deg.to_radians();
-        let prefiltered_max_lod = (self.environment.prefiltered.desc.mip_levels - 1) as f32;
-        let skybox = self.environment.enabled && settings.skybox.is_some();
-        let skybox_lod = settings.skybox.unwrap_or(0.0).clamp(0.0, 1.0) * prefiltered_max_lod;
-        let uniforms = FrameUniforms {
-            view_proj: view_proj.to_cols_array_2d(),
-            camera_position: camera.eye.extend(1.0).to_array(),
-            light_count: lights.len() as u32,
-            exposure: settings.exposure,
-            environment_intensity: settings.environment_intensity,
-            ibl_flags: if self.environment.enabled {
-                si::IBL_ENABLED | if settings.multiscatter { si::IBL_MULTISCATTER } else { 0 }
-            } else {
-                0
-            },
-            inverse_view_proj: view_proj.inverse().to_cols_array_2d(),
-            environment_rotation: [rotation.cos(), rotation.sin(), skybox_lod, 0.0],
-            debug_view: settings.debug_view.shader_id(),
-            _pad0: 0,
-            _pad1: 0,
-            _pad2: 0,
+        let shadow_plan = if settings.shadows && !lights.is_empty() {
+            ShadowPlan::new(lights, camera, aspect, &scene.bounds(), settings.shadow_size)
+        } else {
+            ShadowPlan { first_layer: vec![si::SHADOW_NONE; lights.len()], ..Default::default() }
         };
-        let gpu_lights: Vec<GpuLight> = lights.iter().map(GpuLight::from).collect();
+        let uniforms = frame_data::uniforms(camera, lights, settings, &self.environment, aspect, &shadow_plan);
+        let view_proj = camera.projection(aspect) * camera.view();
+        let skybox = self.environment.enabled && settings.skybox.is_some();
+        let gpu_lights = frame_data::lights(lights, &shadow_plan);
+        let slot = &mut self.slots[slot_index];
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
         let light_bytes: &[u8] = if gpu_lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(&gpu_lights) };
         let (light_offset, light_size) = slot.ring.push(light_bytes)?;
+        let (shadow_offset, shadow_size) = slot.ring.push(bytemuck::cast_slice(&shadow_plan.records()))?;
         let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
         let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
         let targets = self.targets.as_mut().expect("frame targets were created above");
@@ -367,14 +361,25 @@ impl Renderer {
                 sheen_lut: self.sheen_lut.as_deref().unwrap_or(&self.no_sheen_lut),
                 scene_color: scene_color.unwrap_or(&self.no_scene_color),
                 scene_color_sampler: &self.scene_color_sampler,
+                shadow_maps: self.shadows.image(!shadow_plan.views.is_empty()),
+                shadow_sampler: &self.shadows.sampler,
+                shadows: (shadow_offset, shadow_size),
             },
         );
 
         if timed {
             slot.time_begin(cmd);
         }
+        // Posed vertices and edited material rows change what the shadow maps show.
+        let rows_edited = scene.pending_update_bytes() > 0;
         scene.material_table.record_update(cmd, &mut slot.ring)?;
-        self.deform.record(cmd, slot, &scene.take_deform_jobs())?;
+        let jobs = scene.take_deform_jobs();
+        self.deform.record(cmd, slot, &jobs)?;
+        let dirty = rows_edited || !jobs.is_empty();
+        drop(jobs);
+        let key = shadows::content_key(&shadow_plan, settings.shadow_size, scene, dirty, self.frame_index as u64);
+        let retire = &mut self.retired_images[slot_index];
+        self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key, retire)?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         let clear = clear_value(settings.background, settings.exposure);
@@ -387,7 +392,7 @@ impl Renderer {
             &plan,
             settings.brdf,
             clear,
-            (skybox, self.environment.enabled),
+            (skybox, self.environment.enabled, !shadow_plan.views.is_empty()),
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;
         self.last_frame = FrameStats {
@@ -424,6 +429,7 @@ impl Renderer {
         let index = self.frame_index % FRAMES_IN_FLIGHT;
         self.frame_index += 1;
         self.retired[index].clear();
+        self.retired_images[index].clear();
         let slot = &mut self.slots[index];
         let cmd = slot.begin(&self.device)?;
         self.gpu_times_ms.extend(slot.last_gpu_ms.take());

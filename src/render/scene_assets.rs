@@ -150,6 +150,7 @@ impl GpuScene {
             set,
             double_sided: material.double_sided,
             blend: material.alpha_mode == AlphaMode::Blend,
+            alpha_masked: matches!(material.alpha_mode, AlphaMode::Mask(_)),
             features,
             textures: used,
         }));

@@ -81,6 +81,7 @@ impl GpuScene {
             double_sided: slot.double_sided,
             mirrored: transform.determinant() < 0.0,
             blend: slot.blend,
+            alpha_masked: slot.alpha_masked,
             features: slot.features,
             center: world_bounds.center(),
             world_bounds,
@@ -149,11 +150,13 @@ impl GpuScene {
             .get(material.index())
             .and_then(Option::as_ref)
             .ok_or(Error::InvalidHandle { kind: "material" })?;
-        let (double_sided, blend, features) = (slot.double_sided, slot.blend, slot.features);
+        let (double_sided, blend, alpha_masked, features) =
+            (slot.double_sided, slot.blend, slot.alpha_masked, slot.features);
         let draw = &mut self.draws[index];
         draw.material = material.index();
         draw.double_sided = double_sided;
         draw.blend = blend;
+        draw.alpha_masked = alpha_masked;
         draw.features = features;
         Ok(())
     }

@@ -28,6 +28,9 @@ pub const PREFILTER_COMP: ShaderSource = ShaderSource { name: "ibl/prefilter.com
 
 pub const DEFORM_COMP: ShaderSource = ShaderSource { name: "deform.comp", spirv: spirv::DEFORM_COMP };
 
+pub const SHADOW_VERT: ShaderSource = ShaderSource { name: "shadow.vert", spirv: spirv::SHADOW_VERT };
+pub const SHADOW_FRAG: ShaderSource = ShaderSource { name: "shadow.frag", spirv: spirv::SHADOW_FRAG };
+
 pub const SKYBOX_VERT: ShaderSource = ShaderSource { name: "skybox.vert", spirv: spirv::SKYBOX_VERT };
 pub const SKYBOX_FRAG: ShaderSource = ShaderSource { name: "skybox.frag", spirv: spirv::SKYBOX_FRAG };
 
@@ -46,4 +49,6 @@ pub const ALL: &[ShaderSource] = &[
     SKYBOX_VERT,
     SKYBOX_FRAG,
     DEFORM_COMP,
+    SHADOW_VERT,
+    SHADOW_FRAG,
 ];

@@ -88,6 +88,7 @@ pub fn sampler_desc(info: &SamplerInfo, max_anisotropy: u32) -> SamplerDesc {
         address_u: wrap(info.wrap_u),
         address_v: wrap(info.wrap_v),
         max_anisotropy: if info.min == Filter::Linear { max_anisotropy.min(16) } else { 0 },
+        compare: None,
     }
 }
 

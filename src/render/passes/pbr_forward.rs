@@ -54,6 +54,7 @@ struct PipelineKey {
     blend: bool,
     skybox: bool,
     ibl: bool,
+    shadows: bool,
     /// `MATERIAL_FEATURE_*` bits: the material extensions the variant evaluates.
     features: u32,
 }
@@ -120,8 +121,10 @@ impl PbrForwardPass {
             fragment_specialization: vec![
                 (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
                 (si::SPEC_IBL, key.ibl as u32),
+                (si::SPEC_SHADOWS, key.shadows as u32),
                 (si::SPEC_MATERIAL_FEATURES, key.features),
             ],
+            shadow_caster: false,
         };
         let name = format!(
             "pbr_forward {:?} x{}{} features {:#x}",
@@ -149,10 +152,10 @@ impl PbrForwardPass {
         plan: &DrawPlan,
         brdf: BrdfVariant,
         clear: [f32; 4],
-        (skybox, ibl): (bool, bool),
+        (skybox, ibl, shadows): (bool, bool, bool),
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, features: 0 };
+        let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, shadows, features: 0 };
         // Every (blend, features) variant this frame draws, created before recording starts.
         let mut variants: Vec<((bool, u32), vk::Pipeline)> = Vec::new();
         for batch in &plan.batches {

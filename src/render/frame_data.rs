@@ -1,0 +1,53 @@
+//! The per-frame constants the forward pass reads: `FrameUniforms` and the lights' records,
+//! from the camera, the settings, the environment and the frame's shadow plan.
+
+use super::environment::Environment;
+use super::gpu_types::{FrameUniforms, GpuLight};
+use super::shadows::{ShadowPlan, CASCADE_BLEND};
+use super::FrameSettings;
+use crate::scene::{Camera, Light};
+use crate::shader_interface as si;
+
+pub(crate) fn uniforms(
+    camera: &Camera,
+    lights: &[Light],
+    settings: &FrameSettings,
+    environment: &Environment,
+    aspect: f32,
+    shadows: &ShadowPlan,
+) -> FrameUniforms {
+    let view_proj = camera.projection(aspect) * camera.view();
+    let rotation = settings.environment_rotation_deg.to_radians();
+    let prefiltered_max_lod = (environment.prefiltered.desc.mip_levels - 1) as f32;
+    let skybox_lod = settings.skybox.unwrap_or(0.0).clamp(0.0, 1.0) * prefiltered_max_lod;
+    let forward = (camera.target - camera.eye).normalize_or(glam::Vec3::NEG_Z);
+    FrameUniforms {
+        view_proj: view_proj.to_cols_array_2d(),
+        camera_position: camera.eye.extend(1.0).to_array(),
+        light_count: lights.len() as u32,
+        exposure: settings.exposure,
+        environment_intensity: settings.environment_intensity,
+        ibl_flags: if environment.enabled {
+            si::IBL_ENABLED | if settings.multiscatter { si::IBL_MULTISCATTER } else { 0 }
+        } else {
+            0
+        },
+        inverse_view_proj: view_proj.inverse().to_cols_array_2d(),
+        environment_rotation: [rotation.cos(), rotation.sin(), skybox_lod, 0.0],
+        debug_view: settings.debug_view.shader_id(),
+        cascade_count: shadows.cascades,
+        cascade_blend: CASCADE_BLEND,
+        _pad0: 0,
+        camera_forward: forward.extend(0.0).to_array(),
+        cascade_splits: shadows.splits,
+    }
+}
+
+/// The lights' GPU records, each with its first shadow-map layer.
+pub(crate) fn lights(lights: &[Light], shadows: &ShadowPlan) -> Vec<GpuLight> {
+    lights
+        .iter()
+        .zip(shadows.first_layer.iter().chain(std::iter::repeat(&si::SHADOW_NONE)))
+        .map(|(light, &first)| GpuLight { shadow: first, ..GpuLight::from(light) })
+        .collect()
+}

@@ -9,6 +9,7 @@ pub mod layers;
 pub mod lights;
 pub mod quadrature;
 pub mod raycast;
+pub mod shadows;
 pub mod skinning;
 pub mod tonemap;
 pub mod transmission;

@@ -49,8 +49,8 @@ pub use handles::{ColorSpace, InstanceHandle, LightHandle, MaterialHandle, MeshH
 use passes::pbr_forward::{clear_value, DrawPlan, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
-use shadows::{ShadowPass, ShadowPlan};
 pub use scene_edit::MaterialFactors;
+use shadows::{ShadowPass, ShadowPlan};
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget, SharedDepth};
 pub use uploader::SceneUploader;
 
@@ -327,6 +327,7 @@ impl Renderer {
         let view_proj = camera.projection(aspect) * camera.view();
         let skybox = self.environment.enabled && settings.skybox.is_some();
         let gpu_lights = frame_data::lights(lights, &shadow_plan);
+        self.shadows.prepare(&shadow_plan, settings.shadow_size, &mut self.retired_images[slot_index])?;
         let slot = &mut self.slots[slot_index];
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
         let light_bytes: &[u8] = if gpu_lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(&gpu_lights) };
@@ -378,8 +379,7 @@ impl Renderer {
         let dirty = rows_edited || !jobs.is_empty();
         drop(jobs);
         let key = shadows::content_key(&shadow_plan, settings.shadow_size, scene, dirty, self.frame_index as u64);
-        let retire = &mut self.retired_images[slot_index];
-        self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key, retire)?;
+        self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key)?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         let clear = clear_value(settings.background, settings.exposure);

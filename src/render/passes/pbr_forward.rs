@@ -155,7 +155,8 @@ impl PbrForwardPass {
         (skybox, ibl, shadows): (bool, bool, bool),
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let key = PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, shadows, features: 0 };
+        let key =
+            PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, shadows, features: 0 };
         // Every (blend, features) variant this frame draws, created before recording starts.
         let mut variants: Vec<((bool, u32), vk::Pipeline)> = Vec::new();
         for batch in &plan.batches {

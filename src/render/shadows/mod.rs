@@ -197,8 +197,15 @@ impl ShadowPass {
         Ok(raw)
     }
 
-    /// The maps for `layers` layers of `size`², re-created when too small or resized (the old
-    /// image goes to `retire` for the frames still reading it).
+    /// Makes the maps the plan needs exist before the frame's sets point at them (re-created
+    /// when too small or resized; the old image goes to `retire` for the frames still reading it).
+    pub fn prepare(&mut self, plan: &ShadowPlan, size: u32, retire: &mut Vec<Image>) -> Result<()> {
+        if plan.views.is_empty() {
+            return Ok(());
+        }
+        self.ensure_maps(plan.views.len() as u32, size, retire)
+    }
+
     fn ensure_maps(&mut self, layers: u32, size: u32, retire: &mut Vec<Image>) -> Result<()> {
         if self.maps.as_ref().is_some_and(|m| m.size == size && m.layers.len() as u32 >= layers) {
             return Ok(());
@@ -217,9 +224,8 @@ impl ShadowPass {
         Ok(())
     }
 
-    /// Renders the plan's layers unless the maps already show them (`key` unchanged); returns
-    /// whether it rendered. Leaves the maps sampled by fragment shaders.
-    #[allow(clippy::too_many_arguments)]
+    /// Renders the plan's layers (into the maps `prepare` made) unless they already show them
+    /// (`key` unchanged); returns whether it rendered. Leaves the maps sampled by fragment shaders.
     pub fn record(
         &mut self,
         cmd: vk::CommandBuffer,
@@ -228,12 +234,10 @@ impl ShadowPass {
         plan: &ShadowPlan,
         size: u32,
         key: u64,
-        retire: &mut Vec<Image>,
     ) -> Result<bool> {
-        if plan.views.is_empty() {
+        if plan.views.is_empty() || self.maps.as_ref().is_none_or(|m| m.size != size) {
             return Ok(false);
         }
-        self.ensure_maps(plan.views.len() as u32, size, retire)?;
         if self.rendered == Some(key) {
             return Ok(false);
         }
@@ -250,7 +254,12 @@ impl ShadowPass {
             &self.device,
             set,
             &[
-                DescriptorWrite::StorageBuffer { binding: si::BINDING_INSTANCES, buffer: &slot.ring.buffer, offset, range },
+                DescriptorWrite::StorageBuffer {
+                    binding: si::BINDING_INSTANCES,
+                    buffer: &slot.ring.buffer,
+                    offset,
+                    range,
+                },
                 DescriptorWrite::StorageBuffer {
                     binding: si::BINDING_MATERIALS,
                     buffer: scene.material_table.buffer(),
@@ -329,7 +338,11 @@ impl ShadowPass {
                 device.raw.cmd_end_rendering(cmd);
             }
         }
-        image_barriers(device, cmd, &[ImageBarrier::new(&maps.image, Access::DEPTH_ATTACHMENT, Access::FRAGMENT_SAMPLED)]);
+        image_barriers(
+            device,
+            cmd,
+            &[ImageBarrier::new(&maps.image, Access::DEPTH_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
+        );
         self.rendered = Some(key);
         Ok(true)
     }

@@ -240,7 +240,11 @@ mod tests {
         }
         // A sub-texel camera move shifts every cascade by whole texels (or not at all): a fixed
         // world point lands on the same texel fraction.
-        let moved = Camera { eye: camera.eye + Vec3::new(0.003, 0.0, 0.002), target: camera.target + Vec3::new(0.003, 0.0, 0.002), ..camera };
+        let moved = Camera {
+            eye: camera.eye + Vec3::new(0.003, 0.0, 0.002),
+            target: camera.target + Vec3::new(0.003, 0.0, 0.002),
+            ..camera
+        };
         let (after, _) = directional_cascades(light, &moved, 16.0 / 9.0, &scene(), 1024);
         let point = Vec3::new(1.3, 0.2, -2.1);
         for (a, b) in views.iter().zip(&after) {
@@ -258,7 +262,23 @@ mod tests {
         for d in [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z, Vec3::new(0.5, -0.3, 0.8)] {
             let d = d.normalize();
             let axis = d.abs().max_element();
-            let face = if d.x.abs() == axis { if d.x > 0.0 { 0 } else { 1 } } else if d.y.abs() == axis { if d.y > 0.0 { 2 } else { 3 } } else if d.z > 0.0 { 4 } else { 5 };
+            let face = if d.x.abs() == axis {
+                if d.x > 0.0 {
+                    0
+                } else {
+                    1
+                }
+            } else if d.y.abs() == axis {
+                if d.y > 0.0 {
+                    2
+                } else {
+                    3
+                }
+            } else if d.z > 0.0 {
+                4
+            } else {
+                5
+            };
             let p = project(&faces[face], light.position + d * 3.0);
             assert!((0.0..=1.0).contains(&p.x) && (0.0..=1.0).contains(&p.y) && (0.0..=1.0).contains(&p.z), "{d}: {p}");
         }
@@ -267,5 +287,19 @@ mod tests {
         let edge = Vec3::new(0.4f32.tan() * 4.0, 1.0, 0.0);
         let p = project(&view, edge);
         assert!((0.0..=1.0).contains(&p.x) && (0.0..=1.0).contains(&p.y), "{p}");
+    }
+
+    #[test]
+    fn a_point_light_face_sees_the_caster_nearer_than_the_receiver() {
+        let scene = Aabb { min: Vec3::new(-3.0, 0.0, -3.0), max: Vec3::new(3.0, 1.5, 3.0) };
+        let light = Light::point(Vec3::new(-0.7, 2.4, 0.5), Vec3::ONE, 15.0, None);
+        let faces = point_views(&light, &scene, 1024);
+        let ground = Vec3::new(0.3, 0.0, -0.2);
+        let d = ground - light.position;
+        let toward_ball = light.position + d * 0.6;
+        let (g, b) = (project(&faces[3], ground), project(&faces[3], toward_ball));
+        assert!((0.0..=1.0).contains(&g.z) && (0.0..=1.0).contains(&b.z), "{g} {b}");
+        assert!((g.truncate() - b.truncate()).length() < 1e-4, "one ray, one texel: {g} {b}");
+        assert!(b.z < g.z, "the nearer point has the smaller depth: {g} {b}");
     }
 }

@@ -62,7 +62,7 @@ pub const SHADOW_NONE: u32 = 0xffff_ffff;
 pub const MAX_SHADOW_LAYERS: u32 = 32;
 pub const SHADOW_CASCADES: u32 = 4;
 /// Default shadow-map edge, texels.
-pub const DEFAULT_SHADOW_SIZE: u32 = 2048;
+pub const DEFAULT_SHADOW_SIZE: u32 = 1024;
 
 /// Descriptor sets and bindings. Set 0: per-frame data and the scene's material table; set 1:
 /// one material's textures.

@@ -95,6 +95,11 @@ fn rust_mirrors_match_spirv_offsets() {
             ("_pad0", offset_of!(FrameUniforms, _pad0)),
             ("camera_forward", offset_of!(FrameUniforms, camera_forward)),
             ("cascade_splits", offset_of!(FrameUniforms, cascade_splits)),
+            ("ground_plane", offset_of!(FrameUniforms, ground_plane)),
+            ("ground_layer", offset_of!(FrameUniforms, ground_layer)),
+            ("ground_strength", offset_of!(FrameUniforms, ground_strength)),
+            ("_pad1", offset_of!(FrameUniforms, _pad1)),
+            ("_pad2", offset_of!(FrameUniforms, _pad2)),
         ],
     );
     check(

@@ -338,3 +338,75 @@ fn a_masked_checker_casts_a_checker() {
     assert!(a.agree >= 0.995, "the masked caster's shadow is not its checker: {:.3} %", a.agree * 100.0);
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn the_ground_contact_shadow_lies_straight_under_the_objects_and_is_transparent_elsewhere() {
+    // A sphere floating over the floor level a cube stands on: the ground (at the bounds'
+    // bottom, y = 0) must be dark (alpha = strength) where a vertical ray up meets an object,
+    // clear (alpha ≈ 0) elsewhere, and the background fully transparent.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let objects = vec![
+        Object {
+            shape: Shape::Sphere { center: DVec3::new(0.0, 1.2, 0.0), radius: 0.5 },
+            material: Material::new("ball", Vec3::splat(0.8), 0.0, 0.5),
+        },
+        Object {
+            shape: Shape::Cuboid { min: DVec3::new(1.5, 0.0, -0.5), max: DVec3::new(2.5, 1.0, 0.5) },
+            material: Material::new("cube", Vec3::splat(0.8), 0.0, 0.5),
+        },
+    ];
+    let camera = Camera::look_at(Vec3::new(0.6, 2.4, 4.5), Vec3::new(0.6, 0.2, 0.0), 45f32.to_radians());
+    let strength = 0.9;
+    let settings = FrameSettings { ground: Some(strength), background: None, shadows: false, ..settings() };
+    let sun = Light::directional(Vec3::new(-0.3, -1.0, -0.4), Vec3::ONE, 1.0);
+    let gpu = render_gpu(&mut renderer, &gpu_scene(&objects), &camera, Light { intensity: 0.0, ..sun }, &settings);
+    let straight_down = Light::directional(Vec3::NEG_Y, Vec3::ONE, 1.0);
+    let eye = camera.eye.as_dvec3();
+    let (mut compared, mut agree, mut dark, mut background) = (0, 0, 0, 0);
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let d = glint::reference::raycast::pixel_ray(&camera, SIZE, SIZE, x, y);
+            let alpha = gpu[(y * SIZE + x) as usize][3] as f64;
+            let t = -eye.y / d.y;
+            let object = glint::reference::shadows::intersect(&objects, eye, d);
+            if object.is_some_and(|(_, s, _)| t <= 0.0 || s < t) {
+                continue; // an object in front
+            }
+            let p = eye + d * t;
+            // Past the ground's square (1.5 × the scene's larger half-size about its centre).
+            if t <= 0.0 || (p.x - 1.0).abs() > 2.3 || p.z.abs() > 2.3 {
+                background += 1;
+                assert_eq!(alpha, 0.0, "the background at ({x}, {y}) is not transparent");
+                continue;
+            }
+            if (p.x - 1.0).abs() > 1.4 || p.z.abs() > 1.4 {
+                continue; // where the ground fades out
+            }
+            let lit = glint::reference::shadows::visible(&objects, &straight_down, p, DVec3::Y);
+            let near_edge = (0..12).any(|k| {
+                let a = k as f64 * std::f64::consts::TAU / 12.0;
+                let q = p + DVec3::new(a.cos(), 0.0, a.sin()) * BAND;
+                glint::reference::shadows::visible(&objects, &straight_down, q, DVec3::Y) != lit
+            });
+            if near_edge {
+                continue;
+            }
+            compared += 1;
+            let gpu_dark = alpha > 0.5 * strength as f64;
+            if gpu_dark != lit {
+                agree += 1;
+            }
+            if !lit {
+                dark += 1;
+                assert!((alpha - strength as f64).abs() < 0.05, "({x}, {y}): shadowed ground alpha {alpha}");
+            } else {
+                assert!(alpha < 0.02, "({x}, {y}): unshadowed ground alpha {alpha}");
+            }
+        }
+    }
+    println!("ground: {agree} of {compared} px agree ({dark} in the contact shadow), {background} background px");
+    assert!(dark > 500 && compared > 5 * dark && background > 1000, "the scene is not in view");
+    assert_eq!(agree, compared);
+    common::assert_validation_clean(&device);
+}

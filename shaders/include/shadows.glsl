@@ -8,6 +8,7 @@
 // Holbert 2011), and casters are drawn with a slope-scaled depth bias.
 
 #include "bindings.glsl"
+#include "common.glsl"
 
 layout(set = SET_FRAME, binding = BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadow_maps;
 layout(set = SET_FRAME, binding = BINDING_SHADOWS, std430) readonly buffer ShadowBlock {

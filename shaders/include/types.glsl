@@ -20,6 +20,11 @@ struct FrameUniforms {
     uint _pad0;
     vec4 camera_forward;    // xyz: unit view direction (cascades are chosen by view depth)
     vec4 cascade_splits;    // view depth of each cascade's far end
+    vec4 ground_plane;      // contact-shadow ground: x height, y and z centre x, z, w half extent
+    uint ground_layer;      // its shadow-map layer (the scene seen straight down)
+    float ground_strength;  // darkness of its shadow, 0..1
+    uint _pad1;
+    uint _pad2;
 };
 
 // One KHR_lights_punctual light (std430).

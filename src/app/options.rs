@@ -209,13 +209,27 @@ pub struct FrameOptions {
     #[arg(long)]
     pub no_shadows: bool,
 
+    /// A soft contact shadow on a ground plane under the scene (transparent elsewhere); on by
+    /// default in `glint view`
+    #[arg(long)]
+    pub ground: bool,
+
+    /// No ground contact shadow (also in `glint view`)
+    #[arg(long, conflicts_with = "ground")]
+    pub no_ground: bool,
+
+    /// Darkness of the ground's contact shadow, 0–1
+    #[arg(long, value_name = "F", default_value_t = 0.8)]
+    pub ground_strength: f32,
+
     /// Edge of each shadow map in texels (64–8192)
     #[arg(long, value_name = "N", default_value_t = glint::shader_interface::DEFAULT_SHADOW_SIZE,
           value_parser = clap::value_parser!(u32).range(64..=8192))]
     pub shadow_size: u32,
 
     /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
-    /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z
+    /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z; a final `:noshadow` makes it
+    /// cast none
     #[arg(long, allow_hyphen_values = true, value_name = "dir:X,Y,Z:LUX", value_parser = parse_light)]
     pub light: Vec<Light>,
 
@@ -354,8 +368,12 @@ fn parse_msaa(s: &str) -> Result<u32, String> {
 }
 
 fn parse_light(s: &str) -> Result<Light, String> {
-    let usage = || format!("expected dir:X,Y,Z:LUX or point:X,Y,Z:CANDELA, got '{s}'");
-    let parts: Vec<&str> = s.split(':').collect();
+    let usage = || format!("expected dir:X,Y,Z:LUX or point:X,Y,Z:CANDELA (then :noshadow to cast none), got '{s}'");
+    let mut parts: Vec<&str> = s.split(':').collect();
+    let casts_shadows = parts.last() != Some(&"noshadow");
+    if !casts_shadows {
+        parts.pop();
+    }
     let [kind, vector, intensity] = parts[..] else {
         return Err(usage());
     };
@@ -369,9 +387,9 @@ fn parse_light(s: &str) -> Result<Light, String> {
             if v.length_squared() == 0.0 {
                 return Err(format!("a directional light needs a non-zero direction, got '{s}'"));
             }
-            Ok(Light::directional(v, Vec3::ONE, intensity))
+            Ok(Light { casts_shadows, ..Light::directional(v, Vec3::ONE, intensity) })
         }
-        "point" => Ok(Light::point(v, Vec3::ONE, intensity, None)),
+        "point" => Ok(Light { casts_shadows, ..Light::point(v, Vec3::ONE, intensity, None) }),
         _ => Err(usage()),
     }
 }

@@ -36,6 +36,8 @@ pub struct StartOptions<'a> {
     pub device: DeviceDesc,
     /// `view` draws the skybox unless --no-skybox; `render` only with --skybox.
     pub skybox_by_default: bool,
+    /// The ground contact shadow without --ground (`glint view`).
+    pub ground_by_default: bool,
     /// Sees the CPU scene before the upload consumes it (the viewer keeps its picking data).
     pub inspect: Option<&'a mut dyn FnMut(&Scene)>,
     /// A scene built in code instead of SCENE (benchmarks' stress scenes).
@@ -47,6 +49,7 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
     let start = StartOptions {
         device: crate::app::device::desc_from_env(),
         skybox_by_default: false,
+        ground_by_default: false,
         inspect: None,
         scene: None,
     };
@@ -120,6 +123,8 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         instancing: !options.no_instancing,
         shadows: !options.no_shadows,
         shadow_size: options.shadow_size,
+        ground: ((options.ground || start.ground_by_default) && !options.no_ground)
+            .then_some(options.ground_strength.clamp(0.0, 1.0)),
         skybox: if options.no_skybox {
             None
         } else if options.skybox || options.skybox_blur.is_some() || start.skybox_by_default {

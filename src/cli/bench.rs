@@ -40,6 +40,7 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     let start = setup::StartOptions {
         device: crate::app::device::desc_from_env(),
         skybox_by_default: false,
+        ground_by_default: false,
         inspect: None,
         scene: args
             .morph_stress

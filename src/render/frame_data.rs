@@ -40,6 +40,11 @@ pub(crate) fn uniforms(
         _pad0: 0,
         camera_forward: forward.extend(0.0).to_array(),
         cascade_splits: shadows.splits,
+        ground_plane: shadows.ground.map_or([0.0; 4], |(plane, _)| plane),
+        ground_layer: shadows.ground.map_or(0, |(_, layer)| layer),
+        ground_strength: settings.ground.unwrap_or(0.0).clamp(0.0, 1.0),
+        _pad1: 0,
+        _pad2: 0,
     }
 }
 

@@ -39,6 +39,9 @@ pub struct FrameSettings {
     pub shadows: bool,
     /// Edge of each shadow map in texels.
     pub shadow_size: u32,
+    /// A contact shadow on a ground plane at the bottom of the scene's bounds, as dark as this
+    /// (0–1), cast straight down; the ground is transparent elsewhere. `None`: no ground.
+    pub ground: Option<f32>,
 }
 
 /// What one frame shows: the camera, the lights and the per-frame settings.
@@ -80,6 +83,7 @@ impl Default for FrameSettings {
             instancing: true,
             shadows: true,
             shadow_size: crate::shader_interface::DEFAULT_SHADOW_SIZE,
+            ground: None,
         }
     }
 }

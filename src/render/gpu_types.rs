@@ -26,8 +26,13 @@ pub struct FrameUniforms {
     pub _pad0: u32,
     pub camera_forward: [f32; 4],
     pub cascade_splits: [f32; 4],
+    pub ground_plane: [f32; 4],
+    pub ground_layer: u32,
+    pub ground_strength: f32,
+    pub _pad1: u32,
+    pub _pad2: u32,
 }
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 224);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 256);
 
 /// std430 `GpuShadow`: one shadow-map layer.
 #[repr(C)]

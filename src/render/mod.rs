@@ -318,8 +318,10 @@ impl Renderer {
             self.sheen_lut = Some(Arc::new(lut));
         }
         let aspect = target.extent.width as f32 / target.extent.height as f32;
-        let shadow_plan = if settings.shadows && !lights.is_empty() {
-            ShadowPlan::new(lights, camera, aspect, &scene.bounds(), settings.shadow_size)
+        let ground = settings.ground.is_some();
+        let shadow_plan = if (settings.shadows && !lights.is_empty()) || ground {
+            let bounds = scene.bounds();
+            ShadowPlan::new(lights, settings.shadows, camera, aspect, &bounds, settings.shadow_size, ground)
         } else {
             ShadowPlan { first_layer: vec![si::SHADOW_NONE; lights.len()], ..Default::default() }
         };
@@ -392,7 +394,12 @@ impl Renderer {
             &plan,
             settings.brdf,
             clear,
-            (skybox, self.environment.enabled, !shadow_plan.views.is_empty()),
+            passes::pbr_forward::Extras {
+                skybox,
+                ibl: self.environment.enabled,
+                shadows: !shadow_plan.views.is_empty(),
+                ground: shadow_plan.ground.is_some(),
+            },
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;
         self.last_frame = FrameStats {

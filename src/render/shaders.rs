@@ -31,6 +31,8 @@ pub const DEFORM_COMP: ShaderSource = ShaderSource { name: "deform.comp", spirv:
 pub const SHADOW_VERT: ShaderSource = ShaderSource { name: "shadow.vert", spirv: spirv::SHADOW_VERT };
 pub const SHADOW_FRAG: ShaderSource = ShaderSource { name: "shadow.frag", spirv: spirv::SHADOW_FRAG };
 
+pub const GROUND_FRAG: ShaderSource = ShaderSource { name: "ground.frag", spirv: spirv::GROUND_FRAG };
+
 pub const SKYBOX_VERT: ShaderSource = ShaderSource { name: "skybox.vert", spirv: spirv::SKYBOX_VERT };
 pub const SKYBOX_FRAG: ShaderSource = ShaderSource { name: "skybox.frag", spirv: spirv::SKYBOX_FRAG };
 
@@ -51,4 +53,5 @@ pub const ALL: &[ShaderSource] = &[
     DEFORM_COMP,
     SHADOW_VERT,
     SHADOW_FRAG,
+    GROUND_FRAG,
 ];

@@ -33,6 +33,8 @@ pub struct Light {
     pub position: Vec3,
     /// Unit direction the light travels (directional, spot).
     pub direction: Vec3,
+    /// Whether it casts shadows (when the frame draws shadows at all); true by default.
+    pub casts_shadows: bool,
 }
 
 impl Light {
@@ -45,12 +47,21 @@ impl Light {
             range: None,
             position: Vec3::ZERO,
             direction: direction.normalize(),
+            casts_shadows: true,
         }
     }
 
     /// A point light at `position` with luminous intensity `candela`; `range: None` is unlimited.
     pub fn point(position: Vec3, color: Vec3, candela: f32, range: Option<f32>) -> Self {
-        Self { kind: LightKind::Point, color, intensity: candela, range, position, direction: Vec3::NEG_Z }
+        Self {
+            kind: LightKind::Point,
+            color,
+            intensity: candela,
+            range,
+            position,
+            direction: Vec3::NEG_Z,
+            casts_shadows: true,
+        }
     }
 
     /// A spot light at `position` pointing along `direction` (normalised here); cone half-angles in radians.
@@ -70,6 +81,7 @@ impl Light {
             range,
             position,
             direction: direction.normalize(),
+            casts_shadows: true,
         }
     }
 }

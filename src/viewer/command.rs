@@ -86,6 +86,16 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
         args.push(format!("--animation {index} --time {time}"));
     }
     push_if(&mut args, !state.scene_lights_on, "--no-lights".into());
+    push_if(&mut args, !s.shadows, "--no-shadows".into());
+    push_if(
+        &mut args,
+        s.shadow_size != glint::shader_interface::DEFAULT_SHADOW_SIZE,
+        format!("--shadow-size {}", s.shadow_size),
+    );
+    if let Some(strength) = s.ground {
+        args.push("--ground".into());
+        push_if(&mut args, strength != 0.8, format!("--ground-strength {strength}"));
+    }
     for (light, on) in &state.added_lights {
         if let (true, Some(arg)) = (*on, light_arg(light)) {
             args.push(arg);
@@ -114,7 +124,8 @@ fn light_arg(light: &Light) -> Option<String> {
         LightKind::Spot { .. } => return None,
     };
     let kind = if light.kind == LightKind::Directional { "dir" } else { "point" };
-    Some(format!("--light {kind}:{},{},{}:{}", v.x, v.y, v.z, light.intensity))
+    let shadow = if light.casts_shadows { "" } else { ":noshadow" };
+    Some(format!("--light {kind}:{},{},{}:{}{shadow}", v.x, v.y, v.z, light.intensity))
 }
 
 fn kebab(name: &str) -> String {

@@ -183,6 +183,7 @@ pub fn panel(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary<'_>)
                 });
             }
             ui.collapsing("Lights", |ui| lights_section(ui, state, scene));
+            ui.collapsing("Shadows", |ui| shadows_section(ui, state));
             egui::CollapsingHeader::new("Image").default_open(true).show(ui, |ui| image_section(ui, state));
             egui::CollapsingHeader::new("Frame time").default_open(true).show(ui, |ui| frame_graph(ui, state));
             ui.horizontal(|ui| {
@@ -284,6 +285,7 @@ fn lights_section(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary
                 LightKind::Spot { .. } => "spot (cd)",
             };
             ui.checkbox(on, format!("Light {} — {kind}", i + 1));
+            ui.checkbox(&mut light.casts_shadows, "shadow");
             if ui.small_button("✖").clicked() {
                 remove = Some(i);
             }
@@ -328,6 +330,24 @@ fn animation_section(ui: &mut egui::Ui, a: &mut AnimationState) {
         ui.add(Slider::new(&mut a.time, 0.0..=duration.max(1e-3)).text("s"));
     });
     ui.add(Slider::new(&mut a.speed, 0.1..=4.0).logarithmic(true).text("speed"));
+}
+
+fn shadows_section(ui: &mut egui::Ui, state: &mut ViewState) {
+    let s = &mut state.settings;
+    ui.checkbox(&mut s.shadows, "Lights cast shadows");
+    ComboBox::from_label("Shadow map").selected_text(format!("{0}×{0}", s.shadow_size)).show_ui(ui, |ui| {
+        for size in [512, 1024, 2048, 4096] {
+            ui.selectable_value(&mut s.shadow_size, size, format!("{size}×{size}"));
+        }
+    });
+    let mut ground = s.ground.is_some();
+    ui.checkbox(&mut ground, "Ground contact shadow");
+    let mut strength = s.ground.unwrap_or(0.8);
+    if ground {
+        ui.add(Slider::new(&mut strength, 0.0..=1.0).text("strength"));
+    }
+    s.ground = ground.then_some(strength);
+    ui.small("Debug view \"Shadows\" tints the cascades: red, green, blue, yellow from near to far.");
 }
 
 fn image_section(ui: &mut egui::Ui, state: &mut ViewState) {

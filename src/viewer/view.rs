@@ -81,6 +81,7 @@ impl View {
         let start = StartOptions {
             device: DeviceDesc { display: Some(display), ..crate::app::device::desc_from_env() },
             skybox_by_default: true,
+            ground_by_default: true,
             inspect: Some(&mut inspect),
             scene: None,
         };

@@ -47,12 +47,23 @@ const DEPTH_RESOLVED_FROM: Access = Access {
     layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
 };
 
+/// What a frame draws besides the scene: the skybox, IBL, shadows and the contact-shadow ground.
+#[derive(Clone, Copy, Debug)]
+pub struct Extras {
+    pub skybox: bool,
+    pub ibl: bool,
+    pub shadows: bool,
+    pub ground: bool,
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct PipelineKey {
     samples: vk::SampleCountFlags,
     brdf: BrdfVariant,
     blend: bool,
     skybox: bool,
+    /// The contact-shadow ground (a full-screen pass), not a scene pipeline.
+    ground: bool,
     ibl: bool,
     shadows: bool,
     /// `MATERIAL_FEATURE_*` bits: the material extensions the variant evaluates.
@@ -102,7 +113,9 @@ impl PbrForwardPass {
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.raw());
         }
-        let (vertex, fragment, layout) = if key.skybox {
+        let (vertex, fragment, layout) = if key.ground {
+            (shaders::SKYBOX_VERT, shaders::GROUND_FRAG, None)
+        } else if key.skybox {
             (shaders::SKYBOX_VERT, shaders::SKYBOX_FRAG, None)
         } else {
             (shaders::PBR_FORWARD_VERT, shaders::PBR_FORWARD_FRAG, Some(vertex_layout()))
@@ -114,9 +127,9 @@ impl PbrForwardPass {
             color_format: HDR_FORMAT,
             depth_format: Some(DEPTH_FORMAT),
             samples: key.samples,
-            cull_mode: if key.skybox { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK },
-            dynamic_cull: !key.skybox,
-            blend: key.blend,
+            cull_mode: if key.skybox || key.ground { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK },
+            dynamic_cull: !key.skybox && !key.ground,
+            blend: key.blend || key.ground,
             depth_test: !key.skybox,
             fragment_specialization: vec![
                 (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
@@ -152,11 +165,20 @@ impl PbrForwardPass {
         plan: &DrawPlan,
         brdf: BrdfVariant,
         clear: [f32; 4],
-        (skybox, ibl, shadows): (bool, bool, bool),
+        extras: Extras,
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let key =
-            PipelineKey { samples: targets.samples, brdf, blend: false, skybox: false, ibl, shadows, features: 0 };
+        let Extras { skybox, ibl, shadows, ground } = extras;
+        let key = PipelineKey {
+            samples: targets.samples,
+            brdf,
+            blend: false,
+            skybox: false,
+            ground: false,
+            ibl,
+            shadows,
+            features: 0,
+        };
         // Every (blend, features) variant this frame draws, created before recording starts.
         let mut variants: Vec<((bool, u32), vk::Pipeline)> = Vec::new();
         for batch in &plan.batches {
@@ -167,6 +189,7 @@ impl PbrForwardPass {
             }
         }
         let skybox_pipeline = if skybox { Some(self.pipeline(PipelineKey { skybox: true, ..key })?) } else { None };
+        let ground_pipeline = if ground { Some(self.pipeline(PipelineKey { ground: true, ..key })?) } else { None };
         let device = &self.device;
         let cmd = ctx.cmd;
 
@@ -207,6 +230,8 @@ impl PbrForwardPass {
         // scene colour copied out of them, then the rest (which reads it) over the same
         // attachments, loaded.
         let first_half = split.unwrap_or(plan.batches.len());
+        // The ground goes after the opaque draws: transmissive objects see it, blended ones cover it.
+        let opaque_end = plan.first_unopaque(scene).min(first_half);
         let attachments = Attachments { targets, shared_depth, clear, continued: split.is_some() };
         // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
         // frame's submission completes (owners defer destruction past it).
@@ -216,7 +241,12 @@ impl PbrForwardPass {
                 self.bind(cmd, pipeline, frame_set);
                 device.raw.cmd_draw(cmd, 3, 1, 0, 0);
             }
-            self.draw_batches(cmd, scene, plan, &plan.batches[..first_half], &variants, frame_set);
+            self.draw_batches(cmd, scene, plan, &plan.batches[..opaque_end], &variants, frame_set);
+            if let Some(pipeline) = ground_pipeline {
+                self.bind(cmd, pipeline, frame_set);
+                device.raw.cmd_draw(cmd, 3, 1, 0, 0);
+            }
+            self.draw_batches(cmd, scene, plan, &plan.batches[opaque_end..first_half], &variants, frame_set);
             device.raw.cmd_end_rendering(cmd);
         }
         if let (Some(first), Some(scene_color)) = (split, scene_color) {
@@ -424,6 +454,17 @@ pub struct DrawPlan {
 }
 
 impl DrawPlan {
+    /// The first batch that is not opaque or masked (blended or transmissive), or the count.
+    pub fn first_unopaque(&self, scene: &GpuScene) -> usize {
+        self.batches
+            .iter()
+            .position(|b| {
+                let draw = &scene.draws[self.order[b.first as usize]];
+                draw.blend || draw.transmissive()
+            })
+            .unwrap_or(self.batches.len())
+    }
+
     /// Opaque and masked draws in scene order, then blended draws farthest first; with a
     /// frustum, only the draws whose world bounds it intersects. With `instancing`, each run of
     /// consecutive opaque draws that share mesh, material, facing and winding (and are not

@@ -40,17 +40,39 @@ pub(crate) struct ShadowPlan {
     /// View depth of each directional cascade's far end (the frame's last directional light's).
     pub splits: [f32; 4],
     pub cascades: u32,
+    /// The contact-shadow ground: its plane (height, centre x, z, half extent) and the layer
+    /// that sees the scene straight down onto it.
+    pub ground: Option<([f32; 4], u32)>,
 }
 
 impl ShadowPlan {
-    /// Layers for every light, in order, while MAX_SHADOW_LAYERS lasts.
-    pub fn new(lights: &[Light], camera: &Camera, aspect: f32, scene: &Aabb, size: u32) -> Self {
+    /// Layers for every light that casts (all of `lights` when `shadows`), in order, while
+    /// MAX_SHADOW_LAYERS lasts, and with `ground` one for the contact shadow.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        lights: &[Light],
+        shadows: bool,
+        camera: &Camera,
+        aspect: f32,
+        scene: &Aabb,
+        size: u32,
+        ground: bool,
+    ) -> Self {
         let mut plan = ShadowPlan::default();
         if scene.is_empty() {
             plan.first_layer = vec![si::SHADOW_NONE; lights.len()];
             return plan;
         }
+        if ground {
+            let (plane, view) = views::ground_view(scene, size);
+            plan.ground = Some((plane, 0));
+            plan.views.push(view);
+        }
         for light in lights {
+            if !shadows || !light.casts_shadows {
+                plan.first_layer.push(si::SHADOW_NONE);
+                continue;
+            }
             let views: Vec<ShadowView> = match light.kind {
                 LightKind::Directional => {
                     let (views, splits) = views::directional_cascades(light.direction, camera, aspect, scene, size);
@@ -210,7 +232,7 @@ impl ShadowPass {
         if self.maps.as_ref().is_some_and(|m| m.size == size && m.layers.len() as u32 >= layers) {
             return Ok(());
         }
-        let count = layers.next_power_of_two().clamp(4, si::MAX_SHADOW_LAYERS);
+        let count = layers.clamp(1, si::MAX_SHADOW_LAYERS);
         let desc = ImageDesc::d2_array(size, size, count, SHADOW_FORMAT)
             .usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED);
         let image = Image::new(&self.device, desc, "shadow maps")?;

@@ -199,6 +199,33 @@ pub fn point_views(light: &Light, scene: &Aabb, size: u32) -> [ShadowView; 6] {
     })
 }
 
+/// The contact-shadow ground under the scene: its plane (height, centre x, z, half extent;
+/// 1.5× the scene's larger horizontal half-size) and the orthographic map that looks straight
+/// down over it.
+pub fn ground_view(scene: &Aabb, map_size: u32) -> ([f32; 4], ShadowView) {
+    let size = scene.size();
+    let center = scene.center();
+    let half = 0.75 * size.x.max(size.z).max(size.y * 0.5).max(1e-3);
+    let height = scene.min.y;
+    let rotation = light_rotation(Vec3::NEG_Y);
+    let c = rotation.transform_point3(Vec3::new(center.x, height, center.z));
+    let top = scene.max.y + size.y * 0.05 + 1e-3;
+    // Looking down −Y from above the scene: view-space −z is the distance below `top`.
+    let depth = |y: f32| top - y;
+    let projection = orthographic(c.x - half, c.x + half, c.y - half, c.y + half, 0.0, depth(height) * 1.05 + 1e-3);
+    let eye_shift = Mat4::from_translation(Vec3::new(0.0, 0.0, -top_in_light(&rotation, top)));
+    let view_proj = projection * eye_shift * rotation;
+    (
+        [height, center.x, center.z, half],
+        ShadowView { view_proj, texel: 2.0 * half / map_size as f32, perspective: false },
+    )
+}
+
+/// The light-space z of the plane y = `top` (the rotation maps −Y to −Z).
+fn top_in_light(rotation: &Mat4, top: f32) -> f32 {
+    rotation.transform_point3(Vec3::new(0.0, top, 0.0)).z
+}
+
 /// Where `point` lands in `view`: (u, v, depth) with u, v ∈ [0, 1] inside the map.
 #[cfg(test)]
 pub fn project(view: &ShadowView, point: Vec3) -> Vec3 {

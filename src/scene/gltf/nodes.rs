@@ -121,5 +121,6 @@ fn light_from(light: &gltf::khr_lights_punctual::Light<'_>, world: Mat4) -> Ligh
         range: light.range().filter(|r| *r > 0.0),
         position,
         direction,
+        casts_shadows: true,
     }
 }

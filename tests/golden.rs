@@ -68,8 +68,9 @@ const CASES: &[Case] = &[
     // after a side-by-side look at the Cycles images.
     Case { name: "clearcoat", file: "ClearCoatTest/glTF/ClearCoatTest.gltf", max_mean_flip: 0.01, args: &[] },
     Case { name: "specular", file: "SpecularTest/glTF-Binary/SpecularTest.glb", max_mean_flip: 0.01, args: &[] },
-    // SheenCloth −15.93 dB against Cycles (−15.39 without sheen; the peers reach −18.2 to −21.6,
-    // and the sheen's purple at grazing angles shows in both): blessed after a look at both.
+    // SheenCloth −16.23 dB against Cycles (−15.39 without sheen, −15.93 before its normal
+    // map's KHR_texture_transform was applied; the peers reach −18.2 to −21.6, their framing
+    // differs from the scenario's camera), re-blessed after a look at both.
     Case { name: "sheen_cloth", file: "SheenCloth/glTF/SheenCloth.gltf", max_mean_flip: 0.01, args: &[] },
     // IridescenceLamp −13.48 dB against Cycles (−13.22 with neither the film nor the glass's
     // transmission; peers' median −13.30); the shade's purple-to-green interior matches the

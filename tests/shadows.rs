@@ -410,3 +410,33 @@ fn the_ground_contact_shadow_lies_straight_under_the_objects_and_is_transparent_
     assert_eq!(agree, compared);
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn shadow_maps_render_again_only_when_what_they_show_changes() {
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, 64, 64).expect("target");
+    let mut scene = renderer.upload(&gpu_scene(&ground_and_ball())).expect("upload");
+    let camera = Camera::look_at(Vec3::new(2.6, 3.2, 4.2), Vec3::new(0.0, 0.3, 0.0), 45f32.to_radians());
+    let spot = Light::spot(Vec3::new(1.0, 3.2, 0.8), Vec3::new(-1.0, -3.2, -0.8), Vec3::ONE, 40.0, None, 0.35, 0.6);
+    let sun = Light::directional(Vec3::new(-0.45, -1.0, -0.3), Vec3::ONE, 3.0);
+    let s = settings();
+    let rendered = |renderer: &mut Renderer, scene: &glint::GpuScene, camera: &Camera, lights: &[Light]| {
+        renderer.render(scene, camera, lights, &s, &target.target()).expect("render");
+        renderer.frame_stats().shadow_layers_rendered
+    };
+    assert_eq!(rendered(&mut renderer, &scene, &camera, &[spot]), 1, "the first frame renders the spot's map");
+    assert_eq!(rendered(&mut renderer, &scene, &camera, &[spot]), 0, "an unchanged frame renders none");
+    // A spot's map does not depend on the camera; a directional light's cascades do.
+    let moved_camera = Camera { eye: camera.eye + Vec3::new(0.3, 0.0, 0.0), ..camera };
+    assert_eq!(rendered(&mut renderer, &scene, &moved_camera, &[spot]), 0);
+    assert_eq!(rendered(&mut renderer, &scene, &camera, &[sun]), 4, "four cascades");
+    assert_eq!(rendered(&mut renderer, &scene, &camera, &[sun]), 0);
+    assert_eq!(rendered(&mut renderer, &scene, &moved_camera, &[sun]), 4);
+    // Moving a caster renders them again.
+    let ball = scene.instance_handles()[1];
+    assert!(scene.set_instance_transform(ball, Mat4::from_translation(Vec3::new(0.3, 1.0, 0.0))));
+    assert_eq!(rendered(&mut renderer, &scene, &moved_camera, &[sun]), 4);
+    assert_eq!(rendered(&mut renderer, &scene, &moved_camera, &[sun]), 0);
+    common::assert_validation_clean(&device);
+}

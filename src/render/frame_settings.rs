@@ -64,6 +64,9 @@ pub struct FrameStats {
     pub objects: usize,
     /// Objects left out by frustum culling.
     pub culled: usize,
+    /// Shadow-map layers rendered (0 when the maps already showed this frame's lights and
+    /// casters).
+    pub shadow_layers_rendered: usize,
 }
 
 impl Default for FrameSettings {

@@ -381,7 +381,7 @@ impl Renderer {
         let dirty = rows_edited || !jobs.is_empty();
         drop(jobs);
         let key = shadows::content_key(&shadow_plan, settings.shadow_size, scene, dirty, self.frame_index as u64);
-        self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key)?;
+        let shadows_rendered = self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key)?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
         let clear = clear_value(settings.background, settings.exposure);
@@ -406,6 +406,7 @@ impl Renderer {
             draw_calls: plan.batches.len(),
             objects: plan.order.len(),
             culled: scene.draws.len() - plan.order.len(),
+            shadow_layers_rendered: if shadows_rendered { shadow_plan.views.len() } else { 0 },
         };
         // Material data views show values as authored: no tone curve.
         let tonemap = if settings.debug_view.is_data() { Tonemap::Linear } else { settings.tonemap };

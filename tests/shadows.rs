@@ -440,3 +440,33 @@ fn shadow_maps_render_again_only_when_what_they_show_changes() {
     assert_eq!(rendered(&mut renderer, &scene, &moved_camera, &[sun]), 0);
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn the_ground_shadow_follows_the_pose() {
+    // The Fox walking: its ground shadow after moving from one pose to another is the shadow a
+    // fresh renderer draws for that pose directly, and differs from the first pose's.
+    let Some(device) = common::gpu() else { return };
+    let fox = glint::scene::gltf::load(&common::assets().join("models/Fox/glTF-Binary/Fox.glb")).expect("Fox").scene;
+    let walk = fox.animations.iter().position(|a| a.name == "Walk").expect("a Walk clip");
+    let camera = Camera::look_at(Vec3::new(60.0, 80.0, 220.0), Vec3::new(0.0, 30.0, 0.0), 40f32.to_radians());
+    let settings = FrameSettings { ground: Some(1.0), background: None, ..settings() };
+    let ground_alpha = |renderer: &mut Renderer, scene: &mut glint::GpuScene, time: f32| {
+        scene.pose(Some((walk, time)));
+        let target = OffscreenTarget::new(&device, 128, 128).expect("target");
+        renderer.render(scene, &camera, &[], &settings, &target.target()).expect("render");
+        renderer.read_back_hdr().expect("read back").iter().map(|p| p[3]).collect::<Vec<f32>>()
+    };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let mut scene = renderer.upload(&fox).expect("upload");
+    let first = ground_alpha(&mut renderer, &mut scene, 0.0);
+    let moved = ground_alpha(&mut renderer, &mut scene, 0.4);
+    let mut fresh_renderer = Renderer::new(&device).expect("renderer");
+    let mut fresh_scene = fresh_renderer.upload(&fox).expect("upload");
+    let direct = ground_alpha(&mut fresh_renderer, &mut fresh_scene, 0.4);
+    let changed = first.iter().zip(&moved).filter(|(a, b)| (*a - *b).abs() > 0.1).count();
+    let stale = moved.iter().zip(&direct).filter(|(a, b)| (*a - *b).abs() > 1e-3).count();
+    println!("the walk moves the ground shadow in {changed} px; {stale} px differ from a fresh render");
+    assert!(changed > 20, "the ground shadow did not move with the pose");
+    assert_eq!(stale, 0, "the ground shadow kept an old pose");
+    common::assert_validation_clean(&device);
+}

@@ -1,7 +1,8 @@
 //! `glint view` under Xvfb (each test starts its own X server on a free display), with the
 //! validation layer on (any message makes the viewer exit 3, failing the test):
 //! 1. the scripted screenshot, the pixels actually presented in the window, and the printed
-//!    `glint render` command all match `glint render --skybox` of the same view;
+//!    `glint render` command all match `glint render --skybox --ground` of the same view (the
+//!    viewer draws the skybox and the ground contact shadow by default);
 //! 2. a resize storm (200 resizes including 0×0 and 1×1, then 1,000 frames) keeps memory flat;
 //! 3. dropped files: a bad one leaves the old scene (and reports the error), good ones replace
 //!    the scene or the environment exactly as `glint render` would show them.
@@ -117,7 +118,10 @@ fn screenshot_window_and_printed_command_match_glint_render() {
         &xvfb.display,
         &["view", helmet, "--size", size, "--frames", "20", "--screenshot", shot.to_str().unwrap()],
     );
-    run_ok(&xvfb.display, &["render", helmet, "--skybox", "--size", size, "-o", rendered.to_str().unwrap()]);
+    run_ok(
+        &xvfb.display,
+        &["render", helmet, "--skybox", "--ground", "--size", size, "-o", rendered.to_str().unwrap()],
+    );
     assert_same_image(&shot, &rendered, "view --screenshot vs render --skybox");
 
     // 2. The command line the viewer printed reproduces its screenshot.
@@ -224,7 +228,7 @@ fn dropped_files_replace_the_scene_or_keep_it_with_an_error() {
     assert!(stderr.contains("bad.glb"), "the error names the file:\n{stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
     let expected = png("box.png");
-    run_ok(&xvfb.display, &["render", boxed, "--skybox", "--size", size, "-o", &expected]);
+    run_ok(&xvfb.display, &["render", boxed, "--skybox", "--ground", "--size", size, "-o", &expected]);
     assert_same_image(Path::new(&kept), Path::new(&expected), "after a bad drop the old scene stays");
 
     // A scene dropped onto the demo replaces it; an environment replaces the lighting.
@@ -234,7 +238,7 @@ fn dropped_files_replace_the_scene_or_keep_it_with_an_error() {
     let relit = png("relit.png");
     run_ok(&xvfb.display, &["view", boxed, "--size", size, "--drop", park, "--frames", "2", "--screenshot", &relit]);
     let expected = png("box-park.png");
-    run_ok(&xvfb.display, &["render", boxed, "--env", park, "--skybox", "--size", size, "-o", &expected]);
+    run_ok(&xvfb.display, &["render", boxed, "--env", park, "--skybox", "--ground", "--size", size, "-o", &expected]);
     assert_same_image(Path::new(&relit), Path::new(&expected), "a dropped panorama relights the scene");
 }
 

@@ -22,6 +22,11 @@ pub struct BenchArgs {
     #[arg(long)]
     pub animate: bool,
 
+    /// Render the shadow maps every frame, as if a light or caster moved (they are otherwise
+    /// rendered once for a still scene)
+    #[arg(long)]
+    pub shadow_refresh: bool,
+
     /// Instead of SCENE, a generated 8,385-vertex sphere with this many morph targets,
     /// all weights animated
     #[arg(long, value_name = "TARGETS", value_parser = clap::value_parser!(u32).range(1..=1024))]
@@ -50,7 +55,8 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     let mut session = setup::start_with(args.scene.scene.as_deref(), &args.frame, start)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
-    let (stats, gpu_ms) = render_frames(&mut session, &target, args.frames, clock, args.animate)?;
+    let (stats, gpu_ms) =
+        render_frames(&mut session, &target, args.frames, clock, (args.animate, args.shadow_refresh))?;
     let min = gpu_ms.iter().copied().fold(f64::INFINITY, f64::min);
     let max = gpu_ms.iter().copied().fold(0.0, f64::max);
     println!(
@@ -73,6 +79,7 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         gpu_ms.len()
     );
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
+    println!("  {:<22}{:>10}", "shadow layers", session.renderer.frame_stats().shadow_layers_rendered);
     println!(
         "  {:<22}{:>10} ({} objects drawn, {} culled)",
         "draw calls", stats.draw_calls, stats.objects, stats.culled

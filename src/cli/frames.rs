@@ -8,13 +8,14 @@ use crate::app::stats::{median, peak_rss_mb, ProcessClock, Stats};
 use glint::OffscreenTarget;
 
 /// Renders `frames` frames into `target`, each waited for, and returns the timings. With
-/// `animate`, each frame first poses the session's animation 1/60 s further on.
+/// `animate`, each frame first poses the session's animation 1/60 s further on; with
+/// `refresh_shadows` every frame renders its shadow maps again (to time them).
 pub fn render_frames(
     session: &mut Session,
     target: &OffscreenTarget,
     frames: u32,
     clock: &ProcessClock,
-    animate: bool,
+    (animate, refresh_shadows): (bool, bool),
 ) -> Result<(Stats, Vec<f64>)> {
     let mut cpu_ms = Vec::new();
     let mut gpu_ms = Vec::new();
@@ -25,6 +26,9 @@ pub fn render_frames(
             let start = Instant::now();
             session.scene.pose(Some((animation, i as f32 / 60.0)));
             pose_ms.push(ms_since(start));
+        }
+        if refresh_shadows {
+            session.renderer.invalidate_shadows();
         }
         let start = Instant::now();
         session.renderer.render(

@@ -457,6 +457,12 @@ impl Renderer {
         Ok(slot.submitted)
     }
 
+    /// Makes the next frame render its shadow maps again, whatever changed (for a caller that
+    /// edits what Glint cannot see, and for benchmarks).
+    pub fn invalidate_shadows(&mut self) {
+        self.shadows.invalidate();
+    }
+
     /// Draw calls and culled draws of the last frame recorded.
     pub fn frame_stats(&self) -> FrameStats {
         self.last_frame

@@ -185,6 +185,11 @@ impl ShadowPass {
         })
     }
 
+    /// Forgets what the maps show, so that the next frame renders them.
+    pub fn invalidate(&mut self) {
+        self.rendered = None;
+    }
+
     /// The image frames sample: the maps, or the lit placeholder.
     pub fn image(&self, in_use: bool) -> &Image {
         match (&self.maps, in_use) {

@@ -470,3 +470,44 @@ fn the_ground_shadow_follows_the_pose() {
     assert_eq!(stale, 0, "the ground shadow kept an old pose");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn cascades_meet_without_a_seam_along_a_row_of_posts() {
+    // A long plane with a post every 4 m seen from eye height under a low sun: the posts'
+    // shadows cross every cascade boundary. Outside a band of three texels of the cascade a
+    // point falls in (its texels grow with distance; the band is taken as 1 % of the distance
+    // from the eye, ≥ 3 texels of any cascade here) the GPU agrees with shadow rays,
+    // which a seam — a jump of the boundary at a split — would break.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let mut objects = vec![Object {
+        shape: Shape::Tile { center: DVec3::new(0.0, 0.0, -25.0), half: 30.0, checker: None },
+        material: Material::new("ground", Vec3::splat(0.8), 0.0, 0.9),
+    }];
+    for i in 0..12 {
+        let z = -2.0 - 4.0 * i as f64;
+        objects.push(Object {
+            shape: Shape::Cuboid { min: DVec3::new(-0.5, 0.0, z - 0.5), max: DVec3::new(0.5, 3.0, z + 0.5) },
+            material: Material::new("post", Vec3::splat(0.7), 0.0, 0.8),
+        });
+    }
+    let camera = Camera::look_at(Vec3::new(-1.5, 1.7, 3.0), Vec3::new(1.0, 0.2, -20.0), 50f32.to_radians());
+    let e = 20f32.to_radians();
+    let sun = Light::directional(Vec3::new(e.cos() * 0.95, -e.sin(), e.cos() * 0.3), Vec3::ONE, 3.0);
+    let gpu = render_gpu(&mut renderer, &gpu_scene(&objects), &camera, sun, &settings());
+    let eye = camera.eye.as_dvec3();
+    let oracle = glint::reference::shadows::render_banded(&objects, &[sun], &camera, (SIZE, SIZE), |p| {
+        (0.01 * p.distance(eye)).max(BAND)
+    });
+    let a = agreement(&gpu, &oracle);
+    println!(
+        "posts: {:.3} % of {} px agree lit/shadowed ({} shadowed); lit mean {:.3} %",
+        a.agree * 100.0,
+        a.compared,
+        a.shadowed,
+        a.lit_mean * 100.0
+    );
+    assert!(a.shadowed > 300, "the posts' shadows are not in view");
+    assert!(a.agree >= 0.995, "the cascades' shadow disagrees with shadow rays: {:.3} %", a.agree * 100.0);
+    common::assert_validation_clean(&device);
+}

@@ -149,8 +149,20 @@ pub fn render(
     objects: &[Object],
     lights: &[Light],
     camera: &Camera,
-    (w, h): (u32, u32),
+    size: (u32, u32),
     band: f64,
+) -> Vec<Option<ShadedPixel>> {
+    render_banded(objects, lights, camera, size, |_| band)
+}
+
+/// `render` with a penumbra half-width that depends on the point (e.g. on its distance, for
+/// cascades whose texels grow with it).
+pub fn render_banded(
+    objects: &[Object],
+    lights: &[Light],
+    camera: &Camera,
+    (w, h): (u32, u32),
+    band_at: impl Fn(DVec3) -> f64,
 ) -> Vec<Option<ShadedPixel>> {
     let eye = camera.eye.as_dvec3();
     let mut pixels = Vec::with_capacity((w * h) as usize);
@@ -173,6 +185,7 @@ pub fn render(
                     let radiance =
                         if n_dot_l > 0.0 { brdf(BrdfVariant::Khronos, &s, v, l) * e * n_dot_l } else { DVec3::ZERO };
                     let here = visible(objects, light, position, normal);
+                    let band = band_at(position);
                     let edge = (0..12).any(|k| {
                         let angle = k as f64 * std::f64::consts::TAU / 12.0;
                         let p = position + (t1 * angle.cos() + t2 * angle.sin()) * band;

@@ -204,3 +204,8 @@ fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>
         }
     }
 }
+
+/// (name, duration) of each of the scene's animations.
+pub fn clips(scene: &glint::GpuScene) -> Vec<(String, f32)> {
+    scene.animations.iter().map(|a| (a.name.clone(), a.duration())).collect()
+}

@@ -16,7 +16,7 @@ use winit::window::{Window, WindowAttributes};
 
 use super::command::{render_command, ViewDescription};
 use super::controls::{Command, Controls};
-use super::loader::{Inspected, Loaded, LoadedScene, Loader, Request};
+use super::loader::{clips, Inspected, Loaded, LoadedScene, Loader, Request};
 use super::overlay::Overlay;
 use super::ui::{self, AnimationState, SceneSummary, UiAction, ViewState};
 use super::ViewArgs;
@@ -485,11 +485,6 @@ impl View {
             }
         }
     }
-}
-
-/// (name, duration) of each of the scene's animations.
-fn clips(scene: &glint::GpuScene) -> Vec<(String, f32)> {
-    scene.animations.iter().map(|a| (a.name.clone(), a.duration())).collect()
 }
 
 fn is_input(event: &WindowEvent) -> bool {

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod fixtures;
+pub mod shadow_scene;
 pub mod sphere_oracle;
 
 use std::sync::Arc;

@@ -43,6 +43,10 @@ fn bad_options_give_one_sentence_and_fail() {
     assert_one_sentence_error(&["render", "-o", out, "--brdf", "phong"], "phong");
     assert_one_sentence_error(&["render", "-o", out, "--light", "dir:0,0,0:3"], "non-zero direction");
     assert_one_sentence_error(&["render", "-o", out, "--fov", "180"], "field of view");
+    assert_one_sentence_error(&["render", "-o", out, "--shadow-size", "10"], "64..=8192");
+    assert_one_sentence_error(&["render", "-o", out, "--ground-strength", "2"], "between 0 and 1");
+    assert_one_sentence_error(&["render", "-o", out, "--light", "dir:0,-1,0:3:soft"], "noshadow");
+    assert_one_sentence_error(&["render", "-o", out, "--ground", "--no-ground"], "--no-ground");
     assert_one_sentence_error(&["render", "-o", out, "--orbit", "0,90,1", "--eye", "0,0,3"], "--eye");
     assert_one_sentence_error(&["render", "-o", out, "--env", "no-such-sky.exr"], "no-such-sky.exr");
     assert_one_sentence_error(&["render", "-o", out, "--env", "picture.png"], ".hdr or .exr");
@@ -89,6 +93,9 @@ fn help_documents_every_option() {
         "--msaa",
         "--light",
         "--no-lights",
+        "--no-shadows",
+        "--shadow-size",
+        "--ground",
         "--background",
         "--stats",
         "--output",

@@ -219,7 +219,7 @@ pub struct FrameOptions {
     pub no_ground: bool,
 
     /// Darkness of the ground's contact shadow, 0–1
-    #[arg(long, value_name = "F", default_value_t = 0.8)]
+    #[arg(long, value_name = "F", default_value_t = 0.8, value_parser = parse_unit)]
     pub ground_strength: f32,
 
     /// Edge of each shadow map in texels (64–8192)

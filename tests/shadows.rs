@@ -187,3 +187,69 @@ fn cascades_meet_without_a_seam_along_a_row_of_posts() {
     assert!(a.agree >= 0.995, "the cascades' shadow disagrees with shadow rays: {:.3} %", a.agree * 100.0);
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn sub_texel_camera_steps_shift_the_cascades_by_whole_texels() {
+    // The cascades' maps after a camera step far smaller than a texel equal the maps before,
+    // shifted by a whole number of texels: the same depths texel for texel (to 1 % of the depth
+    // step between neighbouring texels, which a sub-texel shift would change by its fraction),
+    // so the shadow's edge cannot crawl while the camera moves.
+    let Some(device) = common::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let scene = gpu_scene(&ground_and_ball());
+    let sun = Light::directional(Vec3::new(-0.45, -1.0, -0.3), Vec3::ONE, 3.0);
+    let s = FrameSettings { shadow_size: 256, ..settings() };
+    let camera = Camera::look_at(Vec3::new(2.6, 3.2, 4.2), Vec3::new(0.0, 0.3, 0.0), 45f32.to_radians());
+    let step = Vec3::new(0.0031, 0.0, 0.0017);
+    let moved = Camera { eye: camera.eye + step, target: camera.target + step, ..camera };
+    let mut maps = Vec::new();
+    for c in [&camera, &moved] {
+        render_gpu(&mut renderer, &scene, c, sun, &s);
+        maps.push((0..4).map(|layer| renderer.read_back_shadow_layer(layer).expect("read back")).collect::<Vec<_>>());
+    }
+    let mut checked = 0;
+    for cascade in 0..4 {
+        let ((n, a), (_, b)) = (&maps[0][cascade], &maps[1][cascade]);
+        let n = *n as i64;
+        if a.iter().filter(|&&d| d < 1.0).count() < 1000 {
+            println!("cascade {cascade}: covers (almost) none of the scene");
+            continue;
+        }
+        checked += 1;
+        // How far a map moved by a fraction f of a texel would change: f × the depth step
+        // between neighbouring texels on the tilted ground.
+        let mut steps: Vec<f32> = (4..n - 5)
+            .flat_map(|y| (4..n - 5).map(move |x| (y, x)))
+            .map(|(y, x)| {
+                let here = a[(y * n + x) as usize];
+                let along_x = (a[(y * n + x + 1) as usize] - here).abs();
+                let along_y = (a[((y + 1) * n + x) as usize] - here).abs();
+                along_x.max(along_y)
+            })
+            .filter(|d| *d > 0.0 && *d < 0.01)
+            .collect();
+        steps.sort_by(f32::total_cmp);
+        let texel_step = steps[steps.len() / 2];
+        let worst = |dx: i64, dy: i64| {
+            let mut worst = 0.0f32;
+            for y in 4..n - 4 {
+                for x in 4..n - 4 {
+                    worst = worst.max((a[(y * n + x) as usize] - b[((y + dy) * n + x + dx) as usize]).abs());
+                }
+            }
+            worst
+        };
+        let (diff, dx, dy) = (-2..=2)
+            .flat_map(|dy| (-2..=2).map(move |dx| (dx, dy)))
+            .map(|(dx, dy)| (worst(dx, dy), dx, dy))
+            .min_by(|p, q| p.0.total_cmp(&q.0))
+            .expect("shifts");
+        println!(
+            "cascade {cascade}: the old map shifted by ({dx}, {dy}) texels, largest depth difference {diff:e} \
+             (a texel's depth step {texel_step:e})"
+        );
+        assert!(diff < 0.01 * texel_step, "cascade {cascade} moved by a fraction of a texel");
+    }
+    assert!(checked >= 2, "only {checked} cascades see the scene");
+    common::assert_validation_clean(&device);
+}

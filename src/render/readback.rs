@@ -5,7 +5,7 @@ use ash::vk;
 
 use super::passes::FrameCtx;
 use super::{OffscreenTarget, Renderer};
-use crate::gpu::upload::{read_back_image, Uploader};
+use crate::gpu::upload::{read_back_image, read_back_subresource, Uploader};
 use crate::gpu::{Access, Error, Image, ImageDesc, Result};
 use crate::settings::Tonemap;
 
@@ -20,6 +20,17 @@ impl Renderer {
             .chunks_exact(8)
             .map(|t| std::array::from_fn(|c| half::f16::from_le_bytes([t[2 * c], t[2 * c + 1]]).to_f32()))
             .collect())
+    }
+
+    /// One layer of the shadow maps the last frame sampled: its edge and its depths (0 near,
+    /// 1 far), rows in map order. For tests.
+    #[doc(hidden)]
+    pub fn read_back_shadow_layer(&mut self, layer: u32) -> Result<(u32, Vec<f32>)> {
+        self.finish()?;
+        let image = self.shadows.maps_image().ok_or_else(|| Error::Unsupported("no shadow maps yet".into()))?;
+        let bytes = read_back_subresource(&self.device, image, layer, 0, Access::FRAGMENT_SAMPLED)?;
+        let depths = bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
+        Ok((image.extent().width, depths))
     }
 
     /// Runs only the tone-map pass over caller-supplied linear RGBA pixels (premultiplied

@@ -185,6 +185,11 @@ impl ShadowPass {
         })
     }
 
+    /// The shadow-map image, once a frame has needed one.
+    pub fn maps_image(&self) -> Option<&Image> {
+        self.maps.as_ref().map(|m| &m.image)
+    }
+
     /// Forgets what the maps show, so that the next frame renders them.
     pub fn invalidate(&mut self) {
         self.rendered = None;
@@ -238,8 +243,11 @@ impl ShadowPass {
             return Ok(());
         }
         let count = layers.clamp(1, si::MAX_SHADOW_LAYERS);
-        let desc = ImageDesc::d2_array(size, size, count, SHADOW_FORMAT)
-            .usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED);
+        let desc = ImageDesc::d2_array(size, size, count, SHADOW_FORMAT).usage(
+            vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT
+                | vk::ImageUsageFlags::SAMPLED
+                | vk::ImageUsageFlags::TRANSFER_SRC,
+        );
         let image = Image::new(&self.device, desc, "shadow maps")?;
         let views = (0..count)
             .map(|i| ImageView::layer(&self.device, &image, i, &format!("shadow map layer {i}")))

@@ -208,8 +208,7 @@ fn sub_texel_camera_steps_shift_the_cascades_by_whole_texels() {
         maps.push((0..4).map(|layer| renderer.read_back_shadow_layer(layer).expect("read back")).collect::<Vec<_>>());
     }
     let mut checked = 0;
-    for cascade in 0..4 {
-        let ((n, a), (_, b)) = (&maps[0][cascade], &maps[1][cascade]);
+    for (cascade, ((n, a), (_, b))) in maps[0].iter().zip(&maps[1]).enumerate() {
         let n = *n as i64;
         if a.iter().filter(|&&d| d < 1.0).count() < 1000 {
             println!("cascade {cascade}: covers (almost) none of the scene");

@@ -72,8 +72,8 @@ pub struct Renderer {
     last_record_ms: f64,
     /// Per slot: frame targets replaced while that slot's frame was recorded.
     retired: Vec<Vec<FrameTargets>>,
-    /// Per slot: images (shadow maps) replaced while that slot's frame was recorded.
-    retired_images: Vec<Vec<Image>>,
+    /// Per slot: shadow maps replaced while that slot's frame was recorded.
+    retired_shadow_maps: Vec<Vec<shadows::ShadowMaps>>,
     shadows: ShadowPass,
     /// KHR_materials_sheen's albedo LUT E(N·V, sheen roughness): independent of the
     /// environment, baked the first time a scene with a sheen material is drawn; a 1×1 zero
@@ -137,7 +137,7 @@ impl Renderer {
             last_frame: FrameStats::default(),
             last_record_ms: 0.0,
             retired: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
-            retired_images: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
+            retired_shadow_maps: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
             shadows: ShadowPass::new(device, &scene_layout)?,
             environment: placeholder_environment.clone(),
             placeholder_environment,
@@ -277,7 +277,7 @@ impl Renderer {
         // caller's to have waited for.
         self.slots[frame].begin_external(&self.device)?;
         self.retired[frame].clear();
-        self.retired_images[frame].clear();
+        self.retired_shadow_maps[frame].clear();
         self.record_passes(cmd, frame, scene, view, target, samples, None, false)
     }
 
@@ -330,7 +330,7 @@ impl Renderer {
         let view_proj = camera.projection(aspect) * camera.view();
         let skybox = self.environment.enabled && settings.skybox.is_some();
         let gpu_lights = frame_data::lights(lights, &shadow_plan);
-        self.shadows.prepare(&shadow_plan, settings.shadow_size, &mut self.retired_images[slot_index])?;
+        self.shadows.prepare(&shadow_plan, settings.shadow_size, &mut self.retired_shadow_maps[slot_index])?;
         let slot = &mut self.slots[slot_index];
         let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
         let light_bytes: &[u8] = if gpu_lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(&gpu_lights) };
@@ -438,7 +438,7 @@ impl Renderer {
         let index = self.frame_index % FRAMES_IN_FLIGHT;
         self.frame_index += 1;
         self.retired[index].clear();
-        self.retired_images[index].clear();
+        self.retired_shadow_maps[index].clear();
         let slot = &mut self.slots[index];
         let cmd = slot.begin(&self.device)?;
         self.gpu_times_ms.extend(slot.last_gpu_ms.take());

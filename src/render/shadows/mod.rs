@@ -109,7 +109,7 @@ impl ShadowPlan {
 }
 
 /// The shadow-map image and a depth-attachment view of each of its layers.
-struct ShadowMaps {
+pub(crate) struct ShadowMaps {
     image: Image,
     layers: Vec<ImageView>,
     size: u32,
@@ -231,14 +231,14 @@ impl ShadowPass {
 
     /// Makes the maps the plan needs exist before the frame's sets point at them (re-created
     /// when too small or resized; the old image goes to `retire` for the frames still reading it).
-    pub fn prepare(&mut self, plan: &ShadowPlan, size: u32, retire: &mut Vec<Image>) -> Result<()> {
+    pub fn prepare(&mut self, plan: &ShadowPlan, size: u32, retire: &mut Vec<ShadowMaps>) -> Result<()> {
         if plan.views.is_empty() {
             return Ok(());
         }
         self.ensure_maps(plan.views.len() as u32, size, retire)
     }
 
-    fn ensure_maps(&mut self, layers: u32, size: u32, retire: &mut Vec<Image>) -> Result<()> {
+    fn ensure_maps(&mut self, layers: u32, size: u32, retire: &mut Vec<ShadowMaps>) -> Result<()> {
         if self.maps.as_ref().is_some_and(|m| m.size == size && m.layers.len() as u32 >= layers) {
             return Ok(());
         }
@@ -252,8 +252,10 @@ impl ShadowPass {
         let views = (0..count)
             .map(|i| ImageView::layer(&self.device, &image, i, &format!("shadow map layer {i}")))
             .collect::<Result<Vec<_>>>()?;
+        // The old image and its views may still be read by frames in flight (also frames the
+        // caller recorded and submitted): kept until this slot comes round again.
         if let Some(old) = self.maps.replace(ShadowMaps { image, layers: views, size }) {
-            retire.push(old.image);
+            retire.push(old);
         }
         self.rendered = None;
         Ok(())

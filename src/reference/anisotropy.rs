@@ -61,9 +61,7 @@ pub fn brdf_anisotropic(
     let (at, ab) = widths(s.roughness, a.strength);
     let lobe = D_GGX_anisotropic(s.normal, a, h, at, ab) * V_GGX_anisotropic(s.normal, a, v, l, at, ab);
     let w = (1.0 - v.dot(h).clamp(0.0, 1.0)).powi(5);
-    let layer = specular.copied().unwrap_or(SpecularLayer { weight: 1.0, color: DVec3::ONE });
-    let f0 = (s.f0 * layer.color).min(DVec3::ONE) * layer.weight;
-    let dielectric_fresnel = f0 + (DVec3::splat(layer.weight) - f0) * w;
+    let dielectric_fresnel = super::layers::dielectric_fresnel(s, specular, v.dot(h));
     let max_f = dielectric_fresnel.max_element();
     let dielectric = dielectric_fresnel * lobe + (1.0 - max_f) * s.base_color * Fd_Lambert();
     let metal = (s.base_color + (DVec3::ONE - s.base_color) * w) * lobe;

@@ -243,6 +243,14 @@ fn max3(v: DVec3) -> f64 {
     v.x.max(v.y).max(v.z)
 }
 
+/// KHR_materials_specular's dielectric Fresnel at V·H: mix(min(F0·color, 1)·weight, weight,
+/// (1 − V·H)⁵); the core's Schlick F0 without the extension.
+pub fn dielectric_fresnel(s: &Surface, layer: Option<&SpecularLayer>, VoH: f64) -> DVec3 {
+    let layer = layer.copied().unwrap_or(SpecularLayer { weight: 1.0, color: DVec3::ONE });
+    let f0 = (s.f0 * layer.color).min(DVec3::ONE) * layer.weight;
+    f0 + (DVec3::splat(layer.weight) - f0) * (1.0 - VoH.clamp(0.0, 1.0)).powi(5)
+}
+
 /// The base BRDF with KHR_materials_specular's dielectric Fresnel (glTF 2.0 Appendix B's
 /// metal/dielectric mix otherwise unchanged).
 pub fn brdf_specular(s: &Surface, layer: &SpecularLayer, v: DVec3, l: DVec3) -> DVec3 {
@@ -255,9 +263,7 @@ pub fn brdf_specular(s: &Surface, layer: &SpecularLayer, v: DVec3, l: DVec3) -> 
     let alpha = s.roughness * s.roughness;
     let specular = D_GGX(NoH, alpha) * V_SmithGGXCorrelated(NoV, NoL, alpha);
     let w = (1.0 - VoH).powi(5);
-    let f0 = (s.f0 * layer.color).min(DVec3::ONE) * layer.weight;
-    let f90 = DVec3::splat(layer.weight);
-    let dielectric_fresnel = f0 + (f90 - f0) * w;
+    let dielectric_fresnel = dielectric_fresnel(s, Some(layer), VoH);
     let dielectric = dielectric_fresnel * specular + (1.0 - max3(dielectric_fresnel)) * s.base_color * Fd_Lambert();
     let metal_fresnel = s.base_color + (DVec3::ONE - s.base_color) * w;
     let metal = metal_fresnel * specular;

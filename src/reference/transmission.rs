@@ -61,9 +61,7 @@ pub fn transmission_response(
     let n = s.normal;
     let nl = n.dot(l);
     let nv = n.dot(v).max(1e-4);
-    let spec = specular.copied().unwrap_or(SpecularLayer { weight: 1.0, color: DVec3::ONE });
-    let f0 = (s.f0 * spec.color).min(DVec3::ONE) * spec.weight;
-    let fresnel = |VoH: f64| f0 + (DVec3::splat(spec.weight) - f0) * (1.0 - VoH.clamp(0.0, 1.0)).powi(5);
+    let fresnel = |VoH: f64| super::layers::dielectric_fresnel(s, specular, VoH);
     if nl > 0.0 {
         // The near side: reflection, and the diffuse that neither transmission takes.
         let h = (v + l).normalize();

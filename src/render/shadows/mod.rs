@@ -335,6 +335,7 @@ impl ShadowPass {
                 device.raw.cmd_set_viewport(cmd, 0, &[viewport]);
                 device.raw.cmd_set_scissor(cmd, 0, &[area]);
                 let mut bound = vk::Pipeline::null();
+                let (mut bound_material, mut bound_vertices) = (usize::MAX, vk::Buffer::null());
                 for (record, &i) in casters.iter().enumerate() {
                     let draw = &scene.draws[i];
                     let pipeline = if draw.blend || draw.alpha_masked { alpha_tested } else { opaque };
@@ -357,19 +358,26 @@ impl ShadowPass {
                             bytemuck::bytes_of(&view.view_proj.to_cols_array()),
                         );
                         bound = pipeline;
+                        bound_material = usize::MAX;
                     }
-                    device.raw.cmd_bind_descriptor_sets(
-                        cmd,
-                        vk::PipelineBindPoint::GRAPHICS,
-                        self.layout.raw(),
-                        si::SET_MATERIAL,
-                        &[scene.material_set(draw.material)],
-                        &[],
-                    );
+                    if draw.material != bound_material {
+                        device.raw.cmd_bind_descriptor_sets(
+                            cmd,
+                            vk::PipelineBindPoint::GRAPHICS,
+                            self.layout.raw(),
+                            si::SET_MATERIAL,
+                            &[scene.material_set(draw.material)],
+                            &[],
+                        );
+                        bound_material = draw.material;
+                    }
                     let mesh = scene.mesh(draw.mesh).expect("a drawn mesh is not removed");
                     let vertices = draw.deform.as_ref().map_or(mesh.vertices.raw(), |d| d.output.raw());
-                    device.raw.cmd_bind_vertex_buffers(cmd, 0, &[vertices], &[0]);
-                    device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
+                    if vertices != bound_vertices {
+                        device.raw.cmd_bind_vertex_buffers(cmd, 0, &[vertices], &[0]);
+                        device.raw.cmd_bind_index_buffer(cmd, mesh.indices.raw(), 0, vk::IndexType::UINT32);
+                        bound_vertices = vertices;
+                    }
                     device.raw.cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, record as u32);
                 }
                 device.raw.cmd_end_rendering(cmd);

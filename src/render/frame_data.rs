@@ -2,6 +2,7 @@
 //! from the camera, the settings, the environment and the frame's shadow plan.
 
 use super::environment::Environment;
+use super::gpu_scene::GpuScene;
 use super::gpu_types::{FrameUniforms, GpuLight};
 use super::shadows::{ShadowPlan, CASCADE_BLEND};
 use super::FrameSettings;
@@ -46,6 +47,23 @@ pub(crate) fn uniforms(
         _pad1: 0,
         _pad2: 0,
     }
+}
+
+/// The frame's shadow-map layers: for the lights when shadows are on, and for the ground.
+pub(crate) fn shadow_plan(
+    lights: &[Light],
+    camera: &Camera,
+    settings: &FrameSettings,
+    aspect: f32,
+    scene: &GpuScene,
+) -> ShadowPlan {
+    let ground = settings.ground.is_some();
+    let light_shadows = settings.shadows && !lights.is_empty();
+    if !light_shadows && !ground {
+        return ShadowPlan { first_layer: vec![si::SHADOW_NONE; lights.len()], ..Default::default() };
+    }
+    let bounds = scene.bounds();
+    ShadowPlan::new(lights, settings.shadows, camera, aspect, &bounds, settings.shadow_size, ground)
 }
 
 /// The lights' GPU records, each with its first shadow-map layer.

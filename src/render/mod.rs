@@ -51,7 +51,7 @@ use passes::pbr_forward::{clear_value, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
 pub use scene_edit::MaterialFactors;
-use shadows::{ShadowPass, ShadowPlan};
+use shadows::ShadowPass;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget, SharedDepth};
 pub use uploader::SceneUploader;
 
@@ -319,13 +319,7 @@ impl Renderer {
             self.sheen_lut = Some(Arc::new(lut));
         }
         let aspect = target.extent.width as f32 / target.extent.height as f32;
-        let ground = settings.ground.is_some();
-        let shadow_plan = if (settings.shadows && !lights.is_empty()) || ground {
-            let bounds = scene.bounds();
-            ShadowPlan::new(lights, settings.shadows, camera, aspect, &bounds, settings.shadow_size, ground)
-        } else {
-            ShadowPlan { first_layer: vec![si::SHADOW_NONE; lights.len()], ..Default::default() }
-        };
+        let shadow_plan = frame_data::shadow_plan(lights, camera, settings, aspect, scene);
         let uniforms = frame_data::uniforms(camera, lights, settings, &self.environment, aspect, &shadow_plan);
         let view_proj = camera.projection(aspect) * camera.view();
         let skybox = self.environment.enabled && settings.skybox.is_some();

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::sphere_oracle::{compare, lights, SIZE};
+use common::sphere_oracle::{assert_spheres_match_the_oracle, compare, lights, SIZE};
 use glam::{DVec3, Vec3};
 use glint::reference::brdf::{F_Schlick_scalar, Surface};
 use glint::reference::layers::{layered_response, Coat, Layers, SheenLayer, SpecularLayer};
@@ -117,47 +117,15 @@ fn layered_materials() -> Vec<(&'static str, Material)> {
 
 #[test]
 fn layered_spheres_match_the_oracle() {
-    let Some(device) = common::gpu() else { return };
-    let mut renderer = Renderer::new(&device).expect("renderer");
-    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
-    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
-    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
-    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
-    let mut failures = Vec::new();
-    for (name, material) in layered_materials() {
-        for (light_name, light) in lights() {
-            let gpu_scene = renderer.upload(&single_sphere(material.clone(), vec![light], 512)).expect("upload");
-            renderer.render(&gpu_scene, &camera, &[light], &settings, &target.target()).expect("render");
-            let gpu = renderer.read_back_hdr().expect("read back");
-            let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
-            let e = compare(&gpu, &oracle);
-            // Negative control: the same sphere without its layers must not pass.
-            let core = Material {
-                clearcoat: None,
-                specular: None,
-                sheen: None,
-                iridescence: None,
-                anisotropy: None,
-                ..material.clone()
-            };
-            let plain = render_sphere(&sphere, &core, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
-            let control = compare(&gpu, &plain);
-            println!(
-                "{name} / {light_name}: mean {:.3} %, p99 {:.3} % over {} px (without the layers: mean {:.2} %, p99 {:.2} %)",
-                e.mean * 100.0,
-                e.p99 * 100.0,
-                e.pixels,
-                control.mean * 100.0,
-                control.p99 * 100.0
-            );
-            if e.mean > 0.005 || e.p99 > 0.03 {
-                failures.push(format!("{name} / {light_name}"));
-            }
-            assert!(control.mean > 0.005 || control.p99 > 0.03, "{name} / {light_name}: the layers do not show");
-        }
-    }
-    assert!(failures.is_empty(), "over the 0.5 % mean / 3 % p99 limits: {failures:?}");
-    common::assert_validation_clean(&device);
+    let strip = |m: &Material| Material {
+        clearcoat: None,
+        specular: None,
+        sheen: None,
+        iridescence: None,
+        anisotropy: None,
+        ..m.clone()
+    };
+    assert_spheres_match_the_oracle(&layered_materials(), &lights(), strip, "the layers");
 }
 
 /// ∫ response(l) dω over the sphere of directions for a view at `n_dot_v` (n = +Z).

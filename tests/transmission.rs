@@ -10,10 +10,9 @@ mod common;
 
 use std::sync::Arc;
 
-use common::sphere_oracle::{compare, lights, SIZE};
-use glam::{DVec3, Mat4, Vec3, Vec4};
+use common::sphere_oracle::{assert_spheres_match_the_oracle, lights};
+use glam::{Mat4, Vec3, Vec4};
 use glint::reference::dfg::dfg;
-use glint::reference::raycast::{render_sphere, Sphere};
 use glint::scene::demo::single_sphere;
 use glint::scene::environment::EnvironmentImage;
 use glint::scene::{DiffuseTransmission, Instance, Mesh, Transmission, Volume};
@@ -39,12 +38,6 @@ fn front_and_back_lights() -> Vec<(&'static str, Light)> {
 
 #[test]
 fn thin_transmissive_spheres_match_the_oracle() {
-    let Some(device) = common::gpu() else { return };
-    let mut renderer = Renderer::new(&device).expect("renderer");
-    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
-    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
-    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
-    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
     let materials = [
         ("clear glass, roughness 0.3", Material { base_color: Vec4::new(0.9, 0.95, 1.0, 1.0), ..glass(0.3) }),
         (
@@ -67,32 +60,8 @@ fn thin_transmissive_spheres_match_the_oracle() {
             },
         ),
     ];
-    let mut failures = Vec::new();
-    for (name, material) in materials {
-        for (light_name, light) in front_and_back_lights() {
-            let scene = renderer.upload(&single_sphere(material.clone(), vec![light], 512)).expect("upload");
-            renderer.render(&scene, &camera, &[light], &settings, &target.target()).expect("render");
-            let gpu = renderer.read_back_hdr().expect("read back");
-            let oracle = render_sphere(&sphere, &material, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
-            let e = compare(&gpu, &oracle);
-            let opaque = Material { transmission: None, diffuse_transmission: None, ..material.clone() };
-            let plain = render_sphere(&sphere, &opaque, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0);
-            let control = compare(&gpu, &plain);
-            println!(
-                "{name} / {light_name}: mean {:.3} %, p99 {:.3} % (as if opaque: mean {:.2} %, p99 {:.2} %)",
-                e.mean * 100.0,
-                e.p99 * 100.0,
-                control.mean * 100.0,
-                control.p99 * 100.0
-            );
-            if e.mean > 0.005 || e.p99 > 0.03 {
-                failures.push(format!("{name} / {light_name}"));
-            }
-            assert!(control.mean > 0.005 || control.p99 > 0.03, "{name} / {light_name}: transmission does not show");
-        }
-    }
-    assert!(failures.is_empty(), "over the 0.5 % mean / 3 % p99 limits: {failures:?}");
-    common::assert_validation_clean(&device);
+    let opaque = |m: &Material| Material { transmission: None, diffuse_transmission: None, ..m.clone() };
+    assert_spheres_match_the_oracle(&materials, &front_and_back_lights(), opaque, "transmission");
 }
 
 /// Mean over covered pixels, and the mean of the 4×4 centre, of a 128² render.

@@ -57,3 +57,52 @@ pub fn lights() -> Vec<(&'static str, Light)> {
         ),
     ]
 }
+
+/// Every material under every light on the unit sphere, GPU against the oracle (mean ≤ 0.5 %,
+/// p99 ≤ 3 % over covered pixels), with a negative control per case: the oracle of
+/// `control(material)` (the material without the feature under test) must not pass. Panics
+/// with the failing cases; `what` names the feature in the control's message.
+pub fn assert_spheres_match_the_oracle(
+    materials: &[(&str, glint::Material)],
+    lights: &[(&str, Light)],
+    control: impl Fn(&glint::Material) -> glint::Material,
+    what: &str,
+) {
+    use glint::reference::raycast::{render_sphere, Sphere};
+    use glint::{BrdfVariant, Camera, FrameSettings, OffscreenTarget, Renderer, Tonemap};
+    let Some(device) = super::gpu() else { return };
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
+    let sphere = Sphere { center: DVec3::ZERO, radius: 1.0 };
+    let settings = FrameSettings { tonemap: Tonemap::Linear, msaa: 1, ..Default::default() };
+    let oracle = |m: &glint::Material, light: Light| {
+        render_sphere(&sphere, m, &[light], &camera, SIZE, SIZE, BrdfVariant::Khronos, 1.0)
+    };
+    let mut failures = Vec::new();
+    for (name, material) in materials {
+        for &(light_name, light) in lights {
+            let scene = renderer
+                .upload(&glint::scene::demo::single_sphere(material.clone(), vec![light], 512))
+                .expect("upload");
+            renderer.render(&scene, &camera, &[light], &settings, &target.target()).expect("render");
+            let gpu = renderer.read_back_hdr().expect("read back");
+            let e = compare(&gpu, &oracle(material, light));
+            let c = compare(&gpu, &oracle(&control(material), light));
+            println!(
+                "{name} / {light_name}: mean {:.3} %, p99 {:.3} % over {} px (without {what}: mean {:.2} %, p99 {:.2} %)",
+                e.mean * 100.0,
+                e.p99 * 100.0,
+                e.pixels,
+                c.mean * 100.0,
+                c.p99 * 100.0
+            );
+            if e.mean > 0.005 || e.p99 > 0.03 {
+                failures.push(format!("{name} / {light_name}"));
+            }
+            assert!(c.mean > 0.005 || c.p99 > 0.03, "{name} / {light_name}: {what} does not show");
+        }
+    }
+    assert!(failures.is_empty(), "over the 0.5 % mean / 3 % p99 limits: {failures:?}");
+    super::assert_validation_clean(&device);
+}

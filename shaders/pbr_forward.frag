@@ -14,10 +14,12 @@
 #include "anisotropy.glsl"
 #include "transmission.glsl"
 #include "shadows.glsl"
+#include "ambient_occlusion.glsl"
 
 layout(constant_id = SPEC_BRDF_VARIANT) const uint BRDF_VARIANT = BRDF_KHRONOS;
 layout(constant_id = SPEC_IBL) const bool IBL = true;
 layout(constant_id = SPEC_SHADOWS) const bool SHADOWS = false;
+layout(constant_id = SPEC_SSAO) const bool SSAO = false;
 // The material extensions this pipeline evaluates; a material without any draws with 0u and
 // runs only the core shading (llvmpipe would run every branch of a runtime test).
 layout(constant_id = SPEC_MATERIAL_FEATURES) const uint MATERIAL_FEATURES = 0u;
@@ -212,6 +214,15 @@ void main() {
         }
         float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
         float occlusion = 1.0 + m.occlusion_strength * (ao - 1.0);
+        // What reaches the point of the diffuse (x) and specular (y) environment light: the
+        // material's occlusion, and the screen-space occlusion where the depth pre-pass saw this
+        // surface (opaque and masked draws; not glass or blended ones, drawn over what it saw).
+        vec2 ibl_occlusion = vec2(occlusion);
+        float screen_visibility = 1.0;  // DEBUG_VIEW_AMBIENT_OCCLUSION
+        if (SSAO && !TRANSMISSION && (m.flags & MATERIAL_ALPHA_BLEND) == 0u) {
+            screen_visibility = screen_space_visibility();
+            ibl_occlusion = combined_occlusion(occlusion, screen_visibility, max(dot(s.normal, V), MIN_N_DOT_V), s.roughness);
+        }
         IblTerms ibl = IblTerms(vec3(0.0), vec3(0.0), vec3(0.0), 0.0);
         vec3 coat_ibl = vec3(0.0);
         bool ibl_on = IBL && (frame.ibl_flags & IBL_ENABLED) != 0u;
@@ -221,12 +232,12 @@ void main() {
                 if (anisotropic) {
                     l.specular_light = anisotropic_specular_light(s, an, V, anisotropic_bent_normal(s, an, V));
                 }
-                ibl = iridescent ? evaluate_ibl_iridescent(s, ds, ir, l, occlusion) : evaluate_ibl_specular(s, ds, l, occlusion);
+                ibl = iridescent ? evaluate_ibl_iridescent(s, ds, ir, l, ibl_occlusion) : evaluate_ibl_specular(s, ds, l, ibl_occlusion);
             } else {
-                ibl = evaluate_ibl(s, V, occlusion);
+                ibl = evaluate_ibl(s, V, ibl_occlusion);
             }
             if (CLEARCOAT) {
-                coat_ibl = clearcoat_ibl(coat, V) * occlusion;
+                coat_ibl = clearcoat_ibl(coat, V) * ibl_occlusion.y;
             }
         }
         if (transmissive) {
@@ -246,14 +257,14 @@ void main() {
             if (ibl_on && DIFFUSE_TRANSMISSION) {
                 vec3 far_irradiance = texture(irradiance_map, environment_direction(-s.normal)).rgb;
                 through += below * (1.0 - tr.factor) * tr.diffuse * tr.diffuse_color * far_irradiance
-                    * frame.environment_intensity * occlusion;
+                    * frame.environment_intensity * ibl_occlusion.x;
             }
             ibl.diffuse += through;
             transmission_term += through;
         }
         if (ibl_on && SHEEN) {
             float keep = max(1.0 - max3(sheen.color) * sheen_albedo_v, 0.0);
-            vec3 sheen_light = sheen_ibl(sheen, s.normal, sheen_albedo_v) * occlusion;
+            vec3 sheen_light = sheen_ibl(sheen, s.normal, sheen_albedo_v) * ibl_occlusion.y;
             sheen_term += sheen_light;
             ibl.diffuse *= keep;
             ibl.specular = ibl.specular * keep + sheen_light;
@@ -291,13 +302,15 @@ void main() {
             case DEBUG_VIEW_SHADOWS:
                 radiance = (shadowed_lights > 0.0 ? visibility_sum / shadowed_lights : 1.0) * cascade_tint(in_world_position);
                 break;
+            case DEBUG_VIEW_AMBIENT_OCCLUSION: radiance = vec3(screen_visibility); break;
             case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;
             default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
         }
     }
     // Material data views are shown as values, not scaled by exposure.
     bool data_view = (frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA)
-        || frame.debug_view == DEBUG_VIEW_IRIDESCENCE || frame.debug_view == DEBUG_VIEW_SHADOWS;
+        || frame.debug_view == DEBUG_VIEW_IRIDESCENCE || frame.debug_view == DEBUG_VIEW_SHADOWS
+        || frame.debug_view == DEBUG_VIEW_AMBIENT_OCCLUSION;
     float exposure = data_view ? 1.0 : frame.exposure;
     out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

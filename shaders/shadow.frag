@@ -1,7 +1,7 @@
 #version 450
-// Shadow-map pass, fragment stage: nothing for opaque casters; with ALPHA_TEST, MASK casters
-// are cut at their alpha cutoff and BLEND casters at coverage 0.5, so that their holes let
-// light through.
+// Shadow-map pass and depth pre-pass, fragment stage: nothing for opaque casters; with
+// ALPHA_TEST, MASK casters are cut at their alpha cutoff and BLEND casters at coverage 0.5, so
+// that their holes let light through (and, in the pre-pass, show what is behind).
 
 #include "material_inputs.glsl"
 

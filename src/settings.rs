@@ -91,6 +91,9 @@ pub enum DebugView {
     /// How lit each point is by the lights' shadow maps (1 lit, 0 shadowed; the mean over the
     /// lights that cast), tinted per directional cascade near to far: red, green, blue, yellow.
     Shadows,
+    /// The screen-space ambient occlusion that dims the environment light (1 open, 0 hidden;
+    /// 1 on glass and blended surfaces, which do not use it).
+    AmbientOcclusion,
 }
 
 impl DebugView {
@@ -113,11 +116,12 @@ impl DebugView {
             DebugView::Transmission => si::DEBUG_VIEW_TRANSMISSION,
             DebugView::Iridescence => si::DEBUG_VIEW_IRIDESCENCE,
             DebugView::Shadows => si::DEBUG_VIEW_SHADOWS,
+            DebugView::AmbientOcclusion => si::DEBUG_VIEW_AMBIENT_OCCLUSION,
         }
     }
 
     /// Every view, in menu order.
-    pub const ALL: [DebugView; 16] = [
+    pub const ALL: [DebugView; 17] = [
         DebugView::None,
         DebugView::BaseColor,
         DebugView::Normal,
@@ -134,6 +138,7 @@ impl DebugView {
         DebugView::Transmission,
         DebugView::Iridescence,
         DebugView::Shadows,
+        DebugView::AmbientOcclusion,
     ];
 
     /// Views of material data rather than radiance.
@@ -141,5 +146,6 @@ impl DebugView {
         (si::DEBUG_VIEW_FIRST_DATA..=si::DEBUG_VIEW_LAST_DATA).contains(&self.shader_id())
             || self == DebugView::Iridescence
             || self == DebugView::Shadows
+            || self == DebugView::AmbientOcclusion
     }
 }

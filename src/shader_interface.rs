@@ -53,6 +53,9 @@ pub const MATERIAL_FEATURE_DIFFUSE_TRANSMISSION: u32 = 128;
 /// pbr_forward.frag: whether lights sample their shadow maps (off: the shading of a frame
 /// without shadows, unchanged).
 pub const SPEC_SHADOWS: u32 = 3;
+/// pbr_forward.frag: whether opaque draws read the screen-space ambient occlusion (off: the
+/// shading of a frame without it, unchanged).
+pub const SPEC_SSAO: u32 = 4;
 /// shadow.frag: alpha-test casters (MASK by their cutoff, BLEND by coverage 0.5).
 pub const SPEC_SHADOW_ALPHA_TEST: u32 = 0;
 /// `GpuLight::shadow` of a light without a shadow map.
@@ -83,6 +86,9 @@ pub const BINDING_SCENE_COLOR: u32 = 9;
 /// `GpuShadow` (its light-space matrix).
 pub const BINDING_SHADOW_MAPS: u32 = 10;
 pub const BINDING_SHADOWS: u32 = 11;
+/// Screen-space ambient occlusion in set 0: the frame's visibility per pixel (R32_SFLOAT), read
+/// by opaque draws at their own pixel.
+pub const BINDING_AMBIENT_OCCLUSION: u32 = 12;
 /// The forward pass's per-instance records (`GpuInstance`), a storage buffer in the frame's ring.
 pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
@@ -195,6 +201,20 @@ pub const DEBUG_VIEW_IRIDESCENCE: u32 = 14;
 /// directional cascade (red, green, blue, yellow from near to far).
 pub const DEBUG_VIEW_SHADOWS: u32 = 15;
 
+/// What the screen-space ambient occlusion multiplies into the image-based lighting (1 open,
+/// 0 occluded; data, no lighting).
+pub const DEBUG_VIEW_AMBIENT_OCCLUSION: u32 = 16;
+
+/// Ambient-occlusion passes (compute, `shaders/gtao.comp` and `shaders/gtao_denoise.comp`): the
+/// camera's depth pre-pass (sampled), the raw visibility (sampled by the denoiser) and the
+/// pass's output (storage).
+pub const BINDING_AO_DEPTH: u32 = 0;
+pub const BINDING_AO_INPUT: u32 = 1;
+pub const BINDING_AO_OUTPUT: u32 = 2;
+/// GTAO slices per pixel, and depth samples per slice side.
+pub const SSAO_SLICES: u32 = 1;
+pub const SSAO_STEPS: u32 = 12;
+
 /// IBL bake passes (compute): source (sampled) and destination (storage) bindings.
 pub const BINDING_BAKE_SOURCE: u32 = 0;
 pub const BINDING_BAKE_DESTINATION: u32 = 1;
@@ -252,6 +272,14 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("MATERIAL_FEATURE_DIFFUSE_TRANSMISSION", MATERIAL_FEATURE_DIFFUSE_TRANSMISSION),
     ("SPEC_SHADOWS", SPEC_SHADOWS),
     ("SPEC_SHADOW_ALPHA_TEST", SPEC_SHADOW_ALPHA_TEST),
+    ("SPEC_SSAO", SPEC_SSAO),
+    ("BINDING_AMBIENT_OCCLUSION", BINDING_AMBIENT_OCCLUSION),
+    ("DEBUG_VIEW_AMBIENT_OCCLUSION", DEBUG_VIEW_AMBIENT_OCCLUSION),
+    ("BINDING_AO_DEPTH", BINDING_AO_DEPTH),
+    ("BINDING_AO_INPUT", BINDING_AO_INPUT),
+    ("BINDING_AO_OUTPUT", BINDING_AO_OUTPUT),
+    ("SSAO_SLICES", SSAO_SLICES),
+    ("SSAO_STEPS", SSAO_STEPS),
     ("SHADOW_NONE", SHADOW_NONE),
     ("MAX_SHADOW_LAYERS", MAX_SHADOW_LAYERS),
     ("SHADOW_CASCADES", SHADOW_CASCADES),

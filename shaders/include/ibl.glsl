@@ -61,7 +61,8 @@ IblSamples ibl_samples(vec3 n, vec3 V, float roughness) {
     return ibl_samples_bent(n, n, V, roughness);
 }
 
-IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
+// `occlusion`: what reaches the point of the diffuse (x) and the specular (y) environment light.
+IblTerms evaluate_ibl(Surface s, vec3 V, vec2 occlusion) {
     IblSamples l = ibl_samples(s.normal, V, s.roughness);
     vec2 ab = l.ab;
     vec3 specular_light = l.specular_light;
@@ -77,12 +78,12 @@ IblTerms evaluate_ibl(Surface s, vec3 V, float occlusion) {
         multiple = single * f_avg / (1.0 - ems * f_avg) * ems;
     }
     vec3 diffuse_color = s.base_color * (1.0 - s.metallic);
-    float scale = occlusion * frame.environment_intensity;
+    vec2 scale = occlusion * frame.environment_intensity;
     IblTerms t;
     // Diffuse gets what neither scattering order reflected (dielectric part only).
-    t.diffuse = diffuse_color * (1.0 - (single + multiple)) * irradiance * scale;
-    t.specular = (single * specular_light + multiple * irradiance) * scale;
-    t.lambert = diffuse_color * irradiance * scale;
+    t.diffuse = diffuse_color * (1.0 - (single + multiple)) * irradiance * scale.x;
+    t.specular = (single * specular_light + multiple * irradiance) * scale.y;
+    t.lambert = diffuse_color * irradiance * scale.x;
     t.below = (1.0 - s.metallic) * (1.0 - max3(single + multiple));
     return t;
 }

@@ -100,7 +100,7 @@ vec3 brdf_khronos_iridescent(Surface s, DielectricSpecular d, Iridescence ir, Gg
 
 // The split sum with the film: mix(F0·A + F90·B, F_irid·(A + B), strength), F_irid being
 // constant over the lobe (taken at the view angle).
-IblTerms evaluate_ibl_iridescent(Surface s, DielectricSpecular d, Iridescence ir, IblSamples l, float occlusion) {
+IblTerms evaluate_ibl_iridescent(Surface s, DielectricSpecular d, Iridescence ir, IblSamples l, vec2 occlusion) {
     vec3 f0 = mix(d.f0, s.base_color, s.metallic);
     vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
     vec3 film = mix(ir.f_dielectric, ir.f_metal, s.metallic) * (l.ab.x + l.ab.y);

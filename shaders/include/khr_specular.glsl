@@ -51,7 +51,7 @@ vec3 brdf_khronos_specular(Surface s, DielectricSpecular d, GgxLobe lobe) {
 
 // The IBL terms from a split-sum single-scatter albedo `single` of a lobe with Fresnel F0/F90:
 // multiple scattering (Fdez-Agüera 2019) and a diffuse that keeps 1 − max(E).
-IblTerms ibl_terms(Surface s, IblSamples l, vec3 single, vec3 f0, vec3 f90, float occlusion) {
+IblTerms ibl_terms(Surface s, IblSamples l, vec3 single, vec3 f0, vec3 f90, vec2 occlusion) {
     vec3 multiple = vec3(0.0);
     if ((frame.ibl_flags & IBL_MULTISCATTER) != 0u) {
         float ess = l.ab.x + l.ab.y;
@@ -60,18 +60,18 @@ IblTerms ibl_terms(Surface s, IblSamples l, vec3 single, vec3 f0, vec3 f90, floa
         multiple = single * f_avg / (1.0 - ems * f_avg) * ems;
     }
     vec3 diffuse_color = s.base_color * (1.0 - s.metallic);
-    float scale = occlusion * frame.environment_intensity;
+    vec2 scale = occlusion * frame.environment_intensity;
     IblTerms t;
     t.below = (1.0 - s.metallic) * (1.0 - max3(single + multiple));
-    t.diffuse = diffuse_color * (1.0 - max3(single + multiple)) * l.irradiance * scale * s.diffuse_scale;
-    t.specular = (single * l.specular_light + multiple * l.irradiance) * scale;
-    t.lambert = diffuse_color * l.irradiance * scale;
+    t.diffuse = diffuse_color * (1.0 - max3(single + multiple)) * l.irradiance * scale.x * s.diffuse_scale;
+    t.specular = (single * l.specular_light + multiple * l.irradiance) * scale.y;
+    t.lambert = diffuse_color * l.irradiance * scale.x;
     return t;
 }
 
 // The split sum with F0 = mix(dielectric_f0, base colour, metallic) and F90 = mix(specular, 1,
 // metallic) (Karis 2013: E = F0·A + F90·B).
-IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, IblSamples l, float occlusion) {
+IblTerms evaluate_ibl_specular(Surface s, DielectricSpecular d, IblSamples l, vec2 occlusion) {
     vec3 f0 = mix(d.f0, s.base_color, s.metallic);
     vec3 f90 = vec3(mix(d.f90, 1.0, s.metallic));
     return ibl_terms(s, l, f0 * l.ab.x + f90 * l.ab.y, f0, f90, occlusion);

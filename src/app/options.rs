@@ -79,6 +79,8 @@ pub enum DebugViewArg {
     Iridescence,
     /// how lit each point is by the shadow maps, tinted per directional cascade (data)
     Shadows,
+    /// the screen-space ambient occlusion of the environment light (data)
+    AmbientOcclusion,
 }
 
 impl From<DebugViewArg> for glint::DebugView {
@@ -100,6 +102,7 @@ impl From<DebugViewArg> for glint::DebugView {
             DebugViewArg::Transmission => glint::DebugView::Transmission,
             DebugViewArg::Iridescence => glint::DebugView::Iridescence,
             DebugViewArg::Shadows => glint::DebugView::Shadows,
+            DebugViewArg::AmbientOcclusion => glint::DebugView::AmbientOcclusion,
         }
     }
 }
@@ -221,6 +224,16 @@ pub struct FrameOptions {
     /// Darkness of the ground's contact shadow, 0–1
     #[arg(long, value_name = "F", default_value_t = 0.8, value_parser = parse_unit)]
     pub ground_strength: f32,
+
+    /// No screen-space ambient occlusion of the environment light (on by default; the
+    /// material's occlusion texture still applies)
+    #[arg(long)]
+    pub no_ssao: bool,
+
+    /// Distance within which geometry occludes the environment light, scene units [default:
+    /// a tenth of the scene's bounding radius]
+    #[arg(long, value_name = "R", value_parser = parse_positive)]
+    pub ssao_radius: Option<f32>,
 
     /// Edge of each shadow map in texels (64–8192)
     #[arg(long, value_name = "N", default_value_t = glint::shader_interface::DEFAULT_SHADOW_SIZE,

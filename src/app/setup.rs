@@ -123,6 +123,8 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         instancing: !options.no_instancing,
         shadows: !options.no_shadows,
         shadow_size: options.shadow_size,
+        ssao: !options.no_ssao,
+        ssao_radius: options.ssao_radius,
         ground: ((options.ground || start.ground_by_default) && !options.no_ground)
             .then_some(options.ground_strength.clamp(0.0, 1.0)),
         skybox: if options.no_skybox {

@@ -37,12 +37,15 @@ impl FrameSlot {
             commands: CommandPool::new(device, &name)?,
             descriptors: DescriptorPool::new(
                 device,
-                // Frame and tonemap sets, plus one per skinned or morphed draw (6 buffers each).
+                // Frame, tonemap and ambient-occlusion sets, plus one per skinned or morphed draw
+                // (6 buffers each).
                 256,
                 &[
                     (vk::DescriptorType::UNIFORM_BUFFER, 64),
                     (vk::DescriptorType::STORAGE_BUFFER, 1536),
                     (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 64),
+                    // The ambient-occlusion passes' outputs.
+                    (vk::DescriptorType::STORAGE_IMAGE, 8),
                 ],
                 &format!("{name} descriptors"),
             )?,

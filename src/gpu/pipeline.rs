@@ -71,9 +71,18 @@ pub struct GraphicsPipelineDesc {
     pub depth_test: bool,
     /// (constant_id, value) for the fragment stage.
     pub fragment_specialization: Vec<(u32, u32)>,
-    /// A shadow-map pipeline: depth only (no colour attachment), conventional depth (LESS,
-    /// cleared to 1) and a dynamic depth bias.
-    pub shadow_caster: bool,
+    /// A pipeline without a colour attachment, and which depth convention it renders.
+    pub depth_only: Option<DepthOnly>,
+}
+
+/// What a depth-only pipeline renders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthOnly {
+    /// A shadow map: conventional depth (LESS, cleared to 1) with a dynamic depth bias.
+    ShadowCaster,
+    /// The camera's depth before shading (reverse-Z like the forward pass: GREATER, cleared
+    /// to 0), no bias.
+    Prepass,
 }
 
 pub struct Pipeline {
@@ -140,18 +149,19 @@ impl Pipeline {
         let viewport = vk::PipelineViewportStateCreateInfo::default().viewport_count(1).scissor_count(1);
         // Counter-clockwise front faces as in glTF; the viewport is flipped (negative height)
         // so that clip-space +Y is up, which keeps CCW meaning the same as in OpenGL.
+        let shadow_caster = desc.depth_only == Some(DepthOnly::ShadowCaster);
         let rasterization = vk::PipelineRasterizationStateCreateInfo::default()
             .polygon_mode(vk::PolygonMode::FILL)
             .cull_mode(desc.cull_mode)
             .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
-            .depth_bias_enable(desc.shadow_caster)
+            .depth_bias_enable(shadow_caster)
             .line_width(1.0);
         let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
         // Reverse-Z: depth cleared to 0, nearer fragments have larger depth.
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth_format.is_some() && desc.depth_test)
             .depth_write_enable(desc.depth_format.is_some() && desc.depth_test && !desc.blend)
-            .depth_compare_op(if desc.shadow_caster { vk::CompareOp::LESS } else { vk::CompareOp::GREATER });
+            .depth_compare_op(if shadow_caster { vk::CompareOp::LESS } else { vk::CompareOp::GREATER });
         let blend_attachments = [if desc.blend {
             vk::PipelineColorBlendAttachmentState::default()
                 .blend_enable(true)
@@ -165,10 +175,10 @@ impl Pipeline {
         } else {
             vk::PipelineColorBlendAttachmentState::default().color_write_mask(vk::ColorComponentFlags::RGBA)
         }];
-        let color_count = if desc.shadow_caster { 0 } else { 1 };
+        let color_count = if desc.depth_only.is_some() { 0 } else { 1 };
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments[..color_count]);
         let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
-        if desc.shadow_caster {
+        if shadow_caster {
             dynamic_states.push(vk::DynamicState::DEPTH_BIAS);
         }
         if desc.dynamic_cull {

@@ -2,6 +2,7 @@
 //! papers as the shaders, and an analytic ray-cast renderer. Builds without `ash`; tests
 //! compare GPU output against it.
 
+pub mod ambient_occlusion;
 pub mod anisotropy;
 pub mod brdf;
 pub mod dfg;

@@ -66,6 +66,36 @@ pub(crate) fn shadow_plan(
     ShadowPlan::new(lights, settings.shadows, camera, aspect, &bounds, settings.shadow_size, ground)
 }
 
+/// The distance within which geometry occludes: as chosen, or a tenth of the scene's bounding
+/// radius (a scale-free default: glTF scenes range from millimetres to kilometres).
+pub(crate) fn ssao_radius(settings: &FrameSettings, scene: &GpuScene) -> f32 {
+    settings.ssao_radius.unwrap_or_else(|| {
+        let bounds = scene.bounds();
+        if bounds.is_empty() {
+            1.0
+        } else {
+            0.1 * 0.5 * (bounds.max - bounds.min).length()
+        }
+    })
+}
+
+/// What the ambient occlusion of a frame shows, as one number: the camera, the target's size,
+/// the radius and the draws (see `shadows::content_key`).
+pub(crate) fn ssao_key(
+    view_proj: glam::Mat4,
+    extent: ash::vk::Extent2D,
+    radius: f32,
+    scene: &GpuScene,
+    dirty: bool,
+    frame: u64,
+) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let content = super::shadows::content_key(std::iter::once(view_proj), extent.width, scene, dirty, frame);
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (content, extent.height, radius.to_bits()).hash(&mut h);
+    h.finish()
+}
+
 /// The lights' GPU records, each with its first shadow-map layer.
 pub(crate) fn lights(lights: &[Light], shadows: &ShadowPlan) -> Vec<GpuLight> {
     lights

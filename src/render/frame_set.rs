@@ -31,6 +31,7 @@ pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
             (si::BINDING_SCENE_COLOR, sampled, fragment),
             (si::BINDING_SHADOW_MAPS, sampled, fragment),
             (si::BINDING_SHADOWS, storage, fragment),
+            (si::BINDING_AMBIENT_OCCLUSION, sampled, fragment),
         ],
         "frame set layout",
     )
@@ -53,6 +54,10 @@ pub(crate) struct FrameSetData<'a> {
     pub shadow_maps: &'a Image,
     pub shadow_sampler: &'a crate::gpu::sampler::Sampler,
     pub shadows: (u64, u64),
+    /// The screen-space ambient occlusion (or a placeholder the shaders do not read), sampled
+    /// at each pixel.
+    pub ambient_occlusion: &'a Image,
+    pub ambient_occlusion_sampler: &'a crate::gpu::sampler::Sampler,
 }
 
 pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData<'_>) {
@@ -112,6 +117,11 @@ pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData
                 sampler: data.shadow_sampler,
             },
             ring(si::BINDING_SHADOWS, data.shadows),
+            DescriptorWrite::SampledImage {
+                binding: si::BINDING_AMBIENT_OCCLUSION,
+                image: data.ambient_occlusion,
+                sampler: data.ambient_occlusion_sampler,
+            },
         ],
     );
 }

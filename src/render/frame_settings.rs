@@ -42,6 +42,12 @@ pub struct FrameSettings {
     /// A contact shadow on a ground plane at the bottom of the scene's bounds, as dark as this
     /// (0–1), cast straight down; the ground is transparent elsewhere. `None`: no ground.
     pub ground: Option<f32>,
+    /// Screen-space ambient occlusion (GTAO) of the environment light, with the material's
+    /// occlusion texture: the smaller of the two dims the diffuse and specular IBL.
+    pub ssao: bool,
+    /// Distance within which geometry occludes, world units; `None`: a tenth of the scene's
+    /// bounding radius.
+    pub ssao_radius: Option<f32>,
 }
 
 /// What one frame shows: the camera, the lights and the per-frame settings.
@@ -67,6 +73,9 @@ pub struct FrameStats {
     /// Shadow-map layers rendered (0 when the maps already showed this frame's lights and
     /// casters).
     pub shadow_layers_rendered: usize,
+    /// Whether the ambient occlusion was computed (false when off, or when the last one still
+    /// showed this frame's camera and draws).
+    pub ssao_computed: bool,
 }
 
 impl Default for FrameSettings {
@@ -87,6 +96,8 @@ impl Default for FrameSettings {
             shadows: true,
             shadow_size: crate::shader_interface::DEFAULT_SHADOW_SIZE,
             ground: None,
+            ssao: true,
+            ssao_radius: None,
         }
     }
 }

@@ -6,6 +6,7 @@ use std::sync::Arc;
 use ash::vk;
 
 use crate::gpu::{Device, Image, ImageDesc, Result};
+use crate::render::passes::ambient_occlusion::AoTargets;
 
 pub const HDR_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
 pub const DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
@@ -18,6 +19,9 @@ pub struct FrameTargets {
     /// KHR_materials_transmission: the opaque draws' colour with its mip chain, made the first
     /// time a frame of this size draws a transmissive material.
     pub scene_color: Option<Image>,
+    /// The screen-space ambient occlusion's depth pre-pass and visibility, made the first time
+    /// a frame of this size computes it.
+    pub ambient_occlusion: Option<AoTargets>,
     pub samples: vk::SampleCountFlags,
 }
 
@@ -45,7 +49,7 @@ impl FrameTargets {
             ),
             "hdr resolve",
         )?;
-        Ok(Self { msaa_color, depth, hdr, scene_color: None, samples })
+        Ok(Self { msaa_color, depth, hdr, scene_color: None, ambient_occlusion: None, samples })
     }
 
     /// The scene colour image (HDR_FORMAT, full mips, sampled and blitted), created on first use.
@@ -58,6 +62,14 @@ impl FrameTargets {
             self.scene_color = Some(Image::new(device, desc, "scene colour")?);
         }
         Ok(self.scene_color.as_ref().expect("created above"))
+    }
+
+    /// The ambient-occlusion images, created on first use.
+    pub fn ensure_ambient_occlusion(&mut self, device: &Arc<Device>) -> Result<&AoTargets> {
+        if self.ambient_occlusion.is_none() {
+            self.ambient_occlusion = Some(AoTargets::new(device, self.hdr.extent())?);
+        }
+        Ok(self.ambient_occlusion.as_ref().expect("created above"))
     }
 
     pub fn matches(&self, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> bool {

@@ -1,5 +1,6 @@
 //! `Renderer`: owns the passes and the frame slots, and draws a `GpuScene` into a
-//! `RenderTarget` the caller owns: deform (skinning/morphs, when the pose changed) →
+//! `RenderTarget` the caller owns: deform (skinning/morphs, when the pose changed) → shadow
+//! maps and the depth pre-pass with ambient occlusion (when what they show changed) →
 //! pbr_forward → tonemap → the caller's overlay (`FrameHooks`), in that fixed order.
 
 pub(crate) mod deform;
@@ -46,6 +47,7 @@ use frame_targets::FrameTargets;
 pub use gpu_scene::GpuScene;
 use gpu_types::GpuInstance;
 pub use handles::{ColorSpace, InstanceHandle, LightHandle, MaterialHandle, MeshHandle, TextureHandle};
+use passes::ambient_occlusion::{AmbientOcclusionPass, AoSettings};
 use passes::draw_plan::DrawPlan;
 use passes::pbr_forward::{clear_value, PbrForwardPass};
 use passes::tonemap::TonemapPass;
@@ -75,6 +77,7 @@ pub struct Renderer {
     /// Per slot: shadow maps replaced while that slot's frame was recorded.
     retired_shadow_maps: Vec<Vec<shadows::ShadowMaps>>,
     shadows: ShadowPass,
+    ambient_occlusion: AmbientOcclusionPass,
     /// KHR_materials_sheen's albedo LUT E(N·V, sheen roughness): independent of the
     /// environment, baked the first time a scene with a sheen material is drawn; a 1×1 zero
     /// LUT is bound until then.
@@ -139,6 +142,7 @@ impl Renderer {
             retired: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
             retired_shadow_maps: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
             shadows: ShadowPass::new(device, &scene_layout)?,
+            ambient_occlusion: AmbientOcclusionPass::new(device)?,
             environment: placeholder_environment.clone(),
             placeholder_environment,
             uploader: SceneUploader {
@@ -311,6 +315,7 @@ impl Renderer {
             // slot comes round again (and then destroyed through the deletion queue).
             let old = self.targets.replace(FrameTargets::new(&self.device, target.extent, samples)?);
             self.retired[slot_index].extend(old);
+            self.ambient_occlusion.invalidate();
         }
         scene.begin_frame(slot_index);
         if self.sheen_lut.is_none() && scene.uses_features(si::MATERIAL_FEATURE_SHEEN) {
@@ -333,10 +338,17 @@ impl Renderer {
         let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
         let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
         let targets = self.targets.as_mut().expect("frame targets were created above");
-        let scene_color = match plan.transmissive_from {
-            Some(_) => Some(targets.ensure_scene_color(&self.device)?),
-            None => None,
-        };
+        if plan.transmissive_from.is_some() {
+            targets.ensure_scene_color(&self.device)?;
+        }
+        // The occlusion dims only the environment light (and shows in its debug view).
+        let ssao = settings.ssao
+            && (self.environment.enabled || settings.debug_view == crate::settings::DebugView::AmbientOcclusion);
+        if ssao {
+            targets.ensure_ambient_occlusion(&self.device)?;
+        }
+        let scene_color = targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some());
+        let ao_targets = targets.ambient_occlusion.as_ref().filter(|_| ssao);
         // The visible instances' records, written straight into the mapped ring.
         let record_size = std::mem::size_of::<GpuInstance>();
         let (instance_offset, instance_size, destination) = slot.ring.reserve(plan.order.len().max(1) * record_size)?;
@@ -362,6 +374,9 @@ impl Renderer {
                 shadow_maps: self.shadows.image(!shadow_plan.views.is_empty()),
                 shadow_sampler: &self.shadows.sampler,
                 shadows: (shadow_offset, shadow_size),
+                // Not read by pipelines without SSAO.
+                ambient_occlusion: ao_targets.map_or(&self.no_scene_color, |t| &t.visibility),
+                ambient_occlusion_sampler: self.ambient_occlusion.sampler(),
             },
         );
 
@@ -375,10 +390,23 @@ impl Renderer {
         self.deform.record(cmd, slot, &jobs)?;
         let dirty = rows_edited || !jobs.is_empty();
         drop(jobs);
-        let key = shadows::content_key(&shadow_plan, settings.shadow_size, scene, dirty, self.frame_index as u64);
+        let frame = self.frame_index as u64;
+        let layers = shadow_plan.views.iter().map(|v| v.view_proj);
+        let key = shadows::content_key(layers, settings.shadow_size, scene, dirty, frame);
         let shadows_rendered = self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key)?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
+        let mut ssao_computed = false;
+        if let Some(ao) = targets.ambient_occlusion.as_ref().filter(|_| ssao) {
+            let radius = frame_data::ssao_radius(settings, scene);
+            let key = frame_data::ssao_key(view_proj, target.extent, radius, scene, dirty, frame);
+            if self.ambient_occlusion.stale(key) {
+                self.forward.record_depth_prepass(&ctx, &ao.depth, scene, frame_set, &plan)?;
+                let params = AoSettings::new(camera, aspect, target.extent.height, radius);
+                self.ambient_occlusion.record(cmd, &slot.descriptors, ao, &params, key)?;
+                ssao_computed = true;
+            }
+        }
         let clear = clear_value(settings.background, settings.exposure);
         self.forward.record(
             &ctx,
@@ -394,6 +422,7 @@ impl Renderer {
                 ibl: self.environment.enabled,
                 shadows: !shadow_plan.views.is_empty(),
                 ground: shadow_plan.ground.is_some(),
+                ssao,
             },
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;
@@ -402,6 +431,7 @@ impl Renderer {
             objects: plan.order.len(),
             culled: scene.draws.len() - plan.order.len(),
             shadow_layers_rendered: if shadows_rendered { shadow_plan.views.len() } else { 0 },
+            ssao_computed,
         };
         // Material data views show values as authored: no tone curve.
         let tonemap = if settings.debug_view.is_data() { Tonemap::Linear } else { settings.tonemap };

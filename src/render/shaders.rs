@@ -31,6 +31,11 @@ pub const DEFORM_COMP: ShaderSource = ShaderSource { name: "deform.comp", spirv:
 pub const SHADOW_VERT: ShaderSource = ShaderSource { name: "shadow.vert", spirv: spirv::SHADOW_VERT };
 pub const SHADOW_FRAG: ShaderSource = ShaderSource { name: "shadow.frag", spirv: spirv::SHADOW_FRAG };
 
+pub const DEPTH_PREPASS_VERT: ShaderSource =
+    ShaderSource { name: "depth_prepass.vert", spirv: spirv::DEPTH_PREPASS_VERT };
+pub const GTAO_COMP: ShaderSource = ShaderSource { name: "gtao.comp", spirv: spirv::GTAO_COMP };
+pub const GTAO_DENOISE_COMP: ShaderSource = ShaderSource { name: "gtao_denoise.comp", spirv: spirv::GTAO_DENOISE_COMP };
+
 pub const GROUND_FRAG: ShaderSource = ShaderSource { name: "ground.frag", spirv: spirv::GROUND_FRAG };
 
 pub const SKYBOX_VERT: ShaderSource = ShaderSource { name: "skybox.vert", spirv: spirv::SKYBOX_VERT };
@@ -54,4 +59,7 @@ pub const ALL: &[ShaderSource] = &[
     SHADOW_VERT,
     SHADOW_FRAG,
     GROUND_FRAG,
+    DEPTH_PREPASS_VERT,
+    GTAO_COMP,
+    GTAO_DENOISE_COMP,
 ];

@@ -87,6 +87,10 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
     }
     push_if(&mut args, !state.scene_lights_on, "--no-lights".into());
     push_if(&mut args, !s.shadows, "--no-shadows".into());
+    push_if(&mut args, !s.ssao, "--no-ssao".into());
+    if let Some(radius) = s.ssao_radius {
+        args.push(format!("--ssao-radius {radius}"));
+    }
     push_if(
         &mut args,
         s.shadow_size != glint::shader_interface::DEFAULT_SHADOW_SIZE,

@@ -348,6 +348,17 @@ fn shadows_section(ui: &mut egui::Ui, state: &mut ViewState) {
     }
     s.ground = ground.then_some(strength);
     ui.small("Debug view \"Shadows\" tints the cascades: red, green, blue, yellow from near to far.");
+    ui.separator();
+    ui.checkbox(&mut s.ssao, "Ambient occlusion (environment light)");
+    let mut custom = s.ssao_radius.is_some();
+    ui.add_enabled_ui(s.ssao, |ui| {
+        ui.checkbox(&mut custom, "Own occlusion radius");
+        let mut radius = s.ssao_radius.unwrap_or(0.1);
+        if custom {
+            ui.add(Slider::new(&mut radius, 0.001..=10.0).logarithmic(true).text("radius"));
+        }
+        s.ssao_radius = custom.then_some(radius);
+    });
 }
 
 fn image_section(ui: &mut egui::Ui, state: &mut ViewState) {

@@ -1,6 +1,7 @@
 //! The passes the Renderer runs in a fixed order: pbr_forward (with scene_color between its
 //! opaque and transmissive halves when a transmissive material is drawn) → tonemap.
 
+pub mod ambient_occlusion;
 pub mod draw_plan;
 pub mod pbr_forward;
 pub mod scene_color;

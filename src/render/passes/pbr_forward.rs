@@ -12,10 +12,10 @@ use super::draw_plan::{Batch, DrawPlan};
 use super::{flipped_viewport, full_scissor, FrameCtx};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::DescriptorSetLayout;
-use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
+use crate::gpu::pipeline::{DepthOnly, GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
 use crate::gpu::{Device, Image, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
-use crate::render::gpu_scene::GpuScene;
+use crate::render::gpu_scene::{Draw, GpuScene};
 use crate::render::gpu_types::Vertex;
 use crate::render::shaders;
 use crate::render::target::SharedDepth;
@@ -47,13 +47,15 @@ const DEPTH_RESOLVED_FROM: Access = Access {
     layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
 };
 
-/// What a frame draws besides the scene: the skybox, IBL, shadows and the contact-shadow ground.
+/// What a frame draws besides the scene: the skybox, IBL, shadows, the contact-shadow ground
+/// and the screen-space ambient occlusion it reads.
 #[derive(Clone, Copy, Debug)]
 pub struct Extras {
     pub skybox: bool,
     pub ibl: bool,
     pub shadows: bool,
     pub ground: bool,
+    pub ssao: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -66,6 +68,7 @@ struct PipelineKey {
     ground: bool,
     ibl: bool,
     shadows: bool,
+    ssao: bool,
     /// `MATERIAL_FEATURE_*` bits: the material extensions the variant evaluates.
     features: u32,
 }
@@ -73,6 +76,8 @@ struct PipelineKey {
 pub struct PbrForwardPass {
     layout: PipelineLayout,
     pipelines: HashMap<PipelineKey, Pipeline>,
+    /// The depth pre-pass's pipelines, by alpha test.
+    prepass: HashMap<bool, Pipeline>,
     device: Arc<Device>,
 }
 
@@ -106,7 +111,7 @@ impl PbrForwardPass {
             vk::ShaderStageFlags::empty(),
             "pbr_forward layout",
         )?;
-        Ok(Self { layout, pipelines: HashMap::new(), device: device.clone() })
+        Ok(Self { layout, pipelines: HashMap::new(), prepass: HashMap::new(), device: device.clone() })
     }
 
     fn pipeline(&mut self, key: PipelineKey) -> Result<vk::Pipeline> {
@@ -135,9 +140,10 @@ impl PbrForwardPass {
                 (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
                 (si::SPEC_IBL, key.ibl as u32),
                 (si::SPEC_SHADOWS, key.shadows as u32),
+                (si::SPEC_SSAO, key.ssao as u32),
                 (si::SPEC_MATERIAL_FEATURES, key.features),
             ],
-            shadow_caster: false,
+            depth_only: None,
         };
         let name = format!(
             "pbr_forward {:?} x{}{} features {:#x}",
@@ -168,7 +174,7 @@ impl PbrForwardPass {
         extras: Extras,
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let Extras { skybox, ibl, shadows, ground } = extras;
+        let Extras { skybox, ibl, shadows, ground, ssao } = extras;
         let key = PipelineKey {
             samples: targets.samples,
             brdf,
@@ -177,6 +183,7 @@ impl PbrForwardPass {
             ground: false,
             ibl,
             shadows,
+            ssao,
             features: 0,
         };
         // Every (blend, features) variant this frame draws, created before recording starts.
@@ -190,6 +197,10 @@ impl PbrForwardPass {
         }
         let skybox_pipeline = if skybox { Some(self.pipeline(PipelineKey { skybox: true, ..key })?) } else { None };
         let ground_pipeline = if ground { Some(self.pipeline(PipelineKey { ground: true, ..key })?) } else { None };
+        let shaded = |draw: &Draw| {
+            let variant = variants.iter().find(|(v, _)| *v == (draw.blend, draw.features));
+            variant.map(|(_, p)| *p).expect("created above")
+        };
         let device = &self.device;
         let cmd = ctx.cmd;
 
@@ -241,12 +252,12 @@ impl PbrForwardPass {
                 self.bind(cmd, pipeline, frame_set);
                 device.raw.cmd_draw(cmd, 3, 1, 0, 0);
             }
-            self.draw_batches(cmd, scene, plan, &plan.batches[..opaque_end], &variants, frame_set);
+            self.draw_batches(cmd, scene, plan, &plan.batches[..opaque_end], shaded, frame_set);
             if let Some(pipeline) = ground_pipeline {
                 self.bind(cmd, pipeline, frame_set);
                 device.raw.cmd_draw(cmd, 3, 1, 0, 0);
             }
-            self.draw_batches(cmd, scene, plan, &plan.batches[opaque_end..first_half], &variants, frame_set);
+            self.draw_batches(cmd, scene, plan, &plan.batches[opaque_end..first_half], shaded, frame_set);
             device.raw.cmd_end_rendering(cmd);
         }
         if let (Some(first), Some(scene_color)) = (split, scene_color) {
@@ -270,7 +281,7 @@ impl PbrForwardPass {
             // SAFETY: as above.
             unsafe {
                 attachments.begin(device, cmd, ctx.extent, true);
-                self.draw_batches(cmd, scene, plan, &plan.batches[first..], &variants, frame_set);
+                self.draw_batches(cmd, scene, plan, &plan.batches[first..], shaded, frame_set);
                 device.raw.cmd_end_rendering(cmd);
             }
         }
@@ -279,6 +290,70 @@ impl PbrForwardPass {
             barriers.push(shared_barrier(depth, shared_access, depth.final_access));
         }
         image_barriers(device, cmd, &barriers);
+        Ok(())
+    }
+
+    fn prepass_pipeline(&mut self, alpha_test: bool) -> Result<vk::Pipeline> {
+        if let Some(p) = self.prepass.get(&alpha_test) {
+            return Ok(p.raw());
+        }
+        let desc = GraphicsPipelineDesc {
+            vertex: shaders::DEPTH_PREPASS_VERT,
+            fragment: shaders::SHADOW_FRAG,
+            vertex_layout: Some(crate::render::shadows::vertex_layout()),
+            color_format: vk::Format::UNDEFINED,
+            depth_format: Some(DEPTH_FORMAT),
+            samples: vk::SampleCountFlags::TYPE_1,
+            cull_mode: vk::CullModeFlags::BACK,
+            dynamic_cull: true,
+            blend: false,
+            depth_test: true,
+            fragment_specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
+            depth_only: Some(DepthOnly::Prepass),
+        };
+        let name = if alpha_test { "depth pre-pass (alpha test)" } else { "depth pre-pass" };
+        let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, name)?;
+        let raw = pipeline.raw();
+        self.prepass.insert(alpha_test, pipeline);
+        Ok(raw)
+    }
+
+    /// Draws the depth of the plan's opaque and masked draws into `depth` (one sample per
+    /// pixel, the forward pass's viewport and facing), as the ambient occlusion sees the scene.
+    /// Leaves `depth` as a depth attachment.
+    pub fn record_depth_prepass(
+        &mut self,
+        ctx: &FrameCtx<'_>,
+        depth: &Image,
+        scene: &GpuScene,
+        frame_set: vk::DescriptorSet,
+        plan: &DrawPlan,
+    ) -> Result<()> {
+        let opaque = self.prepass_pipeline(false)?;
+        let masked = self.prepass_pipeline(true)?;
+        let (device, cmd) = (&self.device, ctx.cmd);
+        image_barriers(device, cmd, &[ImageBarrier::new(depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT)]);
+        let attachment = vk::RenderingAttachmentInfo::default()
+            .image_view(depth.view())
+            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+            .load_op(vk::AttachmentLoadOp::CLEAR)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 0.0, stencil: 0 } });
+        let rendering = vk::RenderingInfo::default()
+            .render_area(full_scissor(ctx.extent))
+            .layer_count(1)
+            .depth_attachment(&attachment);
+        let opaque_end = plan.first_unopaque(scene);
+        let pick = |draw: &Draw| if draw.alpha_masked { masked } else { opaque };
+        // SAFETY: cmd is recording outside any rendering; everything the draws reference lives
+        // until the frame completes.
+        unsafe {
+            device.raw.cmd_begin_rendering(cmd, &rendering);
+            device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
+            device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
+            self.draw_batches(cmd, scene, plan, &plan.batches[..opaque_end], pick, frame_set);
+            device.raw.cmd_end_rendering(cmd);
+        }
         Ok(())
     }
 
@@ -299,7 +374,7 @@ impl PbrForwardPass {
         );
     }
 
-    /// Records `batches` (a range of `plan.batches`) with the pipelines of `variants`.
+    /// Records `batches` (a range of `plan.batches`), each with the pipeline `pipeline_for` picks.
     ///
     /// # Safety
     /// `cmd` is recording inside the pass's rendering; everything the draws reference lives
@@ -310,7 +385,7 @@ impl PbrForwardPass {
         scene: &GpuScene,
         plan: &DrawPlan,
         batches: &[Batch],
-        variants: &[((bool, u32), vk::Pipeline)],
+        pipeline_for: impl Fn(&Draw) -> vk::Pipeline,
         frame_set: vk::DescriptorSet,
     ) {
         let device = &self.device;
@@ -319,11 +394,7 @@ impl PbrForwardPass {
         let mut bound_material = usize::MAX;
         for batch in batches {
             let draw = &scene.draws[plan.order[batch.first as usize]];
-            let pipeline = variants
-                .iter()
-                .find(|(v, _)| *v == (draw.blend, draw.features))
-                .map(|(_, p)| *p)
-                .expect("created above");
+            let pipeline = pipeline_for(draw);
             if pipeline != bound_pipeline {
                 self.bind(cmd, pipeline, frame_set);
                 bound_pipeline = pipeline;

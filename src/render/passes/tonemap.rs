@@ -51,7 +51,7 @@ impl TonemapPass {
             blend: false,
             depth_test: false,
             fragment_specialization: vec![(si::SPEC_TONEMAP_OPERATOR, op.shader_id())],
-            shadow_caster: false,
+            depth_only: None,
         };
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &format!("tonemap {op:?}"))?;
         let raw = pipeline.raw();

@@ -14,7 +14,7 @@ use ash::vk;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::image::ImageView;
-use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
+use crate::gpu::pipeline::{DepthOnly, GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
 use crate::gpu::{Device, FrameSlot, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::gpu_scene::GpuScene;
 use crate::render::gpu_types::{GpuInstance, GpuShadow};
@@ -129,7 +129,8 @@ pub(crate) struct ShadowPass {
     device: Arc<Device>,
 }
 
-fn vertex_layout() -> VertexLayout {
+/// The vertex attributes depth-only passes read (position, and the alpha test's inputs).
+pub(crate) fn vertex_layout() -> VertexLayout {
     use crate::render::gpu_types::Vertex;
     use std::mem::offset_of;
     VertexLayout {
@@ -220,7 +221,7 @@ impl ShadowPass {
             blend: false,
             depth_test: true,
             fragment_specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
-            shadow_caster: true,
+            depth_only: Some(DepthOnly::ShadowCaster),
         };
         let name = if alpha_test { "shadow caster (alpha test)" } else { "shadow caster" };
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, name)?;
@@ -393,13 +394,20 @@ impl ShadowPass {
     }
 }
 
-/// What the maps show, as one number: the layers' matrices, the map size and every caster's
-/// mesh, material and transform (a pose or a material edit counts through `dirty`).
-pub(crate) fn content_key(plan: &ShadowPlan, size: u32, scene: &GpuScene, dirty: bool, frame: u64) -> u64 {
+/// What a view of the scene shows, as one number: its matrices (the shadow layers', or the
+/// camera's), the target size and every draw's mesh, material and transform (a pose or a
+/// material edit counts through `dirty`).
+pub(crate) fn content_key(
+    matrices: impl Iterator<Item = glam::Mat4>,
+    size: u32,
+    scene: &GpuScene,
+    dirty: bool,
+    frame: u64,
+) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     size.hash(&mut h);
-    for v in &plan.views {
-        for x in v.view_proj.to_cols_array() {
+    for m in matrices {
+        for x in m.to_cols_array() {
             x.to_bits().hash(&mut h);
         }
     }

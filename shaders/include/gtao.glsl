@@ -1,0 +1,58 @@
+#ifndef GTAO_GLSL
+#define GTAO_GLSL
+
+// What both ambient-occlusion passes share: the camera's depth pre-pass (reverse-Z, 0 at
+// infinity) and how a pixel's view-space position is rebuilt from it.
+
+#include "common.glsl"
+
+layout(set = 0, binding = BINDING_AO_DEPTH) uniform sampler2D depth_map;
+
+layout(push_constant) uniform AoParams {
+    mat4 inverse_projection;  // clip → view space
+    // x: radius (world units), y: pixels per world unit at view distance 1 (perspective) or
+    // at any distance (orthographic), z: 1 orthographic, w: fraction of the radius where the
+    // occluders start to fade out
+    vec4 params;
+} ao;
+
+bool orthographic() { return ao.params.z > 0.5; }
+
+// The view-space point at image position `at` (pixel centres at +0.5) and `depth`. Row 0 is
+// the top of the image (the forward pass's viewport is flipped: NDC +Y up).
+vec3 view_position_at(vec2 at, float depth, vec2 size) {
+    vec2 ndc = vec2(at.x / size.x * 2.0 - 1.0, 1.0 - at.y / size.y * 2.0);
+    vec4 v = ao.inverse_projection * vec4(ndc, depth, 1.0);
+    return v.xyz / v.w;
+}
+
+// The view-space point a pixel (its centre) shows at `depth`.
+vec3 view_position(ivec2 pixel, float depth, vec2 size) {
+    return view_position_at(vec2(pixel) + 0.5, depth, size);
+}
+
+float depth_at(ivec2 pixel) {
+    return texelFetch(depth_map, pixel, 0).r;
+}
+
+// The depth interpolated bilinearly at image position `at` (four texels gathered: depth formats
+// need not filter). Reverse-Z depth is proportional to 1/z, which is affine in image space over
+// a plane, so that an interpolated sample lies exactly on the plane. 0 (background) when any of
+// the four is background.
+float depth_between(vec2 at, vec2 size) {
+    vec4 d = textureGather(depth_map, at / size, 0);  // (0,1), (1,1), (1,0), (0,0)
+    if (min(min(d.x, d.y), min(d.z, d.w)) <= 0.0) {
+        return 0.0;
+    }
+    vec2 f = fract(at - 0.5);
+    return mix(mix(d.w, d.z, f.x), mix(d.x, d.y, f.x), f.y);
+}
+
+// Spatial noise repeating every 4×4 pixels (a Bayer matrix, 0..15), so that a 4×4 box sees
+// each of its values once.
+uint bayer4(ivec2 pixel) {
+    const uint m[16] = uint[16](0u, 8u, 2u, 10u, 12u, 4u, 14u, 6u, 3u, 11u, 1u, 9u, 15u, 7u, 13u, 5u);
+    return m[(pixel.y & 3) * 4 + (pixel.x & 3)];
+}
+
+#endif

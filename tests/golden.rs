@@ -20,6 +20,13 @@ struct Case {
     args: &'static [&'static str],
 }
 
+// Re-blessed when screen-space ambient occlusion became the default, each with its fidelity
+// score against Cycles without → with it (dB, lower is closer): TextureSettingsTest −18.66 →
+// −19.02, TextureCoordinateTest −24.76 → −27.41, AlphaBlendModeTest −13.41 → −13.34,
+// VertexColorTest −25.89 → −28.20, OrientationTest −18.11 → −18.09, NormalTangentTest −18.06 →
+// −18.06, ClearCoatTest −11.35 → −11.45, SheenCloth −16.23 → −18.22, TransmissionTest −15.45 →
+// −15.51, AttenuationTest −20.45 → −20.46, AnisotropyStrengthTest −14.59 → −14.60; the others
+// stayed within their limits. The figures in the comments below are those at first blessing.
 const CASES: &[Case] = &[
     Case {
         name: "texture_settings",

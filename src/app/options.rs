@@ -225,13 +225,11 @@ pub struct FrameOptions {
     #[arg(long, value_name = "F", default_value_t = 0.8, value_parser = parse_unit)]
     pub ground_strength: f32,
 
-    /// No screen-space ambient occlusion of the environment light (on by default; the
-    /// material's occlusion texture still applies)
+    /// No screen-space ambient occlusion of the environment light (the occlusion texture stays)
     #[arg(long)]
     pub no_ssao: bool,
 
-    /// Distance within which geometry occludes the environment light, scene units [default:
-    /// a tenth of the scene's bounding radius]
+    /// Distance within which geometry occludes, scene units [default: scene radius / 10]
     #[arg(long, value_name = "R", value_parser = parse_positive)]
     pub ssao_radius: Option<f32>,
 
@@ -239,6 +237,11 @@ pub struct FrameOptions {
     #[arg(long, value_name = "N", default_value_t = glint::shader_interface::DEFAULT_SHADOW_SIZE,
           value_parser = clap::value_parser!(u32).range(64..=8192))]
     pub shadow_size: u32,
+
+    /// The scene's own punctual light number N (from 0, in the order `glint info` lists them)
+    /// casts no shadow (repeatable)
+    #[arg(long, value_name = "N")]
+    pub no_shadow_light: Vec<usize>,
 
     /// Add a light (repeatable): `dir:X,Y,Z:LUX` is a white directional light travelling along
     /// X,Y,Z; `point:X,Y,Z:CANDELA` a white point light at X,Y,Z; a final `:noshadow` makes it

@@ -68,6 +68,14 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     // Everything that needs the CPU scene is decided before the upload consumes it.
     let camera = camera_for(&scene, options)?;
     let mut lights = if options.no_lights { Vec::new() } else { scene.lights.clone() };
+    for &i in &options.no_shadow_light {
+        match lights.get_mut(i) {
+            Some(light) => light.casts_shadows = false,
+            None => {
+                log::warn!("--no-shadow-light {i}: the scene has {} lights of its own; ignored", scene.lights.len())
+            }
+        }
+    }
     lights.extend(options.light.iter().copied());
     if lights.is_empty() && !options.no_lights && environment_image.is_none() {
         log::info!("the scene has no lights; adding the default key and fill lights");

@@ -3,7 +3,7 @@
 use anyhow::Result;
 use clap::Args;
 
-use super::frames::render_frames;
+use super::frames::{render_frames, PerFrame};
 use crate::app::options::{FrameOptions, SceneArg};
 use crate::app::setup;
 use crate::app::stats::ProcessClock;
@@ -26,6 +26,11 @@ pub struct BenchArgs {
     /// rendered once for a still scene)
     #[arg(long)]
     pub shadow_refresh: bool,
+
+    /// Compute the ambient occlusion every frame, as if the camera moved (it is otherwise
+    /// computed once for a still view)
+    #[arg(long)]
+    pub ssao_refresh: bool,
 
     /// Instead of SCENE, a generated 8,385-vertex sphere with this many morph targets,
     /// all weights animated
@@ -55,8 +60,13 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     let mut session = setup::start_with(args.scene.scene.as_deref(), &args.frame, start)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
-    let (stats, gpu_ms) =
-        render_frames(&mut session, &target, args.frames, clock, (args.animate, args.shadow_refresh))?;
+    let (stats, gpu_ms) = render_frames(
+        &mut session,
+        &target,
+        args.frames,
+        clock,
+        PerFrame { animate: args.animate, shadows: args.shadow_refresh, ssao: args.ssao_refresh },
+    )?;
     let min = gpu_ms.iter().copied().fold(f64::INFINITY, f64::min);
     let max = gpu_ms.iter().copied().fold(0.0, f64::max);
     println!(
@@ -80,6 +90,14 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     );
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
     println!("  {:<22}{:>10}", "shadow layers", session.renderer.frame_stats().shadow_layers_rendered);
+    let ssao = if !session.settings.ssao {
+        "off"
+    } else if session.renderer.frame_stats().ssao_computed {
+        "computed"
+    } else {
+        "cached"
+    };
+    println!("  {:<22}{:>10}  (last frame)", "ambient occlusion", ssao);
     println!(
         "  {:<22}{:>10} ({} objects drawn, {} culled)",
         "draw calls", stats.draw_calls, stats.objects, stats.culled

@@ -7,28 +7,40 @@ use crate::app::setup::{ms_since, Session};
 use crate::app::stats::{median, peak_rss_mb, ProcessClock, Stats};
 use glint::OffscreenTarget;
 
-/// Renders `frames` frames into `target`, each waited for, and returns the timings. With
-/// `animate`, each frame first poses the session's animation 1/60 s further on; with
-/// `refresh_shadows` every frame renders its shadow maps again (to time them).
+/// What changes before each frame `render_frames` draws.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PerFrame {
+    /// Pose the session's animation 1/60 s further on.
+    pub animate: bool,
+    /// Render the shadow maps again (to time them).
+    pub shadows: bool,
+    /// Compute the ambient occlusion again (to time it).
+    pub ssao: bool,
+}
+
+/// Renders `frames` frames into `target`, each waited for, and returns the timings.
 pub fn render_frames(
     session: &mut Session,
     target: &OffscreenTarget,
     frames: u32,
     clock: &ProcessClock,
-    (animate, refresh_shadows): (bool, bool),
+    each: PerFrame,
 ) -> Result<(Stats, Vec<f64>)> {
     let mut cpu_ms = Vec::new();
     let mut gpu_ms = Vec::new();
     let mut pose_ms = Vec::new();
     let mut first_frame_ms = 0.0;
     for i in 0..frames.max(1) {
-        if let (true, Some(animation)) = (animate, session.animation) {
+        if let (true, Some(animation)) = (each.animate, session.animation) {
             let start = Instant::now();
             session.scene.pose(Some((animation, i as f32 / 60.0)));
             pose_ms.push(ms_since(start));
         }
-        if refresh_shadows {
+        if each.shadows {
             session.renderer.invalidate_shadows();
+        }
+        if each.ssao {
+            session.renderer.invalidate_ambient_occlusion();
         }
         let start = Instant::now();
         session.renderer.render(

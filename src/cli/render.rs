@@ -36,7 +36,7 @@ pub fn run(args: RenderArgs, clock: &ProcessClock) -> Result<()> {
     let mut session = setup::start(args.scene.scene.as_deref(), &args.frame)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
-    let (stats, _) = render_frames(&mut session, &target, args.frames, clock, (false, false))?;
+    let (stats, _) = render_frames(&mut session, &target, args.frames, clock, Default::default())?;
 
     match output.format {
         OutputFormat::Png => {

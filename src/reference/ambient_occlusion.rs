@@ -116,7 +116,7 @@ mod tests {
         let objects = floor_and_wall();
         for distance in [0.01, 0.1, 0.25, 0.5, 0.75, 0.99, 1.5] {
             let p = DVec3::new(0.3, 0.0, -1.0 + distance);
-            let cast = visibility(&objects, p, DVec3::Y, 1.0, 1.0, 96);
+            let cast = visibility(&objects, p, DVec3::Y, 1.0, 1.0, 400);
             let exact = floor_by_wall(distance, 1.0);
             assert!((cast - exact).abs() < 2e-3, "d = {distance}: ray cast {cast}, closed form {exact}");
         }

@@ -6,6 +6,7 @@
 pub(crate) mod deform;
 pub mod environment;
 mod frame_data;
+mod frame_queries;
 mod frame_set;
 pub mod frame_settings;
 pub(crate) mod frame_targets;
@@ -480,40 +481,6 @@ impl Renderer {
         let cmd = slot.commands.end()?;
         slot.submitted = self.device.submit(&[cmd], waits, signals)?;
         Ok(slot.submitted)
-    }
-
-    /// Makes the next frame render its shadow maps again, whatever changed (for a caller that
-    /// edits what Glint cannot see, and for benchmarks).
-    pub fn invalidate_shadows(&mut self) {
-        self.shadows.invalidate();
-    }
-
-    /// Draw calls and culled draws of the last frame recorded.
-    pub fn frame_stats(&self) -> FrameStats {
-        self.last_frame
-    }
-
-    /// CPU time of recording the last frame, ms: culling, batching, per-frame constants and
-    /// command recording, without waiting for the GPU or submitting.
-    pub fn last_record_ms(&self) -> f64 {
-        self.last_record_ms
-    }
-
-    /// GPU times (ms) of the frames that completed since the last call, without waiting.
-    pub fn take_gpu_times(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.gpu_times_ms)
-    }
-
-    /// Waits for every frame in flight and returns the GPU time of each completed frame since
-    /// the last call, in submission order.
-    pub fn finish(&mut self) -> Result<Vec<f64>> {
-        let start = self.frame_index;
-        for i in 0..FRAMES_IN_FLIGHT {
-            let slot = &mut self.slots[(start + i) % FRAMES_IN_FLIGHT];
-            slot.finish(&self.device)?;
-            self.gpu_times_ms.extend(slot.last_gpu_ms.take());
-        }
-        Ok(std::mem::take(&mut self.gpu_times_ms))
     }
 }
 

@@ -86,6 +86,11 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
         args.push(format!("--animation {index} --time {time}"));
     }
     push_if(&mut args, !state.scene_lights_on, "--no-lights".into());
+    if state.scene_lights_on {
+        for (i, _) in state.scene_light_shadows.iter().enumerate().filter(|(_, casts)| !**casts) {
+            args.push(format!("--no-shadow-light {i}"));
+        }
+    }
     push_if(&mut args, !s.shadows, "--no-shadows".into());
     push_if(&mut args, !s.ssao, "--no-ssao".into());
     if let Some(radius) = s.ssao_radius {

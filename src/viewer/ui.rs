@@ -27,6 +27,8 @@ pub struct ViewState {
     pub skybox_blur: f32,
     pub environment_name: String,
     pub scene_lights_on: bool,
+    /// Per light of the scene's own: whether it casts shadows (missing entries do).
+    pub scene_light_shadows: Vec<bool>,
     /// Lights from --light or the default rig: (light, enabled).
     pub added_lights: Vec<(Light, bool)>,
     pub show_ui: bool,
@@ -113,6 +115,7 @@ impl ViewState {
             settings,
             environment_name,
             scene_lights_on: true,
+            scene_light_shadows: Vec::new(),
             added_lights: added_lights.into_iter().map(|l| (l, true)).collect(),
             show_ui: true,
             status: None,
@@ -124,6 +127,12 @@ impl ViewState {
         }
     }
 
+    /// A dropped file starts with its own materials, every one of its lights casting.
+    pub fn scene_replaced(&mut self) {
+        self.variant = None;
+        self.scene_light_shadows.clear();
+    }
+
     /// The settings of the next frame.
     pub fn frame_settings(&self) -> FrameSettings {
         FrameSettings { skybox: self.skybox_on.then_some(self.skybox_blur), ..self.settings.clone() }
@@ -131,7 +140,12 @@ impl ViewState {
 
     /// The lights of the next frame.
     pub fn lights(&self, scene_lights: &[Light]) -> Vec<Light> {
-        let scene = scene_lights.iter().filter(|_| self.scene_lights_on).copied();
+        let shadows = |i: usize| self.scene_light_shadows.get(i).copied().unwrap_or(true);
+        let scene = scene_lights
+            .iter()
+            .enumerate()
+            .filter(|_| self.scene_lights_on)
+            .map(|(i, l)| Light { casts_shadows: l.casts_shadows && shadows(i), ..*l });
         scene.chain(self.added_lights.iter().filter(|(_, on)| *on).map(|(l, _)| *l)).collect()
     }
 
@@ -275,6 +289,12 @@ fn environment_section(ui: &mut egui::Ui, state: &mut ViewState, actions: &mut V
 
 fn lights_section(ui: &mut egui::Ui, state: &mut ViewState, scene: &SceneSummary<'_>) {
     ui.checkbox(&mut state.scene_lights_on, format!("Scene lights ({})", scene.scene_lights));
+    state.scene_light_shadows.resize(scene.scene_lights.max(state.scene_light_shadows.len()), true);
+    ui.add_enabled_ui(state.scene_lights_on, |ui| {
+        for i in 0..scene.scene_lights {
+            ui.checkbox(&mut state.scene_light_shadows[i], format!("Scene light {} casts shadows", i + 1));
+        }
+    });
     let mut remove = None;
     for (i, (light, on)) in state.added_lights.iter_mut().enumerate() {
         ui.separator();

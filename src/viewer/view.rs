@@ -109,6 +109,7 @@ impl View {
         state.show_ui = !args.hide_ui;
         // start_with has drawn the scene with --variant already (and refused a bad one).
         state.variant = options.variant.as_deref().and_then(|wanted| variants.find(wanted));
+        state.scene_light_shadows = (0..scene_lights.len()).map(|i| !options.no_shadow_light.contains(&i)).collect();
         state.supported_msaa = [1, 2, 4, 8].into_iter().filter(|&m| renderer.supported_sample_count(m) == m).collect();
         let scene = LoadedScene {
             name: session.scene_name,
@@ -230,7 +231,7 @@ impl View {
     fn apply_load(&mut self, result: Result<Loaded, String>, ms: f64) {
         match result {
             Ok(Loaded::Scene(scene)) => {
-                self.state.variant = None; // a dropped file starts with its own materials
+                self.state.scene_replaced();
                 let aspect = self.viewport().x / self.viewport().y.max(1.0);
                 let camera = scene
                     .cameras

@@ -12,7 +12,7 @@ use super::draw_plan::{Batch, DrawPlan};
 use super::{flipped_viewport, full_scissor, FrameCtx};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::DescriptorSetLayout;
-use crate::gpu::pipeline::{DepthOnly, GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
+use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
 use crate::gpu::{Device, Image, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::{Draw, GpuScene};
@@ -21,6 +21,8 @@ use crate::render::shaders;
 use crate::render::target::SharedDepth;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
+
+mod depth_prepass;
 
 /// A depth resolve target: resolves run in the colour-attachment-output stage with colour
 /// attachment accesses (Vulkan 1.3 §8.9, "Multisample Resolve Operations").
@@ -290,70 +292,6 @@ impl PbrForwardPass {
             barriers.push(shared_barrier(depth, shared_access, depth.final_access));
         }
         image_barriers(device, cmd, &barriers);
-        Ok(())
-    }
-
-    fn prepass_pipeline(&mut self, alpha_test: bool) -> Result<vk::Pipeline> {
-        if let Some(p) = self.prepass.get(&alpha_test) {
-            return Ok(p.raw());
-        }
-        let desc = GraphicsPipelineDesc {
-            vertex: shaders::DEPTH_PREPASS_VERT,
-            fragment: shaders::SHADOW_FRAG,
-            vertex_layout: Some(crate::render::shadows::vertex_layout()),
-            color_format: vk::Format::UNDEFINED,
-            depth_format: Some(DEPTH_FORMAT),
-            samples: vk::SampleCountFlags::TYPE_1,
-            cull_mode: vk::CullModeFlags::BACK,
-            dynamic_cull: true,
-            blend: false,
-            depth_test: true,
-            fragment_specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
-            depth_only: Some(DepthOnly::Prepass),
-        };
-        let name = if alpha_test { "depth pre-pass (alpha test)" } else { "depth pre-pass" };
-        let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, name)?;
-        let raw = pipeline.raw();
-        self.prepass.insert(alpha_test, pipeline);
-        Ok(raw)
-    }
-
-    /// Draws the depth of the plan's opaque and masked draws into `depth` (one sample per
-    /// pixel, the forward pass's viewport and facing), as the ambient occlusion sees the scene.
-    /// Leaves `depth` as a depth attachment.
-    pub fn record_depth_prepass(
-        &mut self,
-        ctx: &FrameCtx<'_>,
-        depth: &Image,
-        scene: &GpuScene,
-        frame_set: vk::DescriptorSet,
-        plan: &DrawPlan,
-    ) -> Result<()> {
-        let opaque = self.prepass_pipeline(false)?;
-        let masked = self.prepass_pipeline(true)?;
-        let (device, cmd) = (&self.device, ctx.cmd);
-        image_barriers(device, cmd, &[ImageBarrier::new(depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT)]);
-        let attachment = vk::RenderingAttachmentInfo::default()
-            .image_view(depth.view())
-            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::CLEAR)
-            .store_op(vk::AttachmentStoreOp::STORE)
-            .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 0.0, stencil: 0 } });
-        let rendering = vk::RenderingInfo::default()
-            .render_area(full_scissor(ctx.extent))
-            .layer_count(1)
-            .depth_attachment(&attachment);
-        let opaque_end = plan.first_unopaque(scene);
-        let pick = |draw: &Draw| if draw.alpha_masked { masked } else { opaque };
-        // SAFETY: cmd is recording outside any rendering; everything the draws reference lives
-        // until the frame completes.
-        unsafe {
-            device.raw.cmd_begin_rendering(cmd, &rendering);
-            device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
-            device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
-            self.draw_batches(cmd, scene, plan, &plan.batches[..opaque_end], pick, frame_set);
-            device.raw.cmd_end_rendering(cmd);
-        }
         Ok(())
     }
 

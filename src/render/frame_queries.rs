@@ -1,0 +1,48 @@
+//! What a caller asks the `Renderer` between frames: the last frame's statistics and timings,
+//! waiting for the frames in flight, and forcing cached work (shadow maps, ambient occlusion)
+//! to be done again.
+
+use super::{FrameStats, Renderer};
+use crate::gpu::{Result, FRAMES_IN_FLIGHT};
+
+impl Renderer {
+    /// Makes the next frame render its shadow maps again, whatever changed (for a caller that
+    /// edits what Glint cannot see, and for benchmarks).
+    pub fn invalidate_shadows(&mut self) {
+        self.shadows.invalidate();
+    }
+
+    /// Makes the next frame compute its ambient occlusion again, whatever changed (for
+    /// benchmarks, and a caller that edits what Glint cannot see).
+    pub fn invalidate_ambient_occlusion(&mut self) {
+        self.ambient_occlusion.invalidate();
+    }
+
+    /// Draw calls and culled draws of the last frame recorded.
+    pub fn frame_stats(&self) -> FrameStats {
+        self.last_frame
+    }
+
+    /// CPU time of recording the last frame, ms: culling, batching, per-frame constants and
+    /// command recording, without waiting for the GPU or submitting.
+    pub fn last_record_ms(&self) -> f64 {
+        self.last_record_ms
+    }
+
+    /// GPU times (ms) of the frames that completed since the last call, without waiting.
+    pub fn take_gpu_times(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.gpu_times_ms)
+    }
+
+    /// Waits for every frame in flight and returns the GPU time of each completed frame since
+    /// the last call, in submission order.
+    pub fn finish(&mut self) -> Result<Vec<f64>> {
+        let start = self.frame_index;
+        for i in 0..FRAMES_IN_FLIGHT {
+            let slot = &mut self.slots[(start + i) % FRAMES_IN_FLIGHT];
+            slot.finish(&self.device)?;
+            self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+        }
+        Ok(std::mem::take(&mut self.gpu_times_ms))
+    }
+}

@@ -205,12 +205,10 @@ pub const DEBUG_VIEW_SHADOWS: u32 = 15;
 /// 0 occluded; data, no lighting).
 pub const DEBUG_VIEW_AMBIENT_OCCLUSION: u32 = 16;
 
-/// Ambient-occlusion passes (compute, `shaders/gtao.comp` and `shaders/gtao_denoise.comp`): the
-/// camera's depth pre-pass (sampled), the raw visibility (sampled by the denoiser) and the
-/// pass's output (storage).
+/// Ambient-occlusion passes (full-screen, `shaders/gtao.frag` and `shaders/gtao_denoise.frag`):
+/// the camera's depth pre-pass and the raw visibility (read by the denoiser).
 pub const BINDING_AO_DEPTH: u32 = 0;
 pub const BINDING_AO_INPUT: u32 = 1;
-pub const BINDING_AO_OUTPUT: u32 = 2;
 /// GTAO slices per pixel, and depth samples per slice side.
 pub const SSAO_SLICES: u32 = 1;
 pub const SSAO_STEPS: u32 = 12;
@@ -277,7 +275,6 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("DEBUG_VIEW_AMBIENT_OCCLUSION", DEBUG_VIEW_AMBIENT_OCCLUSION),
     ("BINDING_AO_DEPTH", BINDING_AO_DEPTH),
     ("BINDING_AO_INPUT", BINDING_AO_INPUT),
-    ("BINDING_AO_OUTPUT", BINDING_AO_OUTPUT),
     ("SSAO_SLICES", SSAO_SLICES),
     ("SSAO_STEPS", SSAO_STEPS),
     ("SHADOW_NONE", SHADOW_NONE),

@@ -1,7 +1,7 @@
 #ifndef GTAO_GLSL
 #define GTAO_GLSL
 
-// What both ambient-occlusion passes share: the camera's depth pre-pass (reverse-Z, 0 at
+// What both ambient-occlusion passes (full-screen fragment passes) share: the camera's depth pre-pass (reverse-Z, 0 at
 // infinity) and how a pixel's view-space position is rebuilt from it.
 
 #include "common.glsl"

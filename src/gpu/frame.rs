@@ -44,8 +44,6 @@ impl FrameSlot {
                     (vk::DescriptorType::UNIFORM_BUFFER, 64),
                     (vk::DescriptorType::STORAGE_BUFFER, 1536),
                     (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 64),
-                    // The ambient-occlusion passes' outputs.
-                    (vk::DescriptorType::STORAGE_IMAGE, 8),
                 ],
                 &format!("{name} descriptors"),
             )?,

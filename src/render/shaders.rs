@@ -33,8 +33,8 @@ pub const SHADOW_FRAG: ShaderSource = ShaderSource { name: "shadow.frag", spirv:
 
 pub const DEPTH_PREPASS_VERT: ShaderSource =
     ShaderSource { name: "depth_prepass.vert", spirv: spirv::DEPTH_PREPASS_VERT };
-pub const GTAO_COMP: ShaderSource = ShaderSource { name: "gtao.comp", spirv: spirv::GTAO_COMP };
-pub const GTAO_DENOISE_COMP: ShaderSource = ShaderSource { name: "gtao_denoise.comp", spirv: spirv::GTAO_DENOISE_COMP };
+pub const GTAO_FRAG: ShaderSource = ShaderSource { name: "gtao.frag", spirv: spirv::GTAO_FRAG };
+pub const GTAO_DENOISE_FRAG: ShaderSource = ShaderSource { name: "gtao_denoise.frag", spirv: spirv::GTAO_DENOISE_FRAG };
 
 pub const GROUND_FRAG: ShaderSource = ShaderSource { name: "ground.frag", spirv: spirv::GROUND_FRAG };
 
@@ -60,6 +60,6 @@ pub const ALL: &[ShaderSource] = &[
     SHADOW_FRAG,
     GROUND_FRAG,
     DEPTH_PREPASS_VERT,
-    GTAO_COMP,
-    GTAO_DENOISE_COMP,
+    GTAO_FRAG,
+    GTAO_DENOISE_FRAG,
 ];

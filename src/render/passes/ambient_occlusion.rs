@@ -1,6 +1,7 @@
 //! Screen-space ambient occlusion of the environment light: the camera's depth pre-pass (drawn
 //! by the forward pass, `PbrForwardPass::record_depth_prepass`), then GTAO over it
-//! (`shaders/gtao.comp`) and a depth-aware 4×4 denoise (`shaders/gtao_denoise.comp`) into one
+//! (`shaders/gtao.frag`) and a depth-aware 4×4 denoise (`shaders/gtao_denoise.frag`), both
+//! full-screen fragment passes, into one
 //! visibility per pixel that opaque draws multiply into their IBL. Recomputed only when the
 //! camera, the target or what the draws show changed.
 
@@ -9,17 +10,17 @@ use std::sync::Arc;
 use ash::vk;
 use glam::Mat4;
 
+use super::full_scissor;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
-use crate::gpu::image::ImageView;
-use crate::gpu::pipeline::{Pipeline, PipelineLayout};
+use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout};
 use crate::gpu::{Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::frame_targets::DEPTH_FORMAT;
 use crate::render::shaders;
 use crate::scene::Camera;
 use crate::shader_interface as si;
 
-/// GTAO's output per pixel: its visibility integral and the open one (a basic storage format).
+/// GTAO's output per pixel: its visibility integral and the open one.
 const RAW_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
 /// The denoised visibility.
 const VISIBILITY_FORMAT: vk::Format = vk::Format::R32_SFLOAT;
@@ -31,10 +32,8 @@ pub(crate) struct AoTargets {
     /// The depth pre-pass: one sample per pixel, reverse-Z like the forward pass.
     pub depth: Image,
     raw: Image,
-    raw_storage: ImageView,
     /// The denoised visibility the forward pass reads (FRAGMENT_SAMPLED once computed).
     pub visibility: Image,
-    visibility_storage: ImageView,
 }
 
 impl AoTargets {
@@ -46,22 +45,14 @@ impl AoTargets {
                 .usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED),
             "ambient occlusion depth",
         )?;
-        let storage = |format: vk::Format, name: &str| -> Result<(Image, ImageView)> {
-            let usage = vk::ImageUsageFlags::STORAGE | vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_SRC;
-            let image = Image::new(device, ImageDesc::d2(w, h, format).usage(usage), name)?;
-            let view = ImageView::new(
-                device,
-                &image,
-                format,
-                (0, 1),
-                vk::ImageUsageFlags::STORAGE,
-                &format!("{name} storage"),
-            )?;
-            Ok((image, view))
-        };
-        let (raw, raw_storage) = storage(RAW_FORMAT, "raw ambient occlusion")?;
-        let (visibility, visibility_storage) = storage(VISIBILITY_FORMAT, "ambient occlusion")?;
-        Ok(Self { depth, raw, raw_storage, visibility, visibility_storage })
+        let usage = vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::SAMPLED;
+        let raw = Image::new(device, ImageDesc::d2(w, h, RAW_FORMAT).usage(usage), "raw ambient occlusion")?;
+        let visibility = Image::new(
+            device,
+            ImageDesc::d2(w, h, VISIBILITY_FORMAT).usage(usage | vk::ImageUsageFlags::TRANSFER_SRC),
+            "ambient occlusion",
+        )?;
+        Ok(Self { depth, raw, visibility })
     }
 }
 
@@ -84,24 +75,45 @@ pub(crate) struct AmbientOcclusionPass {
     device: Arc<Device>,
 }
 
+/// A full-screen pass writing `format`.
+fn fullscreen(
+    device: &Arc<Device>,
+    fragment: crate::gpu::ShaderSource,
+    format: vk::Format,
+    layout: &PipelineLayout,
+    name: &str,
+) -> Result<Pipeline> {
+    let desc = GraphicsPipelineDesc {
+        vertex: shaders::FULLSCREEN_VERT,
+        fragment,
+        vertex_layout: None,
+        color_format: format,
+        depth_format: None,
+        samples: vk::SampleCountFlags::TYPE_1,
+        cull_mode: vk::CullModeFlags::NONE,
+        dynamic_cull: false,
+        blend: false,
+        depth_test: false,
+        fragment_specialization: Vec::new(),
+        depth_only: None,
+    };
+    Pipeline::graphics(device, &desc, layout, name)
+}
+
 impl AmbientOcclusionPass {
     pub fn new(device: &Arc<Device>) -> Result<Self> {
-        let compute = vk::ShaderStageFlags::COMPUTE;
+        let fragment = vk::ShaderStageFlags::FRAGMENT;
         let sampled = vk::DescriptorType::COMBINED_IMAGE_SAMPLER;
         let set_layout = DescriptorSetLayout::new(
             device,
-            &[
-                (si::BINDING_AO_DEPTH, sampled, compute),
-                (si::BINDING_AO_INPUT, sampled, compute),
-                (si::BINDING_AO_OUTPUT, vk::DescriptorType::STORAGE_IMAGE, compute),
-            ],
+            &[(si::BINDING_AO_DEPTH, sampled, fragment), (si::BINDING_AO_INPUT, sampled, fragment)],
             "ambient occlusion set layout",
         )?;
         let size = std::mem::size_of::<AoParams>() as u32;
-        let layout = PipelineLayout::new(device, &[&set_layout], size, compute, "ambient occlusion layout")?;
+        let layout = PipelineLayout::new(device, &[&set_layout], size, fragment, "ambient occlusion layout")?;
         Ok(Self {
-            gtao: Pipeline::compute(device, shaders::GTAO_COMP, &[], &layout, "gtao")?,
-            denoise: Pipeline::compute(device, shaders::GTAO_DENOISE_COMP, &[], &layout, "gtao denoise")?,
+            gtao: fullscreen(device, shaders::GTAO_FRAG, RAW_FORMAT, &layout, "gtao")?,
+            denoise: fullscreen(device, shaders::GTAO_DENOISE_FRAG, VISIBILITY_FORMAT, &layout, "gtao denoise")?,
             // Texel fetches and gathers only (D32 need not support linear filtering).
             sampler: Sampler::new(device, SamplerDesc::nearest_clamp(), "ambient occlusion sampler")?,
             set_layout,
@@ -141,88 +153,78 @@ impl AmbientOcclusionPass {
             device,
             cmd,
             &[
-                ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::COMPUTE_SAMPLED),
-                ImageBarrier::new(&targets.raw, Access::UNDEFINED, Access::COMPUTE_WRITE),
-                ImageBarrier::new(&targets.visibility, Access::UNDEFINED, Access::COMPUTE_WRITE),
+                ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::FRAGMENT_SAMPLED),
+                ImageBarrier::new(&targets.raw, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
+                ImageBarrier::new(&targets.visibility, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
             ],
         );
+        let sampled = |binding, image| DescriptorWrite::SampledImage { binding, image, sampler: &self.sampler };
         let gtao_set = descriptors.allocate(&self.set_layout, "gtao set")?;
+        // The input binding is not read by gtao.frag, but every binding of a set holds a descriptor.
         write_descriptors(
             device,
             gtao_set,
-            &[
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_AO_DEPTH,
-                    image: &targets.depth,
-                    sampler: &self.sampler,
-                },
-                // Not read by gtao.comp, but every binding of a set holds a descriptor.
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_AO_INPUT,
-                    image: &targets.depth,
-                    sampler: &self.sampler,
-                },
-                DescriptorWrite::StorageView { binding: si::BINDING_AO_OUTPUT, view: &targets.raw_storage },
-            ],
+            &[sampled(si::BINDING_AO_DEPTH, &targets.depth), sampled(si::BINDING_AO_INPUT, &targets.depth)],
         );
         let denoise_set = descriptors.allocate(&self.set_layout, "gtao denoise set")?;
         write_descriptors(
             device,
             denoise_set,
-            &[
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_AO_DEPTH,
-                    image: &targets.depth,
-                    sampler: &self.sampler,
-                },
-                DescriptorWrite::SampledImage {
-                    binding: si::BINDING_AO_INPUT,
-                    image: &targets.raw,
-                    sampler: &self.sampler,
-                },
-                DescriptorWrite::StorageView { binding: si::BINDING_AO_OUTPUT, view: &targets.visibility_storage },
-            ],
+            &[sampled(si::BINDING_AO_DEPTH, &targets.depth), sampled(si::BINDING_AO_INPUT, &targets.raw)],
         );
         let extent = targets.visibility.extent();
         let constants = AoParams {
             inverse_projection: params.projection.inverse().to_cols_array_2d(),
             params: [params.radius, params.pixels_per_unit, if params.orthographic { 1.0 } else { 0.0 }, FADE_START],
         };
-        let groups = (extent.width.div_ceil(si::COMPUTE_TILE), extent.height.div_ceil(si::COMPUTE_TILE));
+        let viewport = vk::Viewport {
+            x: 0.0,
+            y: 0.0,
+            width: extent.width as f32,
+            height: extent.height as f32,
+            min_depth: 0.0,
+            max_depth: 1.0,
+        };
         // SAFETY: cmd is recording outside any rendering; the pipelines, sets and images live
         // until the frame completes (the targets are retired per frame slot).
-        unsafe {
-            let dispatch = |pipeline: &Pipeline, set: vk::DescriptorSet| {
-                device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::COMPUTE, pipeline.raw());
-                device.raw.cmd_bind_descriptor_sets(
-                    cmd,
-                    vk::PipelineBindPoint::COMPUTE,
-                    self.layout.raw(),
-                    0,
-                    &[set],
-                    &[],
-                );
-                device.raw.cmd_push_constants(
-                    cmd,
-                    self.layout.raw(),
-                    vk::ShaderStageFlags::COMPUTE,
-                    0,
-                    bytemuck::bytes_of(&constants),
-                );
-                device.raw.cmd_dispatch(cmd, groups.0, groups.1, 1);
-            };
-            dispatch(&self.gtao, gtao_set);
-            image_barriers(
-                device,
+        let draw = |pipeline: &Pipeline, set: vk::DescriptorSet, output: &Image| unsafe {
+            let attachments = [vk::RenderingAttachmentInfo::default()
+                .image_view(output.view())
+                .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+                .load_op(vk::AttachmentLoadOp::DONT_CARE)
+                .store_op(vk::AttachmentStoreOp::STORE)];
+            let rendering = vk::RenderingInfo::default()
+                .render_area(full_scissor(extent))
+                .layer_count(1)
+                .color_attachments(&attachments);
+            device.raw.cmd_begin_rendering(cmd, &rendering);
+            device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw());
+            device.raw.cmd_set_viewport(cmd, 0, &[viewport]);
+            device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(extent)]);
+            device.raw.cmd_bind_descriptor_sets(
                 cmd,
-                &[ImageBarrier::new(&targets.raw, Access::COMPUTE_WRITE, Access::COMPUTE_SAMPLED)],
+                vk::PipelineBindPoint::GRAPHICS,
+                self.layout.raw(),
+                0,
+                &[set],
+                &[],
             );
-            dispatch(&self.denoise, denoise_set);
-        }
+            let bytes = bytemuck::bytes_of(&constants);
+            device.raw.cmd_push_constants(cmd, self.layout.raw(), vk::ShaderStageFlags::FRAGMENT, 0, bytes);
+            device.raw.cmd_draw(cmd, 3, 1, 0, 0);
+            device.raw.cmd_end_rendering(cmd);
+        };
+        draw(&self.gtao, gtao_set, &targets.raw);
         image_barriers(
             device,
             cmd,
-            &[ImageBarrier::new(&targets.visibility, Access::COMPUTE_WRITE, Access::FRAGMENT_SAMPLED)],
+            &[ImageBarrier::new(&targets.raw, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
+        );
+        draw(&self.denoise, denoise_set, &targets.visibility);
+        image_barriers(
+            device,
+            cmd,
+            &[ImageBarrier::new(&targets.visibility, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
         );
         self.rendered = Some(key);
         Ok(())

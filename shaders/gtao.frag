@@ -5,16 +5,16 @@
 // the depth buffer shows along SSAO_SLICES screen-space slices (SSAO_STEPS depth samples per
 // side, within the radius; occluders fade out over its last part). The depth buffer is taken
 // as a height field (occluders infinitely thick), the normal is rebuilt from the depth.
-// The slice angles and sample offsets follow a 4×4 pattern that gtao_denoise.comp averages.
+// The slice angles and sample offsets follow a 4×4 pattern that gtao_denoise.frag averages.
+// A full-screen fragment pass rather than compute: llvmpipe rasterises into its tiles far
+// faster than it launches compute invocations.
 // Depth samples are interpolated (see gtao.glsl), so that a plane at a grazing angle does not
 // occlude itself.
 
 #include "gtao.glsl"
 
-layout(local_size_x = COMPUTE_TILE, local_size_y = COMPUTE_TILE) in;
-
 // x: the slices' visibility integral, y: the same integral with nothing occluding (see the end).
-layout(set = 0, binding = BINDING_AO_OUTPUT, rgba16f) uniform writeonly image2D visibility_out;
+layout(location = 0) out vec4 visibility_out;
 
 const float HALF_PI = 0.5 * PI;
 
@@ -35,14 +35,11 @@ vec3 depth_slope(ivec2 pixel, vec3 p, ivec2 axis, ivec2 size, vec2 fsize) {
 
 void main() {
     ivec2 size = textureSize(depth_map, 0);
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (pixel.x >= size.x || pixel.y >= size.y) {
-        return;
-    }
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec2 fsize = vec2(size);
     float depth = depth_at(pixel);
     if (depth <= 0.0) {
-        imageStore(visibility_out, pixel, vec4(1.0));  // background
+        visibility_out = vec4(1.0);  // background
         return;
     }
     vec3 p = view_position(pixel, depth, fsize);
@@ -58,7 +55,7 @@ void main() {
     float radius = ao.params.x;
     float radius_pixels = radius * ao.params.y / (orthographic() ? 1.0 : -p.z);
     if (radius_pixels < 1.0) {
-        imageStore(visibility_out, pixel, vec4(1.0));  // nothing nearby is a pixel away
+        visibility_out = vec4(1.0);  // nothing nearby is a pixel away
         return;
     }
     radius_pixels = min(radius_pixels, 0.25 * fsize.y);
@@ -128,5 +125,5 @@ void main() {
     // Over all slice angles the open integral is exactly 1, but over a few it is not (the more
     // tilted the surface, the more it varies): the denoiser divides the sums of both over its
     // window, so that an unoccluded surface comes out exactly 1 seen at any angle.
-    imageStore(visibility_out, pixel, vec4(visibility, open, 0.0, 0.0) / float(SSAO_SLICES));
+    visibility_out = vec4(visibility, open, 0.0, 0.0) / float(SSAO_SLICES);
 }

@@ -1,5 +1,5 @@
 #version 450
-// Ambient-occlusion denoise: over the 4×4 box that holds each of gtao.comp's 16 slice patterns
+// Ambient-occlusion denoise: over the 4×4 box that holds each of gtao.frag's 16 slice patterns
 // once, the sum of the slices' visibility over the sum of what it would be unoccluded (a ratio
 // estimator, exactly 1 on an open surface), neighbours at another depth (more than a tenth of
 // the view distance away) weighted down so that occlusion does not bleed across silhouettes.
@@ -7,21 +7,16 @@
 
 #include "gtao.glsl"
 
-layout(local_size_x = COMPUTE_TILE, local_size_y = COMPUTE_TILE) in;
-
 layout(set = 0, binding = BINDING_AO_INPUT) uniform sampler2D raw_visibility;
-layout(set = 0, binding = BINDING_AO_OUTPUT, r32f) uniform writeonly image2D visibility_out;
+layout(location = 0) out float visibility_out;
 
 void main() {
     ivec2 size = textureSize(depth_map, 0);
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (pixel.x >= size.x || pixel.y >= size.y) {
-        return;
-    }
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec2 fsize = vec2(size);
     float depth = depth_at(pixel);
     if (depth <= 0.0) {
-        imageStore(visibility_out, pixel, vec4(1.0));
+        visibility_out = 1.0;
         return;
     }
     float distance_here = length(view_position(pixel, depth, fsize));
@@ -38,5 +33,5 @@ void main() {
             sum += w * texelFetch(raw_visibility, q, 0).rg;
         }
     }
-    imageStore(visibility_out, pixel, vec4(saturate(sum.x / max(sum.y, 1e-6))));
+    visibility_out = saturate(sum.x / max(sum.y, 1e-6));
 }

@@ -52,6 +52,8 @@
 // Every public item is documented; a build fails when one is not.
 #![deny(missing_docs)]
 
+#[cfg(feature = "compare")]
+pub mod compare;
 pub mod gpu;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod reference;

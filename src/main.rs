@@ -38,6 +38,11 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return usage_error(e),
     };
+    // Its exit status is its verdict, and it uses no GPU.
+    let cli = match cli.command {
+        Command::Compare(args) => return cli::compare::run(args),
+        command => Cli { command },
+    };
     let validation = app::device::desc_from_env().validation;
     let result = run(cli, &clock);
     // Every GPU object is gone by now, so validation messages from destruction are counted.
@@ -84,6 +89,9 @@ pub enum Command {
     Bake(cli::bake::BakeArgs),
     /// Describe a glTF file: contents, textures, extensions and import warnings
     Info(cli::info::InfoArgs),
+    /// Compare two images (FLIP, render-fidelity dB, PSNR, largest difference): exit 0 within
+    /// the threshold, 1 over it, 2 when they cannot be compared
+    Compare(cli::compare::CompareArgs),
 }
 
 pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
@@ -93,6 +101,7 @@ pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
         Command::View(args) => viewer::run(args, clock),
         Command::Bake(args) => cli::bake::run(args),
         Command::Info(args) => cli::info::run(args),
+        Command::Compare(_) => unreachable!("compare exits from main with its verdict"),
     }
 }
 

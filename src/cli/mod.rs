@@ -3,6 +3,7 @@
 
 pub mod bake;
 pub mod bench;
+pub mod compare;
 mod frames;
 pub mod info;
 pub mod render;

@@ -1,6 +1,6 @@
 //! `glint render`: one image of a scene to PNG or EXR.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use clap::Args;
@@ -10,7 +10,7 @@ use crate::app::options::{FrameOptions, SceneArg};
 use crate::app::output::{OutputFile, OutputFormat};
 use crate::app::setup;
 use crate::app::stats::ProcessClock;
-use glint::OffscreenTarget;
+use glint::{Camera, OffscreenTarget};
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
@@ -22,6 +22,11 @@ pub struct RenderArgs {
     #[arg(short = 'o', long = "output", value_name = "OUT.png|OUT.exr")]
     pub output: PathBuf,
 
+    /// A turntable: N images around the scene from one load, the camera turned 360/N degrees
+    /// about the vertical through its target between them, written as OUT-000.png, OUT-001.png, …
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=3600))]
+    pub orbit_steps: Option<u32>,
+
     /// Frames to render (the image is the last; --stats reports medians over all)
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub frames: u32,
@@ -31,25 +36,52 @@ pub struct RenderArgs {
 }
 
 pub fn run(args: RenderArgs, clock: &ProcessClock) -> Result<()> {
-    // Check the output before spending time on the render.
-    let output = OutputFile::create(&args.output)?;
+    // Check the outputs before spending time on the render.
+    let outputs = match args.orbit_steps {
+        None => vec![OutputFile::create(&args.output)?],
+        Some(steps) => (0..steps).map(|k| OutputFile::create(&step_path(&args.output, k))).collect::<Result<_>>()?,
+    };
     let mut session = setup::start(args.scene.scene.as_deref(), &args.frame)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
-    let (stats, _) = render_frames(&mut session, &target, args.frames, clock, Default::default())?;
-
-    match output.format {
-        OutputFormat::Png => {
-            let rgba = target.read_back(&session.device)?;
-            output.write_png(width, height, &rgba)?;
+    let first = session.camera;
+    let steps = outputs.len() as u32;
+    for (k, output) in outputs.into_iter().enumerate() {
+        if args.orbit_steps.is_some() {
+            session.camera = turned(&first, &args.frame, k as f32 * 360.0 / steps as f32);
         }
-        OutputFormat::Exr => {
-            let hdr = session.renderer.read_back_hdr()?;
-            output.write_exr(width, height, &hdr)?;
+        let (stats, _) = render_frames(&mut session, &target, args.frames, clock, Default::default())?;
+        match output.format {
+            OutputFormat::Png => {
+                let rgba = target.read_back(&session.device)?;
+                output.write_png(width, height, &rgba)?;
+            }
+            OutputFormat::Exr => {
+                let hdr = session.renderer.read_back_hdr()?;
+                output.write_exr(width, height, &hdr)?;
+            }
         }
-    }
-    if args.frame.stats {
-        println!("{}", stats.to_json());
+        if args.frame.stats {
+            println!("{}", stats.to_json());
+        }
     }
     Ok(())
+}
+
+/// OUT.png → OUT-007.png for step 7.
+fn step_path(output: &Path, k: u32) -> PathBuf {
+    let stem = output.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let extension = output.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
+    output.with_file_name(format!("{stem}-{k:03}.{extension}"))
+}
+
+/// The camera turned by `degrees` about the vertical through its target (+Z towards +X, like
+/// --orbit's θ). With --orbit the step is that orbit at θ + degrees, so that each image is the one
+/// `render --orbit` draws at that angle.
+fn turned(first: &Camera, options: &FrameOptions, degrees: f32) -> Camera {
+    if let (Some((theta, phi, radius)), None, None) = (options.orbit, options.eye, options.camera) {
+        return Camera::orbit(first.target, theta + degrees, phi, radius, first.fov_y);
+    }
+    let offset = glam::Quat::from_rotation_y(degrees.to_radians()) * (first.eye - first.target);
+    Camera { eye: first.target + offset, ..*first }
 }

@@ -92,6 +92,9 @@ pub enum Command {
     /// Compare two images (FLIP, render-fidelity dB, PSNR, largest difference): exit 0 within
     /// the threshold, 1 over it, 2 when they cannot be compared
     Compare(cli::compare::CompareArgs),
+    /// Render a manifest of jobs in one process (optionally compared with expected images),
+    /// sharded for CI, with JSON and JUnit reports
+    Batch(cli::batch::BatchArgs),
 }
 
 pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
@@ -101,6 +104,7 @@ pub fn run(cli: Cli, clock: &ProcessClock) -> Result<()> {
         Command::View(args) => viewer::run(args, clock),
         Command::Bake(args) => cli::bake::run(args),
         Command::Info(args) => cli::info::run(args),
+        Command::Batch(args) => cli::batch::run(args),
         Command::Compare(_) => unreachable!("compare exits from main with its verdict"),
     }
 }

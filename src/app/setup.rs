@@ -66,26 +66,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     let load_ms = ms_since(load_start);
 
     // Everything that needs the CPU scene is decided before the upload consumes it.
-    let camera = camera_for(&scene, options)?;
-    let mut lights = if options.no_lights { Vec::new() } else { scene.lights.clone() };
-    for &i in &options.no_shadow_light {
-        match lights.get_mut(i) {
-            Some(light) => light.casts_shadows = false,
-            None => {
-                log::warn!("--no-shadow-light {i}: the scene has {} lights of its own; ignored", scene.lights.len())
-            }
-        }
-    }
-    lights.extend(options.light.iter().copied());
-    if lights.is_empty() && !options.no_lights && environment_image.is_none() {
-        log::info!("the scene has no lights; adding the default key and fill lights");
-        lights = default_lights(&camera);
-    }
-    let background = match options.background {
-        Some(Background::Transparent) => None,
-        Some(Background::Color(c)) => Some(c),
-        None => scene.background,
-    };
+    let (camera, lights, background) = view_of(&scene, options, environment_image.is_some())?;
 
     let device = Device::new(&start.device)?;
     let renderer = Renderer::new(&device)?;
@@ -113,36 +94,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         log::warn!("{scene_name}: {warning}");
     }
 
-    let msaa = renderer.supported_sample_count(options.msaa);
-    if msaa != options.msaa {
-        log::warn!("--msaa {} is not supported by '{}'; using {msaa}", options.msaa, device.info.name);
-    }
-    let settings = FrameSettings {
-        brdf: options.brdf.into(),
-        tonemap: options.tonemap.into(),
-        exposure: options.exposure,
-        background,
-        msaa,
-        environment_intensity: options.env_intensity,
-        multiscatter: !options.no_multiscatter,
-        environment_rotation_deg: options.env_rotation,
-        debug_view: options.debug_view.into(),
-        frustum_culling: !options.no_culling,
-        instancing: !options.no_instancing,
-        shadows: !options.no_shadows,
-        shadow_size: options.shadow_size,
-        ssao: !options.no_ssao,
-        ssao_radius: options.ssao_radius,
-        ground: ((options.ground || start.ground_by_default) && !options.no_ground)
-            .then_some(options.ground_strength.clamp(0.0, 1.0)),
-        skybox: if options.no_skybox {
-            None
-        } else if options.skybox || options.skybox_blur.is_some() || start.skybox_by_default {
-            Some(options.skybox_blur.unwrap_or(0.0))
-        } else {
-            None
-        },
-    };
+    let settings = settings_for(options, background, &renderer, (start.skybox_by_default, start.ground_by_default));
     if settings.skybox.is_some() && environment_image.is_none() && !start.skybox_by_default {
         log::warn!("--skybox needs an environment (--env); using the background instead");
     }
@@ -163,8 +115,79 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     })
 }
 
+/// What a scene's frame shows, from the options: the camera, the lights (the scene's unless
+/// --no-lights, then every --light; the default key and fill when there are none and no
+/// environment) and the background.
+pub fn view_of(
+    scene: &Scene,
+    options: &FrameOptions,
+    has_environment: bool,
+) -> Result<(Camera, Vec<Light>, Option<glam::Vec3>)> {
+    let camera = camera_for(scene, options)?;
+    let mut lights = if options.no_lights { Vec::new() } else { scene.lights.clone() };
+    for &i in &options.no_shadow_light {
+        match lights.get_mut(i) {
+            Some(light) => light.casts_shadows = false,
+            None => {
+                log::warn!("--no-shadow-light {i}: the scene has {} lights of its own; ignored", scene.lights.len())
+            }
+        }
+    }
+    lights.extend(options.light.iter().copied());
+    if lights.is_empty() && !options.no_lights && !has_environment {
+        log::info!("the scene has no lights; adding the default key and fill lights");
+        lights = default_lights(&camera);
+    }
+    let background = match options.background {
+        Some(Background::Transparent) => None,
+        Some(Background::Color(c)) => Some(c),
+        None => scene.background,
+    };
+    Ok((camera, lights, background))
+}
+
+/// The frame settings the options ask for (an unsupported --msaa falls back, with a warning);
+/// `(skybox, ground)`: whether the command draws them without being asked (`glint view`).
+pub fn settings_for(
+    options: &FrameOptions,
+    background: Option<glam::Vec3>,
+    renderer: &Renderer,
+    (skybox_by_default, ground_by_default): (bool, bool),
+) -> FrameSettings {
+    let msaa = renderer.supported_sample_count(options.msaa);
+    if msaa != options.msaa {
+        log::warn!("--msaa {} is not supported by '{}'; using {msaa}", options.msaa, renderer.device().info.name);
+    }
+    FrameSettings {
+        brdf: options.brdf.into(),
+        tonemap: options.tonemap.into(),
+        exposure: options.exposure,
+        background,
+        msaa,
+        environment_intensity: options.env_intensity,
+        multiscatter: !options.no_multiscatter,
+        environment_rotation_deg: options.env_rotation,
+        debug_view: options.debug_view.into(),
+        frustum_culling: !options.no_culling,
+        instancing: !options.no_instancing,
+        shadows: !options.no_shadows,
+        shadow_size: options.shadow_size,
+        ssao: !options.no_ssao,
+        ssao_radius: options.ssao_radius,
+        ground: ((options.ground || ground_by_default) && !options.no_ground)
+            .then_some(options.ground_strength.clamp(0.0, 1.0)),
+        skybox: if options.no_skybox {
+            None
+        } else if options.skybox || options.skybox_blur.is_some() || skybox_by_default {
+            Some(options.skybox_blur.unwrap_or(0.0))
+        } else {
+            None
+        },
+    }
+}
+
 /// `--animation N|NAME` (default 0), or `None` when the scene has no animations.
-fn select_animation(scene: &Scene, options: &FrameOptions) -> Result<Option<usize>> {
+pub fn select_animation(scene: &Scene, options: &FrameOptions) -> Result<Option<usize>> {
     let names = || scene.animations.iter().map(|a| format!("'{}'", a.name)).collect::<Vec<_>>().join(", ");
     let Some(wanted) = &options.animation else {
         if options.time.is_some() && scene.animations.is_empty() {

@@ -2,6 +2,7 @@
 //! `crate::viewer`; both use `crate::app`).
 
 pub mod bake;
+pub mod batch;
 pub mod bench;
 pub mod compare;
 mod frames;

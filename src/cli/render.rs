@@ -10,7 +10,7 @@ use crate::app::options::{FrameOptions, SceneArg};
 use crate::app::output::{OutputFile, OutputFormat};
 use crate::app::setup;
 use crate::app::stats::ProcessClock;
-use glint::{Camera, OffscreenTarget};
+use glint::{Camera, OffscreenTarget, Renderer};
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
@@ -37,10 +37,7 @@ pub struct RenderArgs {
 
 pub fn run(args: RenderArgs, clock: &ProcessClock) -> Result<()> {
     // Check the outputs before spending time on the render.
-    let outputs = match args.orbit_steps {
-        None => vec![OutputFile::create(&args.output)?],
-        Some(steps) => (0..steps).map(|k| OutputFile::create(&step_path(&args.output, k))).collect::<Result<_>>()?,
-    };
+    let outputs = output_files(&args.output, args.orbit_steps)?;
     let mut session = setup::start(args.scene.scene.as_deref(), &args.frame)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
@@ -51,21 +48,30 @@ pub fn run(args: RenderArgs, clock: &ProcessClock) -> Result<()> {
             session.camera = turned(&first, &args.frame, k as f32 * 360.0 / steps as f32);
         }
         let (stats, _) = render_frames(&mut session, &target, args.frames, clock, Default::default())?;
-        match output.format {
-            OutputFormat::Png => {
-                let rgba = target.read_back(&session.device)?;
-                output.write_png(width, height, &rgba)?;
-            }
-            OutputFormat::Exr => {
-                let hdr = session.renderer.read_back_hdr()?;
-                output.write_exr(width, height, &hdr)?;
-            }
-        }
+        write_output(output, &target, &mut session.renderer)?;
         if args.frame.stats {
             println!("{}", stats.to_json());
         }
     }
     Ok(())
+}
+
+/// Writes the frame last rendered into `target`: tone-mapped to PNG, or its linear radiance to EXR.
+pub(crate) fn write_output(output: OutputFile, target: &OffscreenTarget, renderer: &mut Renderer) -> Result<()> {
+    let extent = target.image.extent();
+    let (width, height) = (extent.width, extent.height);
+    match output.format {
+        OutputFormat::Png => output.write_png(width, height, &target.read_back(renderer.device())?),
+        OutputFormat::Exr => output.write_exr(width, height, &renderer.read_back_hdr()?),
+    }
+}
+
+/// The files a render writes: OUT itself, or OUT-000 … for a turntable of `steps`.
+pub(crate) fn output_files(output: &Path, steps: Option<u32>) -> Result<Vec<OutputFile>> {
+    match steps {
+        None => Ok(vec![OutputFile::create(output)?]),
+        Some(steps) => (0..steps).map(|k| OutputFile::create(&step_path(output, k))).collect(),
+    }
 }
 
 /// OUT.png → OUT-007.png for step 7.
@@ -78,7 +84,7 @@ fn step_path(output: &Path, k: u32) -> PathBuf {
 /// The camera turned by `degrees` about the vertical through its target (+Z towards +X, like
 /// --orbit's θ). With --orbit the step is that orbit at θ + degrees, so that each image is the one
 /// `render --orbit` draws at that angle.
-fn turned(first: &Camera, options: &FrameOptions, degrees: f32) -> Camera {
+pub(crate) fn turned(first: &Camera, options: &FrameOptions, degrees: f32) -> Camera {
     if let (Some((theta, phi, radius)), None, None) = (options.orbit, options.eye, options.camera) {
         return Camera::orbit(first.target, theta + degrees, phi, radius, first.fov_y);
     }

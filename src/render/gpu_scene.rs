@@ -129,6 +129,9 @@ pub struct GpuScene {
     /// Replaced and removed resources, kept until no frame in flight can read them.
     pub(crate) retired: RefCell<Retired>,
     pub(crate) uploader: SceneUploader,
+    /// Unique among the process's scenes: what a renderer caches (shadow maps, ambient
+    /// occlusion) belongs to one scene, even where two scenes' draws look alike.
+    pub(crate) id: u64,
 }
 
 impl GpuScene {
@@ -158,6 +161,10 @@ impl GpuScene {
             deform_pending: Cell::new(true),
             retired: Default::default(),
             uploader: uploader.clone(),
+            id: {
+                static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+                NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+            },
         })
     }
 

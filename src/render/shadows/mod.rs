@@ -394,9 +394,9 @@ impl ShadowPass {
     }
 }
 
-/// What a view of the scene shows, as one number: its matrices (the shadow layers', or the
-/// camera's), the target size and every draw's mesh, material and transform (a pose or a
-/// material edit counts through `dirty`).
+/// What a view of the scene shows, as one number: which scene, its matrices (the shadow
+/// layers', or the camera's), the target size and every draw's mesh, material and transform (a
+/// pose or a material edit counts through `dirty`).
 pub(crate) fn content_key(
     matrices: impl Iterator<Item = glam::Mat4>,
     size: u32,
@@ -405,7 +405,7 @@ pub(crate) fn content_key(
     frame: u64,
 ) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    size.hash(&mut h);
+    (scene.id, size).hash(&mut h);
     for m in matrices {
         for x in m.to_cols_array() {
             x.to_bits().hash(&mut h);

@@ -247,3 +247,32 @@ fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
     assert_eq!(computed, [true, false, false, true, false], "when the occlusion was computed");
     common::assert_validation_clean(&device);
 }
+
+#[test]
+fn scenes_whose_draws_look_alike_do_not_share_shadow_maps_or_occlusion() {
+    let Some(device) = common::gpu() else { return };
+    let environment = EnvironmentImage::uniform(64, 32, Vec3::ONE);
+    // One cuboid each, mesh 0 with material 0 at the identity: only the vertices differ.
+    let scene_of = |max_y: f64| {
+        gpu_scene(&[Object {
+            shape: Shape::Cuboid { min: DVec3::new(-1.0, 0.0, -1.0), max: DVec3::new(1.0, max_y, 1.0) },
+            material: grey("block"),
+        }])
+    };
+    let camera = Camera::look_at(Vec3::new(2.5, 3.0, 4.0), Vec3::new(0.0, 0.3, 0.0), 45f32.to_radians());
+    let sun = [Light::directional(Vec3::new(-0.4, -1.0, -0.2), Vec3::ONE, 3.0)];
+    let s = FrameSettings { shadows: true, ..settings(DebugView::None) };
+    let fresh = |scene: &Scene| {
+        let mut renderer = Renderer::new(&device).expect("renderer");
+        renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(&environment).expect("bake"))));
+        render_red(&mut renderer, scene, &camera, &sun, &s)
+    };
+    let (low, high) = (scene_of(0.2), scene_of(1.5));
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(&environment).expect("bake"))));
+    let _ = render_red(&mut renderer, &low, &camera, &sun, &s);
+    let after_low = render_red(&mut renderer, &high, &camera, &sun, &s);
+    assert!(renderer.frame_stats().ssao_computed && renderer.frame_stats().shadow_layers_rendered > 0);
+    assert_eq!(after_low, fresh(&high), "the second scene was drawn with the first one's shadows or occlusion");
+    common::assert_validation_clean(&device);
+}

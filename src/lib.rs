@@ -62,6 +62,8 @@ pub mod scene;
 pub mod settings;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod shader_interface;
+#[cfg(feature = "testing")]
+pub mod testing;
 
 pub use render::{
     ColorSpace, Environment, FrameHooks, FrameSettings, FrameStats, FrameView, GpuScene, InstanceHandle, LightHandle,

@@ -5,6 +5,7 @@
 pub mod device;
 pub mod options;
 pub mod output;
+pub mod pipeline_cache;
 pub mod report;
 pub mod setup;
 pub mod stats;

@@ -29,6 +29,8 @@ pub struct Session {
     pub load_ms: f64,
     pub bake_ms: f64,
     pub upload_ms: f64,
+    /// Held for its drop: stores the pipelines this session compiled when it ends.
+    pub _pipeline_cache: Option<super::pipeline_cache::PipelineCacheFile>,
 }
 
 /// What differs between the commands that start a session.
@@ -69,6 +71,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     let (camera, lights, background) = view_of(&scene, options, environment_image.is_some())?;
 
     let device = Device::new(&start.device)?;
+    let pipeline_cache = super::pipeline_cache::PipelineCacheFile::open(&device, cache_dir(options).as_deref());
     let renderer = Renderer::new(&device)?;
     let mut renderer = renderer;
     let bake_start = Instant::now();
@@ -112,6 +115,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         load_ms,
         bake_ms,
         upload_ms,
+        _pipeline_cache: pipeline_cache,
     })
 }
 
@@ -227,6 +231,11 @@ pub fn cache_dir(options: &FrameOptions) -> Option<std::path::PathBuf> {
     } else {
         options.cache_dir.clone().or_else(default_cache_dir)
     }
+}
+
+/// The cache directory without --cache-dir.
+pub fn cache_dir_default() -> Option<std::path::PathBuf> {
+    default_cache_dir()
 }
 
 /// $XDG_CACHE_HOME/glint, else $HOME/.cache/glint.

@@ -83,6 +83,10 @@ pub struct Device {
     pub info: DeviceInfo,
     /// Glint created the logical device (`new`) and destroys it; false for `from_raw`.
     owned: bool,
+    /// Every pipeline Glint creates goes through it (see `pipeline_cache.rs`).
+    pub(crate) pipeline_cache: vk::PipelineCache,
+    /// `VkPhysicalDeviceProperties::pipelineCacheUUID`: which driver build a cache is for.
+    pub(crate) pipeline_cache_uuid: [u8; 16],
     // Last: dropped after the logical device is destroyed in Drop.
     pub(crate) instance: Instance,
 }
@@ -196,6 +200,9 @@ impl Device {
             max_anisotropy: if sampler_anisotropy { limits.max_sampler_anisotropy as u32 } else { 0 },
         };
         let debug_utils = instance.debug_utils_enabled.then(|| ext::debug_utils::Device::new(&instance.raw, &raw));
+        // SAFETY: valid device; an empty cache.
+        let pipeline_cache = unsafe { raw.create_pipeline_cache(&vk::PipelineCacheCreateInfo::default(), None) }
+            .context("vkCreatePipelineCache")?;
         log::info!("using Vulkan device '{}' ({:?})", info.name, info.device_type);
 
         let device = Arc::new(Self {
@@ -211,6 +218,8 @@ impl Device {
             live: Default::default(),
             info,
             owned,
+            pipeline_cache,
+            pipeline_cache_uuid: properties.pipeline_cache_uuid,
             instance,
         });
         device.set_name(device.timeline, "submission timeline");
@@ -406,6 +415,7 @@ impl Drop for Device {
                 log::error!("{leaked} GPU objects are still alive at device destruction");
             }
             ManuallyDrop::drop(&mut self.allocator);
+            self.raw.destroy_pipeline_cache(self.pipeline_cache, None);
             self.raw.destroy_semaphore(self.timeline, None);
             if self.owned {
                 self.raw.destroy_device(None);

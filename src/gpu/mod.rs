@@ -19,6 +19,7 @@ pub mod image;
 pub mod instance;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod pipeline;
+mod pipeline_cache;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod query;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API

@@ -204,7 +204,7 @@ impl Pipeline {
             .push_next(&mut rendering);
         // SAFETY: every pointer in `info` refers to locals alive across the call; the shader
         // modules outlive pipeline creation.
-        let raw = unsafe { device.raw.create_graphics_pipelines(vk::PipelineCache::null(), &[info], None) }
+        let raw = unsafe { device.raw.create_graphics_pipelines(device.pipeline_cache, &[info], None) }
             .map_err(|(_, result)| result)
             .context("vkCreateGraphicsPipelines")?[0];
         device.set_name(raw, name);
@@ -241,7 +241,7 @@ impl Pipeline {
             .specialization_info(&spec);
         let info = vk::ComputePipelineCreateInfo::default().stage(stage).layout(layout.raw);
         // SAFETY: `info` points at locals alive across the call; the module outlives creation.
-        let raw = unsafe { device.raw.create_compute_pipelines(vk::PipelineCache::null(), &[info], None) }
+        let raw = unsafe { device.raw.create_compute_pipelines(device.pipeline_cache, &[info], None) }
             .map_err(|(_, result)| result)
             .context("vkCreateComputePipelines")?[0];
         device.set_name(raw, name);

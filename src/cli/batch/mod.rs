@@ -49,6 +49,8 @@ pub fn run(args: BatchArgs) -> Result<()> {
     let shard = args.shard.unwrap_or((1, 1));
     let jobs: Vec<Job> = all.into_iter().filter(|j| j.index % shard.1 == shard.0 - 1).collect();
     let device = Device::new(&crate::app::device::desc_from_env())?;
+    let cache_dir = all_cache_dir(&jobs);
+    let _pipeline_cache = crate::app::pipeline_cache::PipelineCacheFile::open(&device, cache_dir.as_deref());
     let results = run_jobs(&device, &jobs, args.jobs as usize)?;
     let seconds = started.elapsed().as_secs_f64();
     for r in &results {
@@ -78,6 +80,19 @@ pub fn run(args: BatchArgs) -> Result<()> {
         bail!("{bad} of {} jobs failed", results.len());
     }
     Ok(())
+}
+
+/// The cache directory of the batch's pipelines: the default one, unless a job names its own
+/// or none (then the first job's choice).
+fn all_cache_dir(jobs: &[Job]) -> Option<PathBuf> {
+    let first = jobs.first().map(|j| j.args.as_slice()).unwrap_or_default();
+    if first.iter().any(|a| a == "--no-cache") {
+        return None;
+    }
+    match first.iter().position(|a| a == "--cache-dir") {
+        Some(i) => first.get(i + 1).map(PathBuf::from),
+        None => crate::app::setup::cache_dir_default(),
+    }
 }
 
 /// Runs `jobs` on `workers` runners taking the next job in turn; results in job order.

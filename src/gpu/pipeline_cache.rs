@@ -1,0 +1,46 @@
+//! The device's `VkPipelineCache`, which every pipeline Glint creates goes through, and its
+//! contents as bytes to keep between runs: a driver that compiles shaders at pipeline creation
+//! (llvmpipe compiles each through LLVM) then skips the work it has done before.
+
+use ash::vk;
+
+use super::device::Device;
+use super::error::{Error, VkContext};
+
+impl Device {
+    /// The driver's `pipelineCacheUUID`, as hex: a stored cache is only worth loading on a
+    /// device whose UUID matches (the driver checks it too and ignores a foreign cache).
+    pub fn pipeline_cache_key(&self) -> String {
+        self.pipeline_cache_uuid.iter().map(|b| format!("{b:02x}")).collect()
+    }
+
+    /// What the pipeline cache holds, to be given to `load_pipeline_cache` in a later run.
+    pub fn pipeline_cache_data(&self) -> Result<Vec<u8>, Error> {
+        // SAFETY: the cache belongs to this device; it is internally synchronized.
+        unsafe { self.raw.get_pipeline_cache_data(self.pipeline_cache) }.context("vkGetPipelineCacheData")
+    }
+
+    /// Merges bytes from `pipeline_cache_data` (of an earlier run) into the cache. Bytes whose
+    /// header (Vulkan 1.3 §10.7.4: header size 32, version ONE, then vendor, device and this
+    /// device's `pipelineCacheUUID`) does not fit are refused, since a driver may only be given
+    /// data it returned itself.
+    pub fn load_pipeline_cache(&self, data: &[u8]) -> Result<(), Error> {
+        let word = |i: usize| data.get(4 * i..4 * i + 4).map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]));
+        let fits = word(0) == Some(32)
+            && word(1) == Some(vk::PipelineCacheHeaderVersion::ONE.as_raw() as u32)
+            && data.get(16..32) == Some(&self.pipeline_cache_uuid[..]);
+        if !fits {
+            return Err(Error::Unsupported("the pipeline cache's header is not this driver's".into()));
+        }
+        let info = vk::PipelineCacheCreateInfo::default().initial_data(data);
+        // SAFETY: valid device; `data` outlives the call; the source cache is destroyed after
+        // the merge, and the destination is internally synchronized.
+        unsafe {
+            let loaded = self.raw.create_pipeline_cache(&info, None).context("vkCreatePipelineCache")?;
+            let merged =
+                self.raw.merge_pipeline_caches(self.pipeline_cache, &[loaded]).context("vkMergePipelineCaches");
+            self.raw.destroy_pipeline_cache(loaded, None);
+            merged
+        }
+    }
+}

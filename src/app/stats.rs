@@ -24,14 +24,24 @@ pub struct Stats {
     pub draw_calls: usize,
     pub objects: usize,
     pub culled: usize,
+    /// Pixels the scene covers (`bench`): the frame drawn once more with no background.
+    pub covered_pixels: Option<u64>,
 }
 
 impl Stats {
     pub fn to_json(&self) -> String {
-        format!(
+        let coverage = match self.covered_pixels {
+            Some(px) if px > 0 => {
+                format!(",\"covered_pixels\":{px},\"ms_per_mpx\":{:.3}", self.frame_ms / (px as f64 / 1e6))
+            }
+            Some(px) => format!(",\"covered_pixels\":{px}"),
+            None => String::new(),
+        };
+        let json = format!(
             "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4},\"draw_calls\":{},\"objects\":{},\"culled\":{}}}",
             self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms, self.draw_calls, self.objects, self.culled
-        )
+        );
+        format!("{}{coverage}}}", &json[..json.len() - 1])
     }
 }
 

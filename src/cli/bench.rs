@@ -46,6 +46,16 @@ pub struct BenchArgs {
     pub frame: FrameOptions,
 }
 
+/// The pixels the scene covers: the same frame once more without background or skybox, its
+/// pixels of nonzero alpha counted (a figure of shading work that does not depend on framing).
+fn covered_pixels(session: &mut setup::Session, target: &OffscreenTarget) -> Result<u64> {
+    let settings = glint::FrameSettings { background: None, skybox: None, ..session.settings.clone() };
+    session.renderer.render(&session.scene, &session.camera, &session.lights, &settings, &target.target())?;
+    session.renderer.finish()?;
+    let rgba = target.read_back(&session.device)?;
+    Ok(rgba.chunks_exact(4).filter(|p| p[3] > 0).count() as u64)
+}
+
 pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     let start = setup::StartOptions {
         device: crate::app::device::desc_from_env(),
@@ -60,13 +70,14 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     let mut session = setup::start_with(args.scene.scene.as_deref(), &args.frame, start)?;
     let (width, height) = session.size;
     let target = OffscreenTarget::new(&session.device, width, height)?;
-    let (stats, gpu_ms) = render_frames(
+    let (mut stats, gpu_ms) = render_frames(
         &mut session,
         &target,
         args.frames,
         clock,
         PerFrame { animate: args.animate, shadows: args.shadow_refresh, ssao: args.ssao_refresh },
     )?;
+    stats.covered_pixels = Some(covered_pixels(&mut session, &target)?);
     let min = gpu_ms.iter().copied().fold(f64::INFINITY, f64::min);
     let max = gpu_ms.iter().copied().fold(0.0, f64::max);
     println!(
@@ -89,6 +100,16 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         gpu_ms.len()
     );
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
+    let covered = stats.covered_pixels.unwrap_or(0);
+    if covered > 0 {
+        println!(
+            "  {:<22}{:>10.1} ms  ({:.3} Mpx covered of {:.3})",
+            "GPU per Mpx covered",
+            stats.frame_ms / (covered as f64 / 1e6),
+            covered as f64 / 1e6,
+            (width * height) as f64 / 1e6
+        );
+    }
     println!("  {:<22}{:>10}", "shadow layers", session.renderer.frame_stats().shadow_layers_rendered);
     let ssao = if !session.settings.ssao {
         "off"

@@ -69,6 +69,7 @@ pub fn render_frames(
         draw_calls: session.renderer.frame_stats().draw_calls,
         objects: session.renderer.frame_stats().objects,
         culled: session.renderer.frame_stats().culled,
+        covered_pixels: None,
     };
     Ok((stats, gpu_ms))
 }

@@ -56,6 +56,10 @@ pub const SPEC_SHADOWS: u32 = 3;
 /// pbr_forward.frag: whether opaque draws read the screen-space ambient occlusion (off: the
 /// shading of a frame without it, unchanged).
 pub const SPEC_SSAO: u32 = 4;
+/// Shaders reading material textures (material_inputs.glsl): bit i set when slot i holds a
+/// texture of the material's own; an unset slot yields its fallback's value without sampling
+/// (all set by default, as the shadow and pre-pass shaders leave it).
+pub const SPEC_TEXTURED_SLOTS: u32 = 5;
 /// shadow.frag: alpha-test casters (MASK by their cutoff, BLEND by coverage 0.5).
 pub const SPEC_SHADOW_ALPHA_TEST: u32 = 0;
 /// `GpuLight::shadow` of a light without a shadow map.
@@ -271,6 +275,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_SHADOWS", SPEC_SHADOWS),
     ("SPEC_SHADOW_ALPHA_TEST", SPEC_SHADOW_ALPHA_TEST),
     ("SPEC_SSAO", SPEC_SSAO),
+    ("SPEC_TEXTURED_SLOTS", SPEC_TEXTURED_SLOTS),
     ("BINDING_AMBIENT_OCCLUSION", BINDING_AMBIENT_OCCLUSION),
     ("DEBUG_VIEW_AMBIENT_OCCLUSION", DEBUG_VIEW_AMBIENT_OCCLUSION),
     ("BINDING_AO_DEPTH", BINDING_AO_DEPTH),

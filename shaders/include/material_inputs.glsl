@@ -51,9 +51,19 @@ UvFrame uv_frame(vec2 uv0, vec2 uv1) {
     return f;
 }
 
+// Bit i: slot i holds a texture of the material's own. Texture reads are a large part of a
+// pixel's cost on llvmpipe (about 40 of 90 ms for an untextured full-screen surface at 720p),
+// so a pipeline for a material without some textures reads their fallbacks' values instead.
+layout(constant_id = SPEC_TEXTURED_SLOTS) const uint TEXTURED_SLOTS = 0xffffffffu;
+
 // Samples texture slot `slot` through its UV set and 3×2 KHR_texture_transform (rows r0, r1).
-// sRGB textures use *_SRGB formats, so every sample is linear.
+// sRGB textures use *_SRGB formats, so every sample is linear. An untextured slot gives what its
+// 1×1 fallback holds (src/render/textures.rs): white, or the flat normal (128, 128, 255)/255.
 vec4 sample_slot(sampler2D tex, GpuMaterial m, uint slot, UvFrame f) {
+    if ((TEXTURED_SLOTS & (1u << slot)) == 0u) {
+        bool normal = slot == TEX_NORMAL || slot == TEX_CLEARCOAT_NORMAL;
+        return normal ? vec4(128.0 / 255.0, 128.0 / 255.0, 1.0, 1.0) : vec4(1.0);
+    }
     uint set = min(m.tex_coords[slot / 4u][slot % 4u], 1u);
     vec3 r0 = m.uv_transforms[2u * slot].xyz;
     vec3 r1 = m.uv_transforms[2u * slot + 1u].xyz;

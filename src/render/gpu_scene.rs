@@ -38,8 +38,9 @@ pub(crate) struct MaterialSlot {
     pub blend: bool,
     /// alphaMode MASK: casts shadows through the alpha test.
     pub alpha_masked: bool,
-    /// `MATERIAL_FEATURE_*` bits: the pipeline variant its draws use.
+    /// `MATERIAL_FEATURE_*` bits and textured slots: the pipeline variant its draws use.
     pub features: u32,
+    pub textured: u32,
     /// The texture indices its set binds (for `remove_texture`'s use check).
     pub textures: Vec<usize>,
 }
@@ -56,8 +57,10 @@ pub(crate) struct Draw {
     pub blend: bool,
     /// Its material is alphaMode MASK (shadow casters are alpha-tested).
     pub alpha_masked: bool,
-    /// Its material's `MATERIAL_FEATURE_*` bits (which pipeline variant draws it).
+    /// Its material's `MATERIAL_FEATURE_*` bits and textured slots (which pipeline variant
+    /// draws it).
     pub features: u32,
+    pub textured: u32,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
     /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.

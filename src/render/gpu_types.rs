@@ -118,6 +118,12 @@ const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 880);
 
 impl GpuMaterial {
     /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
+    /// Bit i set when texture slot i (`TextureSlot` order) names a texture: the
+    /// `SPEC_TEXTURED_SLOTS` of the material's pipeline variant.
+    pub fn textured_slots(m: &Material) -> u32 {
+        m.texture_slots().iter().enumerate().filter(|(_, (_, r))| r.is_some()).fold(0, |bits, (i, _)| bits | 1 << i)
+    }
+
     pub fn features(m: &Material) -> u32 {
         let mut features = 0;
         if m.clearcoat.is_some() {

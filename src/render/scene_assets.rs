@@ -152,6 +152,7 @@ impl GpuScene {
             blend: material.alpha_mode == AlphaMode::Blend,
             alpha_masked: matches!(material.alpha_mode, AlphaMode::Mask(_)),
             features,
+            textured: GpuMaterial::textured_slots(material),
             textures: used,
         }));
         Ok(MaterialHandle(index as u32))

@@ -83,6 +83,7 @@ impl GpuScene {
             blend: slot.blend,
             alpha_masked: slot.alpha_masked,
             features: slot.features,
+            textured: slot.textured,
             center: world_bounds.center(),
             world_bounds,
             instance,
@@ -150,14 +151,15 @@ impl GpuScene {
             .get(material.index())
             .and_then(Option::as_ref)
             .ok_or(Error::InvalidHandle { kind: "material" })?;
-        let (double_sided, blend, alpha_masked, features) =
-            (slot.double_sided, slot.blend, slot.alpha_masked, slot.features);
+        let (double_sided, blend, alpha_masked, features, textured) =
+            (slot.double_sided, slot.blend, slot.alpha_masked, slot.features, slot.textured);
         let draw = &mut self.draws[index];
         draw.material = material.index();
         draw.double_sided = double_sided;
         draw.blend = blend;
         draw.alpha_masked = alpha_masked;
         draw.features = features;
+        draw.textured = textured;
         Ok(())
     }
 

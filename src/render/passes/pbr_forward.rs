@@ -73,6 +73,8 @@ struct PipelineKey {
     ssao: bool,
     /// `MATERIAL_FEATURE_*` bits: the material extensions the variant evaluates.
     features: u32,
+    /// The texture slots it samples (`SPEC_TEXTURED_SLOTS`).
+    textured: u32,
 }
 
 pub struct PbrForwardPass {
@@ -144,15 +146,17 @@ impl PbrForwardPass {
                 (si::SPEC_SHADOWS, key.shadows as u32),
                 (si::SPEC_SSAO, key.ssao as u32),
                 (si::SPEC_MATERIAL_FEATURES, key.features),
+                (si::SPEC_TEXTURED_SLOTS, key.textured),
             ],
             depth_only: None,
         };
         let name = format!(
-            "pbr_forward {:?} x{}{} features {:#x}",
+            "pbr_forward {:?} x{}{} features {:#x} textures {:#x}",
             key.brdf,
             key.samples.as_raw(),
             if key.blend { " blend" } else { "" },
-            key.features
+            key.features,
+            key.textured
         );
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
         let raw = pipeline.raw();
@@ -187,20 +191,23 @@ impl PbrForwardPass {
             shadows,
             ssao,
             features: 0,
+            textured: 0,
         };
-        // Every (blend, features) variant this frame draws, created before recording starts.
-        let mut variants: Vec<((bool, u32), vk::Pipeline)> = Vec::new();
+        // Every (blend, features, textures) variant this frame draws, created before recording.
+        let mut variants: Vec<((bool, u32, u32), vk::Pipeline)> = Vec::new();
         for batch in &plan.batches {
             let draw = &scene.draws[plan.order[batch.first as usize]];
-            if !variants.iter().any(|(v, _)| *v == (draw.blend, draw.features)) {
-                let pipeline = self.pipeline(PipelineKey { blend: draw.blend, features: draw.features, ..key })?;
-                variants.push(((draw.blend, draw.features), pipeline));
+            let variant = (draw.blend, draw.features, draw.textured);
+            if !variants.iter().any(|(v, _)| *v == variant) {
+                let (blend, features, textured) = variant;
+                let pipeline = self.pipeline(PipelineKey { blend, features, textured, ..key })?;
+                variants.push((variant, pipeline));
             }
         }
         let skybox_pipeline = if skybox { Some(self.pipeline(PipelineKey { skybox: true, ..key })?) } else { None };
         let ground_pipeline = if ground { Some(self.pipeline(PipelineKey { ground: true, ..key })?) } else { None };
         let shaded = |draw: &Draw| {
-            let variant = variants.iter().find(|(v, _)| *v == (draw.blend, draw.features));
+            let variant = variants.iter().find(|(v, _)| *v == (draw.blend, draw.features, draw.textured));
             variant.map(|(_, p)| *p).expect("created above")
         };
         let device = &self.device;

@@ -72,6 +72,9 @@ pub fn render_matches(
 /// Compares straight-alpha RGBA8 pixels (rows top to bottom) with the PNG `golden`; with
 /// GLINT_BLESS=1 writes them as the golden.
 pub fn image_matches(size: (u32, u32), rgba: &[u8], golden: &Path, threshold: f64) -> Result<Verdict, String> {
+    if rgba.len() != 4 * size.0 as usize * size.1 as usize {
+        return Err(format!("{} bytes are not {}×{} RGBA8 pixels", rgba.len(), size.0, size.1));
+    }
     let name = golden.file_stem().map_or_else(|| "golden".into(), |s| s.to_string_lossy().into_owned());
     let save = |path: &Path, data: &[u8], kind: image::ExtendedColorType| {
         if let Some(dir) = path.parent() {

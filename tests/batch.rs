@@ -173,3 +173,23 @@ fn a_mismatch_fails_only_its_job_and_a_missing_scene_does_not_stop_the_rest() {
     assert!(failure_case.contains("name=\"box is not a duck\""), "{xml}");
     assert_eq!(xml.matches("<failure").count(), 1, "{xml}");
 }
+
+#[test]
+fn a_skinned_scene_drawn_unposed_after_a_posed_job_draws_as_render_does() {
+    let dir = common::artefact_dir("batch-pose");
+    let fox = model("SimpleSkin/glTF/SimpleSkin.gltf");
+    let path = |name: &str| -> String { dir.join(name).display().to_string() };
+    let jobs = vec![
+        serde_json::json!({"scene": fox, "output": path("posed.png"), "size": "96x64", "time": 0.4}),
+        serde_json::json!({"scene": fox, "output": path("unposed.png"), "size": "96x64"}),
+    ];
+    let manifest = dir.join("pose.json");
+    write_manifest(&manifest, jobs);
+    let out = glint(&["batch", manifest.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let single = dir.join("single.png");
+    let out = glint(&["render", &fox, "-o", single.to_str().unwrap(), "--size", "96x64", "--env", "studio"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(common::rgb(&dir.join("unposed.png")), common::rgb(&single), "the unposed job after a posed one");
+    assert_ne!(common::rgb(&dir.join("posed.png")), common::rgb(&single), "the posed job is posed");
+}

@@ -191,3 +191,32 @@ fn the_db_metric_agrees_with_the_fidelity_harness_on_ten_scenarios() {
         assert!((db - want).abs() < 0.01, "{scenario}: {db} dB against the harness's {want}");
     }
 }
+
+#[test]
+fn one_8bit_step_is_within_the_default_max_threshold_for_every_value() {
+    let dir = common::artefact_dir("compare");
+    // Every 8-bit value next to its successor, in the red channel.
+    let a: Vec<u8> = (0..255u32).flat_map(|v| [v as u8, 0, 0, 255]).collect();
+    let b: Vec<u8> = (0..255u32).flat_map(|v| [v as u8 + 1, 0, 0, 255]).collect();
+    let (pa, pb) = (save(&dir, "steps-a.png", 255, 1, &a), save(&dir, "steps-b.png", 255, 1, &b));
+    let out = compare(&["--metric", "max", pa.to_str().unwrap(), pb.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stdout));
+}
+
+#[test]
+fn an_exr_is_compared_as_the_straight_alpha_image_it_stands_for() {
+    let dir = common::artefact_dir("compare");
+    // Linear 0.5 grey at alpha 0.5 and 1, premultiplied as OpenEXR stores it.
+    let exr = dir.join("half.exr");
+    let pixels = [(0.25f32, 0.5f32), (0.5, 1.0)];
+    exr::prelude::write_rgba_file(&exr, 2, 1, |x, _| {
+        let (c, a) = pixels[x];
+        (c, c, c, a)
+    })
+    .expect("write exr");
+    // The same as straight sRGB: 0.5 linear is 188/255.
+    let png = save(&dir, "half.png", 2, 1, &[188, 188, 188, 128, 188, 188, 188, 255]);
+    let (json, code) = figures(&png, &exr);
+    assert!(field(&json, "max").unwrap() <= 1.0 / 255.0, "{json}");
+    assert!(code == 0 || code == 1, "{json}");
+}

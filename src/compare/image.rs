@@ -68,7 +68,10 @@ fn read_exr(path: &Path) -> Result<RgbaImage, exr::error::Error> {
         },
         |image: &mut RgbaImage, position, (r, g, b, a): (f32, f32, f32, f32)| {
             let i = position.y() * image.width as usize + position.x();
-            image.pixels[i] = [srgb_encode(r), srgb_encode(g), srgb_encode(b), a.clamp(0.0, 1.0)];
+            // OpenEXR colour is premultiplied by alpha.
+            let straight = if a > 0.0 { 1.0 / a } else { 1.0 };
+            let encode = |c: f32| srgb_encode(c * straight);
+            image.pixels[i] = [encode(r), encode(g), encode(b), a.clamp(0.0, 1.0)];
         },
     )?;
     Ok(image.layer_data.channel_data.pixels)

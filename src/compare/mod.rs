@@ -45,10 +45,12 @@ impl Metric {
         }
     }
 
-    /// Whether `value` is within `threshold` (a NaN never is).
+    /// Whether `value` is within `threshold` (a NaN never is). The largest difference is
+    /// judged with a margin of 1e-6: channels are stored as f32, whose 1/255 is above f64's.
     pub fn passes(self, value: f64, threshold: f64) -> bool {
         match self {
             Metric::Psnr => value >= threshold,
+            Metric::Max => value <= threshold + 1e-6,
             _ => value <= threshold,
         }
     }

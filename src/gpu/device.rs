@@ -87,6 +87,8 @@ pub struct Device {
     pub(crate) pipeline_cache: vk::PipelineCache,
     /// `VkPhysicalDeviceProperties::pipelineCacheUUID`: which driver build a cache is for.
     pub(crate) pipeline_cache_uuid: [u8; 16],
+    /// `vendorID` and `deviceID`, which a pipeline cache's header also names.
+    pub(crate) vendor_device: [u32; 2],
     // Last: dropped after the logical device is destroyed in Drop.
     pub(crate) instance: Instance,
 }
@@ -220,6 +222,7 @@ impl Device {
             owned,
             pipeline_cache,
             pipeline_cache_uuid: properties.pipeline_cache_uuid,
+            vendor_device: [properties.vendor_id, properties.device_id],
             instance,
         });
         device.set_name(device.timeline, "submission timeline");

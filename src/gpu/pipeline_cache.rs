@@ -28,6 +28,8 @@ impl Device {
         let word = |i: usize| data.get(4 * i..4 * i + 4).map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]));
         let fits = word(0) == Some(32)
             && word(1) == Some(vk::PipelineCacheHeaderVersion::ONE.as_raw() as u32)
+            && word(2) == Some(self.vendor_device[0])
+            && word(3) == Some(self.vendor_device[1])
             && data.get(16..32) == Some(&self.pipeline_cache_uuid[..]);
         if !fits {
             return Err(Error::Unsupported("the pipeline cache's header is not this driver's".into()));

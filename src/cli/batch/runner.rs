@@ -49,8 +49,10 @@ type Upload = (GpuScene, Option<(usize, f32)>);
 pub struct Runner {
     renderer: Renderer,
     scenes: HashMap<PathBuf, Arc<(Scene, String)>>,
-    /// Per (file, variant): the upload, and the pose it was last given.
-    uploads: HashMap<(PathBuf, Option<usize>), Upload>,
+    /// Per (file, variant, posed): the upload, and the pose it was last given. An upload that
+    /// was never posed is kept apart: `render` without --time draws the upload unposed, which
+    /// is not the rig's rest pose for a skin.
+    uploads: HashMap<(PathBuf, Option<usize>, bool), Upload>,
     environments: HashMap<(String, Option<PathBuf>), Option<Arc<Environment>>>,
     targets: HashMap<(u32, u32), OffscreenTarget>,
     /// Per scene file: the index of the last job that draws it (after which it is dropped).
@@ -125,7 +127,7 @@ impl Runner {
         let animation = setup::select_animation(cpu, options)?;
         let variant = setup::select_variant(cpu, options)?;
         let pose = animation.zip(options.time);
-        let key = (job.scene.clone().unwrap_or_default(), variant);
+        let key = (job.scene.clone().unwrap_or_default(), variant, pose.is_some());
         if !self.uploads.contains_key(&key) {
             let mut variant_scene = cpu.clone();
             variant_scene.select_variant(variant);
@@ -137,7 +139,7 @@ impl Runner {
         }
         let (gpu, posed) = self.uploads.get_mut(&key).expect("uploaded above");
         if *posed != pose {
-            // As `render` leaves a fresh upload unposed without --time.
+            // Only uploads for jobs with --time get here, as `render` poses its fresh upload.
             gpu.pose(pose);
             *posed = pose;
         }
@@ -168,7 +170,7 @@ impl Runner {
     fn forget_scenes_done_by(&mut self, index: usize) {
         let done = |path: &PathBuf| self.last_use.get(path).is_none_or(|&last| last <= index);
         self.scenes.retain(|path, _| !done(path));
-        self.uploads.retain(|(path, _), _| !done(path));
+        self.uploads.retain(|(path, _, _), _| !done(path));
     }
 
     /// The environment `--env` names, baked (or read from the cache) the first time.

@@ -78,7 +78,9 @@ pub fn store(device: &Arc<Device>, image: &Image, current: Access, file: &Path) 
             std::fs::create_dir_all(parent)?;
         }
         // Written to a temporary sibling and renamed, so a crash never leaves a torn entry.
-        let temp = file.with_extension(format!("tmp{}", std::process::id()));
+        // Named by process and thread: batch workers may write the same entry at once.
+        let thread = format!("{:?}", std::thread::current().id()).replace(|c: char| !c.is_ascii_alphanumeric(), "");
+        let temp = file.with_extension(format!("tmp{}-{thread}", std::process::id()));
         std::fs::write(&temp, ktx.encode().map_err(std::io::Error::other)?)?;
         std::fs::rename(&temp, file)
     };

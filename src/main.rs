@@ -121,19 +121,23 @@ fn usage_error(e: clap::Error) -> ExitCode {
             ExitCode::from(2)
         }
         _ => {
-            // clap's message up to its usage block, joined into one line.
-            let rendered = e.render().to_string();
-            let message: Vec<&str> = rendered
-                .lines()
-                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
-                .filter(|l| !l.trim_start().starts_with("tip:"))
-                .map(str::trim)
-                .filter(|l| !l.is_empty())
-                .collect();
-            eprintln!("glint: {}", message.join(" ").trim_start_matches("error: "));
+            eprintln!("glint: {}", clap_sentence(&e));
             ExitCode::from(2)
         }
     }
+}
+
+/// clap's message up to its usage block, joined into one line (also for a batch job's options).
+fn clap_sentence(e: &clap::Error) -> String {
+    let rendered = e.render().to_string();
+    let lines: Vec<&str> = rendered
+        .lines()
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.trim_start().starts_with("tip:"))
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    lines.join(" ").trim_start_matches("error: ").to_string()
 }
 
 /// The error and its causes joined into one line, without repeating a cause already quoted,

@@ -8,8 +8,7 @@
 
 use glam::DVec3;
 
-use super::raycast::pixel_ray;
-use super::shadows::{intersect, Object};
+use super::shadows::{intersect, trace_pixels, Object};
 use crate::scene::Camera;
 
 /// How much an object met at distance `t` occludes.
@@ -69,25 +68,16 @@ pub struct OccludedPixel {
 pub fn render(
     objects: &[Object],
     camera: &Camera,
-    (w, h): (u32, u32),
+    size: (u32, u32),
     radius: f64,
     fade_start: f64,
     strata: u32,
 ) -> Vec<Option<OccludedPixel>> {
-    let eye = camera.eye.as_dvec3();
-    let mut pixels = Vec::with_capacity((w * h) as usize);
-    for y in 0..h {
-        for x in 0..w {
-            let d = pixel_ray(camera, w, h, x, y);
-            pixels.push(intersect(objects, eye, d).map(|(object, t, n)| {
-                let position = eye + d * t;
-                let normal = if n.dot(-d) < 0.0 { -n } else { n };
-                let visibility = visibility(objects, position, normal, radius, fade_start, strata);
-                OccludedPixel { object, position, visibility }
-            }));
-        }
-    }
-    pixels
+    trace_pixels(objects, camera, size, |object, position, normal, _| OccludedPixel {
+        object,
+        position,
+        visibility: visibility(objects, position, normal, radius, fade_start, strata),
+    })
 }
 
 #[cfg(test)]

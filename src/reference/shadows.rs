@@ -122,6 +122,28 @@ pub fn intersect(objects: &[Object], origin: DVec3, d: DVec3) -> Option<(usize, 
         .min_by(|a, b| a.1.total_cmp(&b.1))
 }
 
+/// Each pixel centre's primary ray (row 0 at the top): `shade(object, position, normal, ray)`
+/// of the nearest object it meets, the normal facing the camera; `None` for background.
+pub fn trace_pixels<T>(
+    objects: &[Object],
+    camera: &Camera,
+    (w, h): (u32, u32),
+    mut shade: impl FnMut(usize, DVec3, DVec3, DVec3) -> T,
+) -> Vec<Option<T>> {
+    let eye = camera.eye.as_dvec3();
+    let mut pixels = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let d = pixel_ray(camera, w, h, x, y);
+            pixels.push(intersect(objects, eye, d).map(|(object, t, n)| {
+                let normal = if n.dot(-d) < 0.0 { -n } else { n };
+                shade(object, eye + d * t, normal, d)
+            }));
+        }
+    }
+    pixels
+}
+
 /// Whether `light` reaches `position` (nothing on the segment towards it).
 pub fn visible(objects: &[Object], light: &Light, position: DVec3, normal: DVec3) -> bool {
     let origin = position + normal * 1e-7;
@@ -161,48 +183,37 @@ pub fn render_banded(
     objects: &[Object],
     lights: &[Light],
     camera: &Camera,
-    (w, h): (u32, u32),
+    size: (u32, u32),
     band_at: impl Fn(DVec3) -> f64,
 ) -> Vec<Option<ShadedPixel>> {
-    let eye = camera.eye.as_dvec3();
-    let mut pixels = Vec::with_capacity((w * h) as usize);
-    for y in 0..h {
-        for x in 0..w {
-            let d = pixel_ray(camera, w, h, x, y);
-            pixels.push(intersect(objects, eye, d).map(|(object, t, n)| {
-                let position = eye + d * t;
-                let normal = if n.dot(-d) < 0.0 { -n } else { n };
-                let s = surface(&objects[object].material, normal);
-                let v = -d;
-                // Tangent directions for the penumbra probe.
-                let a = if normal.y.abs() < 0.9 { DVec3::Y } else { DVec3::X };
-                let (t1, t2) = (normal.cross(a).normalize(), normal.cross(normal.cross(a)).normalize());
-                let (mut unshadowed, mut shadowed) = (DVec3::ZERO, DVec3::ZERO);
-                let (mut lit, mut penumbra) = (Vec::new(), Vec::new());
-                for light in lights {
-                    let (e, l) = incident(light, position);
-                    let n_dot_l = normal.dot(l);
-                    let radiance =
-                        if n_dot_l > 0.0 { brdf(BrdfVariant::Khronos, &s, v, l) * e * n_dot_l } else { DVec3::ZERO };
-                    let here = visible(objects, light, position, normal);
-                    let band = band_at(position);
-                    let edge = (0..12).any(|k| {
-                        let angle = k as f64 * std::f64::consts::TAU / 12.0;
-                        let p = position + (t1 * angle.cos() + t2 * angle.sin()) * band;
-                        visible(objects, light, p, normal) != here
-                    });
-                    unshadowed += radiance;
-                    if here {
-                        shadowed += radiance;
-                    }
-                    lit.push(here);
-                    penumbra.push(edge);
-                }
-                ShadedPixel { object, position, unshadowed, shadowed, lit, penumbra }
-            }));
+    trace_pixels(objects, camera, size, |object, position, normal, d| {
+        let s = surface(&objects[object].material, normal);
+        let v = -d;
+        // Tangent directions for the penumbra probe.
+        let a = if normal.y.abs() < 0.9 { DVec3::Y } else { DVec3::X };
+        let (t1, t2) = (normal.cross(a).normalize(), normal.cross(normal.cross(a)).normalize());
+        let (mut unshadowed, mut shadowed) = (DVec3::ZERO, DVec3::ZERO);
+        let (mut lit, mut penumbra) = (Vec::new(), Vec::new());
+        for light in lights {
+            let (e, l) = incident(light, position);
+            let n_dot_l = normal.dot(l);
+            let radiance = if n_dot_l > 0.0 { brdf(BrdfVariant::Khronos, &s, v, l) * e * n_dot_l } else { DVec3::ZERO };
+            let here = visible(objects, light, position, normal);
+            let band = band_at(position);
+            let edge = (0..12).any(|k| {
+                let angle = k as f64 * std::f64::consts::TAU / 12.0;
+                let p = position + (t1 * angle.cos() + t2 * angle.sin()) * band;
+                visible(objects, light, p, normal) != here
+            });
+            unshadowed += radiance;
+            if here {
+                shadowed += radiance;
+            }
+            lit.push(here);
+            penumbra.push(edge);
         }
-    }
-    pixels
+        ShadedPixel { object, position, unshadowed, shadowed, lit, penumbra }
+    })
 }
 
 #[cfg(test)]

@@ -110,7 +110,7 @@ impl Runner {
     }
 
     fn render(&mut self, job: &Job, result: &mut JobResult) -> Result<()> {
-        let line = JobLine::try_parse_from(&job.args).map_err(|e| anyhow!(clap_sentence(&e)))?;
+        let line = JobLine::try_parse_from(&job.args).map_err(|e| anyhow!(crate::clap_sentence(&e)))?;
         let args = line.render;
         let options = &args.frame;
         if job.expected.is_some() && args.orbit_steps.is_some() {
@@ -223,17 +223,4 @@ fn judge(job: &Job, expected: &std::path::Path, result: &mut JobResult) -> Resul
     }
     result.comparison = Some((comparison, value, threshold));
     Ok(())
-}
-
-/// clap's message for a job's options, in one line.
-fn clap_sentence(e: &clap::Error) -> String {
-    let rendered = e.render().to_string();
-    let lines: Vec<&str> = rendered
-        .lines()
-        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
-        .filter(|l| !l.trim_start().starts_with("tip:"))
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .collect();
-    lines.join(" ").trim_start_matches("error: ").to_string()
 }

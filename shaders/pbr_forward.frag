@@ -31,6 +31,14 @@ const bool ANISOTROPY = (MATERIAL_FEATURES & MATERIAL_FEATURE_ANISOTROPY) != 0u;
 const bool TRANSMISSION = (MATERIAL_FEATURES & MATERIAL_FEATURE_TRANSMISSION) != 0u;
 const bool DISPERSION = (MATERIAL_FEATURES & MATERIAL_FEATURE_DISPERSION) != 0u;
 const bool DIFFUSE_TRANSMISSION = (MATERIAL_FEATURES & MATERIAL_FEATURE_DIFFUSE_TRANSMISSION) != 0u;
+// The extensions that layer the Khronos BRDF (the seed BRDF has none).
+const bool SPECULAR_EXT = SPECULAR && BRDF_VARIANT == BRDF_KHRONOS;
+const bool IRIDESCENT = IRIDESCENCE && BRDF_VARIANT == BRDF_KHRONOS;
+const bool TRANSMISSIVE = (TRANSMISSION || DIFFUSE_TRANSMISSION) && BRDF_VARIANT == BRDF_KHRONOS;
+// Only alphaMode MASK pipelines may discard (a shader that can costs more on llvmpipe).
+layout(constant_id = SPEC_ALPHA_TEST) const bool ALPHA_TEST = true;
+// LIGHT_KIND_* bits: the kinds whose loops the pipeline contains.
+layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_KIND_DIRECTIONAL | LIGHT_KIND_POINT | LIGHT_KIND_SPOT;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -86,11 +94,81 @@ Transmission transmission_inputs(GpuMaterial m, UvFrame f) {
     return t;
 }
 
+// What every light's term needs of the fragment, found once before the light loops.
+struct LightingInputs {
+    Surface s;
+    DielectricSpecular ds;
+    Iridescence ir;       // IRIDESCENT only
+    Anisotropy an;        // ANISOTROPY only
+    Transmission tr;      // TRANSMISSIVE only
+    Sheen sheen;          // SHEEN only
+    float sheen_albedo_v;
+    Clearcoat coat;       // CLEARCOAT only
+    vec3 V;
+    vec3 geometric;
+    vec3 volume_exit;     // seen through a volume, lights are lit from where the view ray leaves it
+    vec3 volume_transmittance;
+    bool anisotropic;
+    bool layered_fresnel;
+};
+
+// The punctual lights' sums, and what the debug views show of them.
+struct LightSums {
+    vec3 punctual;
+    vec3 coat;
+    vec3 sheen;             // DEBUG_VIEW_SHEEN
+    vec3 transmission;      // DEBUG_VIEW_TRANSMISSION
+    float shadowed_lights;  // DEBUG_VIEW_SHADOWS
+    float visibility_sum;
+};
+
+// Adds light `light`'s reflected (and transmitted) radiance. `kind` is a constant at each call.
+void add_light(uint kind, GpuLight light, LightingInputs x, inout LightSums sums) {
+    vec3 L;
+    vec3 incident = light_incident(kind, light, in_world_position, L);
+    if (SHADOWS && light.shadow != SHADOW_NONE) {
+        float visibility = shadow_visibility(kind, light, in_world_position, x.geometric, L);
+        incident *= visibility;
+        sums.visibility_sum += visibility;
+        sums.shadowed_lights += 1.0;
+    }
+    if (TRANSMISSIVE) {
+        vec3 L_exit;
+        vec3 incident_exit = light_incident(kind, light, in_world_position + x.volume_exit, L_exit);
+        vec3 through = transmitted_punctual(x.s, x.tr, x.ds, x.V, L_exit, incident_exit * x.volume_transmittance);
+        sums.punctual += through;
+        sums.transmission += through;
+    }
+    float NoL = dot(x.s.normal, L);
+    if (NoL > 0.0) {
+        vec3 f_base;
+        if (x.layered_fresnel) {
+            GgxLobe lobe = x.anisotropic ? ggx_lobe_anisotropic(x.s, x.an, x.V, L) : ggx_lobe(x.s, x.V, L);
+            f_base = IRIDESCENT ? brdf_khronos_iridescent(x.s, x.ds, x.ir, lobe) : brdf_khronos_specular(x.s, x.ds, lobe);
+        } else {
+            f_base = evaluate_brdf(BRDF_VARIANT, x.s, x.V, L);
+        }
+        if (SHEEN) {
+            // The base keeps what the sheen does not reflect, for this view and light.
+            f_base *= sheen_scaling(x.sheen, x.sheen_albedo_v, sheen_albedo(NoL, x.sheen.roughness));
+        }
+        sums.punctual += f_base * incident * NoL;
+    }
+    if (SHEEN) {
+        vec3 lobe = sheen_punctual(x.sheen, x.s.normal, x.V, L) * incident;
+        sums.punctual += lobe;
+        sums.sheen += lobe;
+    }
+    if (CLEARCOAT) {
+        sums.coat += clearcoat_punctual(x.coat, x.V, L) * incident;
+    }
+}
+
 void main() {
     UvFrame f = uv_frame(in_uv0, in_uv1);
     GpuMaterial m = materials[in_material_index];
     vec4 base = m.base_color * sample_slot(base_color_texture, m, TEX_BASE_COLOR, f) * in_color;
-    if ((m.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < m.alpha_cutoff) {
+    if (ALPHA_TEST && (m.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < m.alpha_cutoff) {
         discard;
     }
     float alpha = (m.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0;
@@ -113,7 +191,7 @@ void main() {
         s.diffuse_scale = 1.0;
 
         DielectricSpecular ds = dielectric_specular(s.f0, vec3(1.0), 1.0);
-        bool specular_ext = SPECULAR && BRDF_VARIANT == BRDF_KHRONOS;
+        bool specular_ext = SPECULAR_EXT;
         if (specular_ext) {
             float weight = m.specular.a * sample_slot(specular_texture, m, TEX_SPECULAR, f).a;
             vec3 color = m.specular.rgb * sample_slot(specular_color_texture, m, TEX_SPECULAR_COLOR, f).rgb;
@@ -127,7 +205,7 @@ void main() {
         }
 
         vec3 V = normalize(frame.camera_position.xyz - in_world_position);
-        bool iridescent = IRIDESCENCE && BRDF_VARIANT == BRDF_KHRONOS;
+        bool iridescent = IRIDESCENT;
         Iridescence ir;
         if (iridescent) {
             float factor = m.iridescence.x * sample_slot(iridescence_texture, m, TEX_IRIDESCENCE, f).r;
@@ -143,7 +221,7 @@ void main() {
             an = anisotropy_at(m, sample_slot(anisotropy_texture, m, TEX_ANISOTROPY, f).rgb, tangent_frame(geometric));
             anisotropic = an.strength > 0.0;
         }
-        bool transmissive = (TRANSMISSION || DIFFUSE_TRANSMISSION) && BRDF_VARIANT == BRDF_KHRONOS;
+        bool transmissive = TRANSMISSIVE;
         Transmission tr;
         if (transmissive) {
             tr = transmission_inputs(m, f);
@@ -159,10 +237,6 @@ void main() {
             sheen_albedo_v = sheen_albedo(max(dot(s.normal, V), MIN_N_DOT_V), sheen.roughness);
         }
         vec3 emitted = m.emissive * sample_slot(emissive_texture, m, TEX_EMISSIVE, f).rgb;
-        vec3 punctual = vec3(0.0);
-        vec3 coat_punctual = vec3(0.0);
-        vec3 sheen_term = vec3(0.0);  // DEBUG_VIEW_SHEEN
-        vec3 transmission_term = vec3(0.0);  // DEBUG_VIEW_TRANSMISSION
         // Seen through a volume, a light is lit from where the refracted view ray leaves it.
         vec3 volume_exit = vec3(0.0);
         vec3 volume_transmittance = vec3(1.0);
@@ -170,48 +244,29 @@ void main() {
             volume_exit = volume_ray(s.normal, V, tr, tr.ior);
             volume_transmittance = volume_attenuation(tr, length(volume_exit));
         }
-        float shadowed_lights = 0.0;  // DEBUG_VIEW_SHADOWS
-        float visibility_sum = 0.0;
-        for (uint i = 0u; i < frame.light_count; ++i) {
-            vec3 L;
-            vec3 incident = light_incident(lights[i], in_world_position, L);
-            if (SHADOWS && lights[i].shadow != SHADOW_NONE) {
-                float visibility = shadow_visibility(lights[i], in_world_position, geometric, L);
-                incident *= visibility;
-                visibility_sum += visibility;
-                shadowed_lights += 1.0;
-            }
-            if (transmissive) {
-                vec3 L_exit;
-                vec3 incident_exit = light_incident(lights[i], in_world_position + volume_exit, L_exit);
-                vec3 through = transmitted_punctual(s, tr, ds, V, L_exit, incident_exit * volume_transmittance);
-                punctual += through;
-                transmission_term += through;
-            }
-            float NoL = dot(s.normal, L);
-            if (NoL > 0.0) {
-                vec3 f_base;
-                if (layered_fresnel) {
-                    GgxLobe lobe = anisotropic ? ggx_lobe_anisotropic(s, an, V, L) : ggx_lobe(s, V, L);
-                    f_base = iridescent ? brdf_khronos_iridescent(s, ds, ir, lobe) : brdf_khronos_specular(s, ds, lobe);
-                } else {
-                    f_base = evaluate_brdf(BRDF_VARIANT, s, V, L);
-                }
-                if (SHEEN) {
-                    // The base keeps what the sheen does not reflect, for this view and light.
-                    f_base *= sheen_scaling(sheen, sheen_albedo_v, sheen_albedo(NoL, sheen.roughness));
-                }
-                punctual += f_base * incident * NoL;
-            }
-            if (SHEEN) {
-                vec3 lobe = sheen_punctual(sheen, s.normal, V, L) * incident;
-                punctual += lobe;
-                sheen_term += lobe;
-            }
-            if (CLEARCOAT) {
-                coat_punctual += clearcoat_punctual(coat, V, L) * incident;
+        LightingInputs x = LightingInputs(s, ds, ir, an, tr, sheen, sheen_albedo_v, coat, V, geometric,
+            volume_exit, volume_transmittance, anisotropic, layered_fresnel);
+        LightSums sums = LightSums(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), 0.0, 0.0);
+        // One loop per kind present, over its run of the sorted light buffer.
+        if ((LIGHT_KINDS & LIGHT_KIND_DIRECTIONAL) != 0u) {
+            for (uint i = 0u; i < frame.first_point_light; ++i) {
+                add_light(LIGHT_DIRECTIONAL, lights[i], x, sums);
             }
         }
+        if ((LIGHT_KINDS & LIGHT_KIND_POINT) != 0u) {
+            for (uint i = frame.first_point_light; i < frame.first_spot_light; ++i) {
+                add_light(LIGHT_POINT, lights[i], x, sums);
+            }
+        }
+        if ((LIGHT_KINDS & LIGHT_KIND_SPOT) != 0u) {
+            for (uint i = frame.first_spot_light; i < frame.light_count; ++i) {
+                add_light(LIGHT_SPOT, lights[i], x, sums);
+            }
+        }
+        vec3 punctual = sums.punctual;
+        vec3 coat_punctual = sums.coat;
+        vec3 sheen_term = sums.sheen;  // DEBUG_VIEW_SHEEN
+        vec3 transmission_term = sums.transmission;  // DEBUG_VIEW_TRANSMISSION
         float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
         float occlusion = 1.0 + m.occlusion_strength * (ao - 1.0);
         // What reaches the point of the diffuse (x) and specular (y) environment light: the
@@ -300,7 +355,7 @@ void main() {
                 radiance = transmissive ? transmission_term : emitted + punctual + ibl.diffuse + ibl.specular;
                 break;
             case DEBUG_VIEW_SHADOWS:
-                radiance = (shadowed_lights > 0.0 ? visibility_sum / shadowed_lights : 1.0) * cascade_tint(in_world_position);
+                radiance = (sums.shadowed_lights > 0.0 ? sums.visibility_sum / sums.shadowed_lights : 1.0) * cascade_tint(in_world_position);
                 break;
             case DEBUG_VIEW_AMBIENT_OCCLUSION: radiance = vec3(screen_visibility); break;
             case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;

@@ -60,6 +60,17 @@ pub const SPEC_SSAO: u32 = 4;
 /// texture of the material's own; an unset slot yields its fallback's value without sampling
 /// (all set by default, as the shadow and pre-pass shaders leave it).
 pub const SPEC_TEXTURED_SLOTS: u32 = 5;
+/// pbr_forward.frag: whether the pipeline's materials are alphaMode MASK. Only those pipelines
+/// contain the `discard`; on llvmpipe a shader that may discard costs ~10 ms more per 720p
+/// full-screen surface, whether or not any fragment is discarded.
+pub const SPEC_ALPHA_TEST: u32 = 6;
+/// pbr_forward.frag: the `LIGHT_KIND_*` bits of the light kinds the frame has. Each kind present
+/// gets a loop of its own over its run of the light buffer (sorted directional, point, spot), so
+/// no light runs another kind's code under an execution mask; absent kinds cost nothing.
+pub const SPEC_LIGHT_KINDS: u32 = 7;
+pub const LIGHT_KIND_DIRECTIONAL: u32 = 1 << LIGHT_DIRECTIONAL;
+pub const LIGHT_KIND_POINT: u32 = 1 << LIGHT_POINT;
+pub const LIGHT_KIND_SPOT: u32 = 1 << LIGHT_SPOT;
 /// shadow.frag: alpha-test casters (MASK by their cutoff, BLEND by coverage 0.5).
 pub const SPEC_SHADOW_ALPHA_TEST: u32 = 0;
 /// `GpuLight::shadow` of a light without a shadow map.
@@ -276,6 +287,11 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_SHADOW_ALPHA_TEST", SPEC_SHADOW_ALPHA_TEST),
     ("SPEC_SSAO", SPEC_SSAO),
     ("SPEC_TEXTURED_SLOTS", SPEC_TEXTURED_SLOTS),
+    ("SPEC_ALPHA_TEST", SPEC_ALPHA_TEST),
+    ("SPEC_LIGHT_KINDS", SPEC_LIGHT_KINDS),
+    ("LIGHT_KIND_DIRECTIONAL", LIGHT_KIND_DIRECTIONAL),
+    ("LIGHT_KIND_POINT", LIGHT_KIND_POINT),
+    ("LIGHT_KIND_SPOT", LIGHT_KIND_SPOT),
     ("BINDING_AMBIENT_OCCLUSION", BINDING_AMBIENT_OCCLUSION),
     ("DEBUG_VIEW_AMBIENT_OCCLUSION", DEBUG_VIEW_AMBIENT_OCCLUSION),
     ("BINDING_AO_DEPTH", BINDING_AO_DEPTH),

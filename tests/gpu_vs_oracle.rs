@@ -76,8 +76,9 @@ fn forward_pass_matches_analytic_sphere() {
 
 #[test]
 fn many_lights_match_the_oracle() {
-    // 256 coloured point and spot lights around the sphere: the light buffer, the loop and the
-    // range window at scale.
+    // 256 coloured point, spot and directional lights around the sphere, the kinds interleaved:
+    // the light buffer (sorted by kind for the shader's loop per kind), the loops and the range
+    // window at scale.
     let Some(device) = common::gpu() else { return };
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
@@ -89,7 +90,9 @@ fn many_lights_match_the_oracle() {
             let dir = Vec3::new(next() - 0.5, next() - 0.2, next()).normalize();
             let position = dir * (1.5 + 2.0 * next());
             let color = Vec3::new(next(), next(), next());
-            if i % 2 == 0 {
+            if i % 3 == 2 {
+                Light::directional(-dir, color, 0.02)
+            } else if i % 3 == 0 {
                 Light::point(position, color, 0.3, Some(4.0))
             } else {
                 let (inner, outer) = (15f32.to_radians(), 40f32.to_radians());

@@ -98,8 +98,8 @@ fn rust_mirrors_match_spirv_offsets() {
             ("ground_plane", offset_of!(FrameUniforms, ground_plane)),
             ("ground_layer", offset_of!(FrameUniforms, ground_layer)),
             ("ground_strength", offset_of!(FrameUniforms, ground_strength)),
-            ("_pad1", offset_of!(FrameUniforms, _pad1)),
-            ("_pad2", offset_of!(FrameUniforms, _pad2)),
+            ("first_point_light", offset_of!(FrameUniforms, first_point_light)),
+            ("first_spot_light", offset_of!(FrameUniforms, first_spot_light)),
         ],
     );
     check(

@@ -28,9 +28,11 @@ float spot_attenuation(GpuLight light, vec3 to_light) {
 }
 
 // Incident radiance scale (intensity × colour × attenuation) and the unit direction towards
-// the light, for a surface point.
-vec3 light_incident(GpuLight light, vec3 position, out vec3 L) {
-    if (light.kind == LIGHT_DIRECTIONAL) {
+// the light, for a surface point. `kind` (LIGHT_*) is the light's, given by the caller as a
+// constant: the shader loops over each kind's lights apart, so that this folds to one kind's
+// arithmetic (llvmpipe would run every kind's under an execution mask).
+vec3 light_incident(uint kind, GpuLight light, vec3 position, out vec3 L) {
+    if (kind == LIGHT_DIRECTIONAL) {
         L = -light.direction;
         return light.color * light.intensity;
     }
@@ -38,7 +40,7 @@ vec3 light_incident(GpuLight light, vec3 position, out vec3 L) {
     float distance = length(to_light);
     L = to_light / max(distance, 1e-8);
     float attenuation = range_attenuation(light.range, distance);
-    if (light.kind == LIGHT_SPOT) {
+    if (kind == LIGHT_SPOT) {
         attenuation *= spot_attenuation(light, L);
     }
     return light.color * light.intensity * attenuation;

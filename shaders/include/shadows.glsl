@@ -54,8 +54,9 @@ uint cascade_at(float depth) {
     return i;
 }
 
-// How much of light `light` reaches `position` (1 lit, 0 in shadow).
-float shadow_visibility(GpuLight light, vec3 position, vec3 geometric, vec3 L) {
+// How much of light `light`, of kind `kind` (a constant, as for light_incident), reaches
+// `position` (1 lit, 0 in shadow).
+float shadow_visibility(uint kind, GpuLight light, vec3 position, vec3 geometric, vec3 L) {
     if (light.shadow == SHADOW_NONE) {
         return 1.0;
     }
@@ -63,7 +64,7 @@ float shadow_visibility(GpuLight light, vec3 position, vec3 geometric, vec3 L) {
     uint layer = light.shadow;
     // Weight of this layer against the next cascade's (1: no blend).
     float keep = 1.0;
-    if (light.kind == LIGHT_DIRECTIONAL) {
+    if (kind == LIGHT_DIRECTIONAL) {
         float depth = dot(position - frame.camera_position.xyz, frame.camera_forward.xyz);
         uint i = cascade_at(depth);
         if (i >= frame.cascade_count) {
@@ -74,7 +75,7 @@ float shadow_visibility(GpuLight light, vec3 position, vec3 geometric, vec3 L) {
         float start = i == 0u ? 0.0 : frame.cascade_splits[i - 1u];
         float end = frame.cascade_splits[i];
         keep = i + 1u < frame.cascade_count ? saturate((end - depth) / max((end - start) * frame.cascade_blend, 1e-6)) : 1.0;
-    } else if (light.kind == LIGHT_POINT) {
+    } else if (kind == LIGHT_POINT) {
         // The cube face of the light-to-point direction's major axis: +X, −X, +Y, −Y, +Z, −Z.
         vec3 d = position - light.position;
         vec3 a = abs(d);

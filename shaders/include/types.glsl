@@ -23,8 +23,10 @@ struct FrameUniforms {
     vec4 ground_plane;      // contact-shadow ground: x height, y and z centre x, z, w half extent
     uint ground_layer;      // its shadow-map layer (the scene seen straight down)
     float ground_strength;  // darkness of its shadow, 0..1
-    uint _pad1;
-    uint _pad2;
+    // The lights are sorted by kind: directional [0, first_point_light), point
+    // [first_point_light, first_spot_light), spot [first_spot_light, light_count).
+    uint first_point_light;
+    uint first_spot_light;
 };
 
 // One KHR_lights_punctual light (std430).

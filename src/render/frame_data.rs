@@ -6,7 +6,7 @@ use super::gpu_scene::GpuScene;
 use super::gpu_types::{FrameUniforms, GpuLight};
 use super::shadows::{ShadowPlan, CASCADE_BLEND};
 use super::FrameSettings;
-use crate::scene::{Camera, Light};
+use crate::scene::{Camera, Light, LightKind};
 use crate::shader_interface as si;
 
 pub(crate) fn uniforms(
@@ -44,9 +44,27 @@ pub(crate) fn uniforms(
         ground_plane: shadows.ground.map_or([0.0; 4], |(plane, _)| plane),
         ground_layer: shadows.ground.map_or(0, |(_, layer)| layer),
         ground_strength: settings.ground.unwrap_or(0.0).clamp(0.0, 1.0),
-        _pad1: 0,
-        _pad2: 0,
+        first_point_light: count_kinds(lights, |k| k < si::LIGHT_POINT),
+        first_spot_light: count_kinds(lights, |k| k < si::LIGHT_SPOT),
     }
+}
+
+/// `LIGHT_*` of a light, the order `lights` sorts them in.
+fn shader_kind(light: &Light) -> u32 {
+    match light.kind {
+        LightKind::Directional => si::LIGHT_DIRECTIONAL,
+        LightKind::Point => si::LIGHT_POINT,
+        LightKind::Spot { .. } => si::LIGHT_SPOT,
+    }
+}
+
+fn count_kinds(lights: &[Light], keep: impl Fn(u32) -> bool) -> u32 {
+    lights.iter().filter(|l| keep(shader_kind(l))).count() as u32
+}
+
+/// The `LIGHT_KIND_*` bits of the kinds among `lights` (the forward pipelines' `SPEC_LIGHT_KINDS`).
+pub(crate) fn light_kinds(lights: &[Light]) -> u32 {
+    lights.iter().fold(0, |bits, l| bits | 1 << shader_kind(l))
 }
 
 /// The frame's shadow-map layers: for the lights when shadows are on, and for the ground.
@@ -96,11 +114,14 @@ pub(crate) fn ssao_key(
     h.finish()
 }
 
-/// The lights' GPU records, each with its first shadow-map layer.
+/// The lights' GPU records, each with its first shadow-map layer, sorted by kind (stably:
+/// directional, point, spot) so that the forward shader loops over each kind's run apart.
 pub(crate) fn lights(lights: &[Light], shadows: &ShadowPlan) -> Vec<GpuLight> {
-    lights
+    let mut records: Vec<GpuLight> = lights
         .iter()
         .zip(shadows.first_layer.iter().chain(std::iter::repeat(&si::SHADOW_NONE)))
         .map(|(light, &first)| GpuLight { shadow: first, ..GpuLight::from(light) })
-        .collect()
+        .collect();
+    records.sort_by_key(|r| r.kind);
+    records
 }

@@ -29,8 +29,10 @@ pub struct FrameUniforms {
     pub ground_plane: [f32; 4],
     pub ground_layer: u32,
     pub ground_strength: f32,
-    pub _pad1: u32,
-    pub _pad2: u32,
+    /// The lights are sorted by kind (`frame_data::lights`): directional ones first, then
+    /// point lights from this index, then spot lights from the next.
+    pub first_point_light: u32,
+    pub first_spot_light: u32,
 }
 const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 256);
 

@@ -424,6 +424,7 @@ impl Renderer {
                 shadows: !shadow_plan.views.is_empty(),
                 ground: shadow_plan.ground.is_some(),
                 ssao,
+                light_kinds: frame_data::light_kinds(lights),
             },
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;

@@ -58,6 +58,8 @@ pub struct Extras {
     pub shadows: bool,
     pub ground: bool,
     pub ssao: bool,
+    /// `LIGHT_KIND_*` bits of the frame's lights.
+    pub light_kinds: u32,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -75,6 +77,10 @@ struct PipelineKey {
     features: u32,
     /// The texture slots it samples (`SPEC_TEXTURED_SLOTS`).
     textured: u32,
+    /// alphaMode MASK: the variant with the alpha test's `discard`.
+    alpha_test: bool,
+    /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
+    light_kinds: u32,
 }
 
 pub struct PbrForwardPass {
@@ -147,16 +153,20 @@ impl PbrForwardPass {
                 (si::SPEC_SSAO, key.ssao as u32),
                 (si::SPEC_MATERIAL_FEATURES, key.features),
                 (si::SPEC_TEXTURED_SLOTS, key.textured),
+                (si::SPEC_ALPHA_TEST, key.alpha_test as u32),
+                (si::SPEC_LIGHT_KINDS, key.light_kinds),
             ],
             depth_only: None,
         };
         let name = format!(
-            "pbr_forward {:?} x{}{} features {:#x} textures {:#x}",
+            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x} lights {:#x}",
             key.brdf,
             key.samples.as_raw(),
             if key.blend { " blend" } else { "" },
+            if key.alpha_test { " mask" } else { "" },
             key.features,
-            key.textured
+            key.textured,
+            key.light_kinds
         );
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
         let raw = pipeline.raw();
@@ -180,7 +190,7 @@ impl PbrForwardPass {
         extras: Extras,
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let Extras { skybox, ibl, shadows, ground, ssao } = extras;
+        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds } = extras;
         let key = PipelineKey {
             samples: targets.samples,
             brdf,
@@ -192,22 +202,27 @@ impl PbrForwardPass {
             ssao,
             features: 0,
             textured: 0,
+            alpha_test: false,
+            light_kinds,
         };
-        // Every (blend, features, textures) variant this frame draws, created before recording.
-        let mut variants: Vec<((bool, u32, u32), vk::Pipeline)> = Vec::new();
+        // Every material variant this frame draws, created before recording.
+        let material_variant = |draw: &Draw| (draw.blend, draw.features, draw.textured, draw.alpha_masked);
+        let mut variants: Vec<((bool, u32, u32, bool), vk::Pipeline)> = Vec::new();
         for batch in &plan.batches {
             let draw = &scene.draws[plan.order[batch.first as usize]];
-            let variant = (draw.blend, draw.features, draw.textured);
+            let variant = material_variant(draw);
             if !variants.iter().any(|(v, _)| *v == variant) {
-                let (blend, features, textured) = variant;
-                let pipeline = self.pipeline(PipelineKey { blend, features, textured, ..key })?;
+                let (blend, features, textured, alpha_test) = variant;
+                let pipeline = self.pipeline(PipelineKey { blend, features, textured, alpha_test, ..key })?;
                 variants.push((variant, pipeline));
             }
         }
-        let skybox_pipeline = if skybox { Some(self.pipeline(PipelineKey { skybox: true, ..key })?) } else { None };
-        let ground_pipeline = if ground { Some(self.pipeline(PipelineKey { ground: true, ..key })?) } else { None };
+        let skybox_pipeline =
+            if skybox { Some(self.pipeline(PipelineKey { skybox: true, light_kinds: 0, ..key })?) } else { None };
+        let ground_pipeline =
+            if ground { Some(self.pipeline(PipelineKey { ground: true, light_kinds: 0, ..key })?) } else { None };
         let shaded = |draw: &Draw| {
-            let variant = variants.iter().find(|(v, _)| *v == (draw.blend, draw.features, draw.textured));
+            let variant = variants.iter().find(|(v, _)| *v == material_variant(draw));
             variant.map(|(_, p)| *p).expect("created above")
         };
         let device = &self.device;

@@ -9,6 +9,9 @@
 // lavapipe (Mesa 22.3) wherever a 2×2 quad straddles a triangle edge — helper invocations
 // there do not see the material data — which drew every triangle edge as a line of wrong-mip
 // texels. The explicit form is exact for the affine UV transform and driver-independent.
+// A slot that reads UV set 0 untransformed (PLAIN_UV_SLOTS) samples the interpolated UV with
+// implicit derivatives instead: no storage-buffer data is involved, and llvmpipe takes the LOD
+// once per quad rather than per pixel (DamagedHelmet's frame about twice as fast there).
 
 #include "bindings.glsl"
 
@@ -55,6 +58,10 @@ UvFrame uv_frame(vec2 uv0, vec2 uv1) {
 // pixel's cost on llvmpipe (about 40 of 90 ms for an untextured full-screen surface at 720p),
 // so a pipeline for a material without some textures reads their fallbacks' values instead.
 layout(constant_id = SPEC_TEXTURED_SLOTS) const uint TEXTURED_SLOTS = 0xffffffffu;
+// Bit i: slot i reads UV set 0 with no KHR_texture_transform. Its UV is then the interpolated
+// input itself, depending on no storage-buffer data, so implicit derivatives are right (and on
+// llvmpipe, which takes the LOD per 2×2 quad then, cheaper than explicit gradients per pixel).
+layout(constant_id = SPEC_PLAIN_UV_SLOTS) const uint PLAIN_UV_SLOTS = 0u;
 
 // Samples texture slot `slot` through its UV set and 3×2 KHR_texture_transform (rows r0, r1).
 // sRGB textures use *_SRGB formats, so every sample is linear. An untextured slot gives what its
@@ -63,6 +70,9 @@ vec4 sample_slot(sampler2D tex, GpuMaterial m, uint slot, UvFrame f) {
     if ((TEXTURED_SLOTS & (1u << slot)) == 0u) {
         bool normal = slot == TEX_NORMAL || slot == TEX_CLEARCOAT_NORMAL;
         return normal ? vec4(128.0 / 255.0, 128.0 / 255.0, 1.0, 1.0) : vec4(1.0);
+    }
+    if ((PLAIN_UV_SLOTS & (1u << slot)) != 0u) {
+        return texture(tex, f.uv[0]);
     }
     uint set = min(m.tex_coords[slot / 4u][slot % 4u], 1u);
     vec3 r0 = m.uv_transforms[2u * slot].xyz;

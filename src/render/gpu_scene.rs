@@ -41,6 +41,8 @@ pub(crate) struct MaterialSlot {
     /// `MATERIAL_FEATURE_*` bits and textured slots: the pipeline variant its draws use.
     pub features: u32,
     pub textured: u32,
+    /// Its textured slots read through UV set 0 untransformed (`SPEC_PLAIN_UV_SLOTS`).
+    pub plain_uv: u32,
     /// The texture indices its set binds (for `remove_texture`'s use check).
     pub textures: Vec<usize>,
 }
@@ -61,6 +63,7 @@ pub(crate) struct Draw {
     /// draws it).
     pub features: u32,
     pub textured: u32,
+    pub plain_uv: u32,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
     /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.

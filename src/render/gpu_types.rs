@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4};
 
-use crate::scene::{AlphaMode, Light, LightKind, Material, TextureSlot};
+use crate::scene::{AlphaMode, Light, LightKind, Material, TextureRef, TextureSlot, UvTransform};
 use crate::shader_interface as si;
 
 /// std140 `FrameUniforms`.
@@ -124,6 +124,17 @@ impl GpuMaterial {
     /// `SPEC_TEXTURED_SLOTS` of the material's pipeline variant.
     pub fn textured_slots(m: &Material) -> u32 {
         m.texture_slots().iter().enumerate().filter(|(_, (_, r))| r.is_some()).fold(0, |bits, (i, _)| bits | 1 << i)
+    }
+
+    /// Bit i set when texture slot i names a texture read through UV set 0 with no
+    /// KHR_texture_transform: the `SPEC_PLAIN_UV_SLOTS` of the material's pipeline variant.
+    pub fn plain_uv_slots(m: &Material) -> u32 {
+        let plain = |r: &TextureRef| r.tex_coord == 0 && r.transform == UvTransform::default();
+        m.texture_slots()
+            .iter()
+            .enumerate()
+            .filter(|(_, (_, r))| r.as_ref().is_some_and(plain))
+            .fold(0, |bits, (i, _)| bits | 1 << i)
     }
 
     pub fn features(m: &Material) -> u32 {

@@ -153,6 +153,7 @@ impl GpuScene {
             alpha_masked: matches!(material.alpha_mode, AlphaMode::Mask(_)),
             features,
             textured: GpuMaterial::textured_slots(material),
+            plain_uv: GpuMaterial::plain_uv_slots(material),
             textures: used,
         }));
         Ok(MaterialHandle(index as u32))

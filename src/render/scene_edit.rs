@@ -84,6 +84,7 @@ impl GpuScene {
             alpha_masked: slot.alpha_masked,
             features: slot.features,
             textured: slot.textured,
+            plain_uv: slot.plain_uv,
             center: world_bounds.center(),
             world_bounds,
             instance,
@@ -151,8 +152,8 @@ impl GpuScene {
             .get(material.index())
             .and_then(Option::as_ref)
             .ok_or(Error::InvalidHandle { kind: "material" })?;
-        let (double_sided, blend, alpha_masked, features, textured) =
-            (slot.double_sided, slot.blend, slot.alpha_masked, slot.features, slot.textured);
+        let (double_sided, blend, alpha_masked, features, textured, plain_uv) =
+            (slot.double_sided, slot.blend, slot.alpha_masked, slot.features, slot.textured, slot.plain_uv);
         let draw = &mut self.draws[index];
         draw.material = material.index();
         draw.double_sided = double_sided;
@@ -160,6 +161,7 @@ impl GpuScene {
         draw.alpha_masked = alpha_masked;
         draw.features = features;
         draw.textured = textured;
+        draw.plain_uv = plain_uv;
         Ok(())
     }
 

@@ -77,6 +77,8 @@ struct PipelineKey {
     features: u32,
     /// The texture slots it samples (`SPEC_TEXTURED_SLOTS`).
     textured: u32,
+    /// The textured slots that read UV set 0 untransformed (`SPEC_PLAIN_UV_SLOTS`).
+    plain_uv: u32,
     /// alphaMode MASK: the variant with the alpha test's `discard`.
     alpha_test: bool,
     /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
@@ -154,6 +156,7 @@ impl PbrForwardPass {
                 (si::SPEC_MATERIAL_FEATURES, key.features),
                 (si::SPEC_TEXTURED_SLOTS, key.textured),
                 (si::SPEC_ALPHA_TEST, key.alpha_test as u32),
+                (si::SPEC_PLAIN_UV_SLOTS, key.plain_uv),
                 (si::SPEC_LIGHT_KINDS, key.light_kinds),
             ],
             depth_only: None,
@@ -202,19 +205,24 @@ impl PbrForwardPass {
             ssao,
             features: 0,
             textured: 0,
+            plain_uv: 0,
             alpha_test: false,
             light_kinds,
         };
         // Every material variant this frame draws, created before recording.
-        let material_variant = |draw: &Draw| (draw.blend, draw.features, draw.textured, draw.alpha_masked);
-        let mut variants: Vec<((bool, u32, u32, bool), vk::Pipeline)> = Vec::new();
+        let material_variant = |draw: &Draw| PipelineKey {
+            blend: draw.blend,
+            features: draw.features,
+            textured: draw.textured,
+            plain_uv: draw.plain_uv,
+            alpha_test: draw.alpha_masked,
+            ..key
+        };
+        let mut variants: Vec<(PipelineKey, vk::Pipeline)> = Vec::new();
         for batch in &plan.batches {
-            let draw = &scene.draws[plan.order[batch.first as usize]];
-            let variant = material_variant(draw);
+            let variant = material_variant(&scene.draws[plan.order[batch.first as usize]]);
             if !variants.iter().any(|(v, _)| *v == variant) {
-                let (blend, features, textured, alpha_test) = variant;
-                let pipeline = self.pipeline(PipelineKey { blend, features, textured, alpha_test, ..key })?;
-                variants.push((variant, pipeline));
+                variants.push((variant, self.pipeline(variant)?));
             }
         }
         let skybox_pipeline =

@@ -4,8 +4,11 @@
 # summary beside the previous run's. A benchmark, not a test: run it before and after every
 # shading change and report both medians (lower dB = closer to Cycles).
 #   usage: tools/fidelity.sh [--only khronos-Box,khronos-Duck] [other run_fidelity.py options]
-# Results: target/fidelity/latest/ (results.csv, summary.txt, renders/, thumbs/, logs/); the run
-# before it is kept in target/fidelity/previous/.
+# The scenarios are rendered by one `glint batch` (pipelines compiled and environments baked
+# once; the images are those `glint render` draws, byte for byte), then scored by the harness.
+# GLINT_FIDELITY_PROCESSES=1 runs the harness's own `glint render` per scenario instead, and so
+# does any --cmd. Results: target/fidelity/latest/ (results.csv, summary.txt, renders/,
+# thumbs/, logs/, batch.json); the run before it is kept in target/fidelity/previous/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,7 +27,36 @@ if [ -d "$out/latest" ]; then
   mv "$out/latest" "$out/previous"
 fi
 
-python3 assets/fidelity/run_fidelity.py --bin target/release/glint --out "$out/latest" "$@" > "$out/latest.log" 2>&1 || {
+harness=(python3 assets/fidelity/run_fidelity.py --bin target/release/glint --out "$out/latest")
+if [ "${GLINT_FIDELITY_PROCESSES:-0}" != 1 ] && [[ " $* " != *" --cmd "* ]]; then
+  # The harness's command lines, as one batch manifest; the harness then scores what it rendered.
+  mkdir -p "$out/latest/batch"
+  "${harness[@]}" "$@" --dry-run | python3 -c '
+import json, shlex, sys
+jobs = []
+for line in sys.stdin:
+    argv = shlex.split(line)
+    if len(argv) < 3 or argv[1] != "render":
+        continue
+    job, i = {"scene": argv[2]}, 3
+    while i < len(argv):
+        key = argv[i].lstrip("-")
+        key = "output" if key == "o" else key
+        if i + 1 < len(argv) and not argv[i + 1].startswith("--"):
+            job[key], i = argv[i + 1], i + 2
+        else:
+            job[key], i = True, i + 1
+    name = job["output"].rsplit("/", 1)[-1]
+    job["name"], job["output"] = name[:-4], sys.argv[1] + "/" + name
+    jobs.append(job)
+json.dump({"jobs": jobs}, sys.stdout, indent=1)
+' "$out/latest/batch" > "$out/latest/batch.json"
+  started=$(date +%s.%N)
+  target/release/glint batch "$out/latest/batch.json" --report "$out/latest/batch-report.json" > "$out/latest/batch.log" 2>&1 || true
+  echo "fidelity.sh: $(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["jobs"]))' "$out/latest/batch.json") scenarios rendered in $(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$started" "$(date +%s.%N)") s (one glint batch)" >&2
+  set -- "$@" --cmd 'cp '"$out/latest/batch"'/{name}.png {out_png}'
+fi
+"${harness[@]}" "$@" > "$out/latest.log" 2>&1 || {
   tail -20 "$out/latest.log" >&2
   echo "fidelity.sh: the harness failed (full log: $out/latest.log)" >&2
   exit 1

@@ -13,7 +13,9 @@
 
 #include "gtao.glsl"
 
-// x: the slices' visibility integral, y: the same integral with nothing occluding (see the end).
+// x: the slices' visibility integral, y: the same integral with nothing occluding (see the end),
+// z: log2 of the view depth, w: 1 (0 for the background): what the denoiser weighs by, read
+// with the visibility in one fetch instead of a second fetch of the depth and its unprojection.
 layout(location = 0) out vec4 visibility_out;
 
 const float HALF_PI = 0.5 * PI;
@@ -39,9 +41,10 @@ void main() {
     vec2 fsize = vec2(size);
     float depth = depth_at(pixel);
     if (depth <= 0.0) {
-        visibility_out = vec4(1.0);  // background
+        visibility_out = vec4(0.0);  // background: weighs nothing in the denoiser
         return;
     }
+    float log_depth = log2(view_depth(depth));
     vec3 p = view_position(pixel, depth, fsize);
     vec3 V = orthographic() ? vec3(0.0, 0.0, 1.0) : normalize(-p);
     // Right and down in the image: their cross product points towards the camera.
@@ -55,7 +58,7 @@ void main() {
     float radius = ao.params.x;
     float radius_pixels = radius * ao.params.y / (orthographic() ? 1.0 : -p.z);
     if (radius_pixels < 1.0) {
-        visibility_out = vec4(1.0);  // nothing nearby is a pixel away
+        visibility_out = vec4(1.0, 1.0, log_depth, 1.0);  // nothing nearby is a pixel away
         return;
     }
     radius_pixels = min(radius_pixels, 0.25 * fsize.y);
@@ -125,5 +128,5 @@ void main() {
     // Over all slice angles the open integral is exactly 1, but over a few it is not (the more
     // tilted the surface, the more it varies): the denoiser divides the sums of both over its
     // window, so that an unoccluded surface comes out exactly 1 seen at any angle.
-    visibility_out = vec4(visibility, open, 0.0, 0.0) / float(SSAO_SLICES);
+    visibility_out = vec4(vec2(visibility, open) / float(SSAO_SLICES), log_depth, 1.0);
 }

@@ -31,6 +31,14 @@ vec3 view_position(ivec2 pixel, float depth, vec2 size) {
     return view_position_at(vec2(pixel) + 0.5, depth, size);
 }
 
+// The view-space distance in front of the camera (−z) at `depth`. Glint's perspective and
+// orthographic projections (symmetric or not) leave view z and w independent of the image
+// position, so two rows of the inverse projection give it: far cheaper than view_position.
+float view_depth(float depth) {
+    mat4 m = ao.inverse_projection;
+    return -(m[2].z * depth + m[3].z) / (m[2].w * depth + m[3].w);
+}
+
 float depth_at(ivec2 pixel) {
     return texelFetch(depth_map, pixel, 0).r;
 }

@@ -204,9 +204,11 @@ impl Pipeline {
             .push_next(&mut rendering);
         // SAFETY: every pointer in `info` refers to locals alive across the call; the shader
         // modules outlive pipeline creation.
+        let started = std::time::Instant::now();
         let raw = unsafe { device.raw.create_graphics_pipelines(device.pipeline_cache, &[info], None) }
             .map_err(|(_, result)| result)
             .context("vkCreateGraphicsPipelines")?[0];
+        log::debug!("pipeline '{name}' created in {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
         device.set_name(raw, name);
         device.count_created(ObjectKind::Pipeline);
         Ok(Self { raw, device: device.clone() })
@@ -241,9 +243,11 @@ impl Pipeline {
             .specialization_info(&spec);
         let info = vk::ComputePipelineCreateInfo::default().stage(stage).layout(layout.raw);
         // SAFETY: `info` points at locals alive across the call; the module outlives creation.
+        let started = std::time::Instant::now();
         let raw = unsafe { device.raw.create_compute_pipelines(device.pipeline_cache, &[info], None) }
             .map_err(|(_, result)| result)
             .context("vkCreateComputePipelines")?[0];
+        log::debug!("pipeline '{name}' created in {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
         device.set_name(raw, name);
         device.count_created(ObjectKind::Pipeline);
         Ok(Self { raw, device: device.clone() })

@@ -44,7 +44,7 @@ void main() {
         visibility_out = vec4(0.0);  // background: weighs nothing in the denoiser
         return;
     }
-    float log_depth = log2(view_depth(depth));
+    float log_depth = log2(max(view_depth(depth), 1e-30));  // an orthographic near plane at 0
     vec3 p = view_position(pixel, depth, fsize);
     vec3 V = orthographic() ? vec3(0.0, 0.0, 1.0) : normalize(-p);
     // Right and down in the image: their cross product points towards the camera.

@@ -7,7 +7,7 @@
 # The scenarios are rendered by one `glint batch` (pipelines compiled and environments baked
 # once; the images are those `glint render` draws, byte for byte), then scored by the harness.
 # GLINT_FIDELITY_PROCESSES=1 runs the harness's own `glint render` per scenario instead, and so
-# does any --cmd. Results: target/fidelity/latest/ (results.csv, summary.txt, renders/,
+# do --cmd, --dry-run, --list and --no-render; --bin and --jobs apply to the batch too. Results: target/fidelity/latest/ (results.csv, summary.txt, renders/,
 # thumbs/, logs/, batch.json); the run before it is kept in target/fidelity/previous/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,12 @@ if [ -d "$out/latest" ]; then
 fi
 
 harness=(python3 assets/fidelity/run_fidelity.py --bin target/release/glint --out "$out/latest")
-if [ "${GLINT_FIDELITY_PROCESSES:-0}" != 1 ] && [[ " $* " != *" --cmd "* ]]; then
+batch=1
+for arg in "$@"; do
+  case "$arg" in --cmd | --cmd=* | --dry-run | --list | --no-render) batch=0 ;; esac
+done
+[ "${GLINT_FIDELITY_PROCESSES:-0}" = 1 ] && batch=0
+if [ "$batch" = 1 ]; then
   # The harness's command lines, as one batch manifest; the harness then scores what it rendered.
   mkdir -p "$out/latest/batch"
   "${harness[@]}" "$@" --dry-run | python3 -c '
@@ -49,11 +54,29 @@ for line in sys.stdin:
     name = job["output"].rsplit("/", 1)[-1]
     job["name"], job["output"] = name[:-4], sys.argv[1] + "/" + name
     jobs.append(job)
+    program = argv[0]
 json.dump({"jobs": jobs}, sys.stdout, indent=1)
-' "$out/latest/batch" > "$out/latest/batch.json"
+with open(sys.argv[2], "w") as f:
+    f.write(program if jobs else "target/release/glint")
+' "$out/latest/batch" "$out/latest/batch.bin" > "$out/latest/batch.json"
+  # The harness's --jobs (renderer processes) becomes the batch's workers.
+  workers=1
+  previous=""
+  for arg in "$@"; do
+    [ "$previous" = --jobs ] && workers="$arg"
+    case "$arg" in --jobs=*) workers="${arg#--jobs=}" ;; esac
+    previous="$arg"
+  done
   started=$(date +%s.%N)
-  target/release/glint batch "$out/latest/batch.json" --report "$out/latest/batch-report.json" > "$out/latest/batch.log" 2>&1 || true
-  echo "fidelity.sh: $(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["jobs"]))' "$out/latest/batch.json") scenarios rendered in $(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$started" "$(date +%s.%N)") s (one glint batch)" >&2
+  status=0
+  "$(cat "$out/latest/batch.bin")" batch "$out/latest/batch.json" --jobs "$workers" \
+    --report "$out/latest/batch-report.json" > "$out/latest/batch.log" 2>&1 || status=$?
+  seconds=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$started" "$(date +%s.%N)")
+  if [ "$status" != 0 ]; then
+    tail -5 "$out/latest/batch.log" >&2
+    echo "fidelity.sh: glint batch failed (exit $status; full log: $out/latest/batch.log); its missing renders count as losses" >&2
+  fi
+  echo "fidelity.sh: $(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["jobs"]))' "$out/latest/batch.json") scenarios through one glint batch in $seconds s" >&2
   set -- "$@" --cmd 'cp '"$out/latest/batch"'/{name}.png {out_png}'
 fi
 "${harness[@]}" "$@" > "$out/latest.log" 2>&1 || {

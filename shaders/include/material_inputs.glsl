@@ -61,6 +61,8 @@ layout(constant_id = SPEC_TEXTURED_SLOTS) const uint TEXTURED_SLOTS = 0xffffffff
 // Bit i: slot i reads UV set 0 with no KHR_texture_transform. Its UV is then the interpolated
 // input itself, depending on no storage-buffer data, so implicit derivatives are right (and on
 // llvmpipe, which takes the LOD per 2×2 quad then, cheaper than explicit gradients per pixel).
+// Alpha-tested pipelines set only the base colour's bit: it is sampled before the `discard`,
+// after which a quad's derivatives are undefined.
 layout(constant_id = SPEC_PLAIN_UV_SLOTS) const uint PLAIN_UV_SLOTS = 0u;
 
 // Samples texture slot `slot` through its UV set and 3×2 KHR_texture_transform (rows r0, r1).

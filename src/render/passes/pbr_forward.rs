@@ -85,6 +85,9 @@ struct PipelineKey {
     light_kinds: u32,
 }
 
+/// `SPEC_PLAIN_UV_SLOTS`' bit of the base-colour slot (`TEX_BASE_COLOR`, slot 0).
+const BASE_COLOR_SLOT_BIT: u32 = 1;
+
 pub struct PbrForwardPass {
     layout: PipelineLayout,
     pipelines: HashMap<PipelineKey, Pipeline>,
@@ -162,13 +165,14 @@ impl PbrForwardPass {
             depth_only: None,
         };
         let name = format!(
-            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x} lights {:#x}",
+            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x} plain uv {:#x} lights {:#x}",
             key.brdf,
             key.samples.as_raw(),
             if key.blend { " blend" } else { "" },
             if key.alpha_test { " mask" } else { "" },
             key.features,
             key.textured,
+            key.plain_uv,
             key.light_kinds
         );
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
@@ -214,7 +218,9 @@ impl PbrForwardPass {
             blend: draw.blend,
             features: draw.features,
             textured: draw.textured,
-            plain_uv: draw.plain_uv,
+            // After an alpha test's `discard` the quad's derivatives are undefined where a
+            // neighbour was cut out: only the base colour, sampled before it, uses them there.
+            plain_uv: if draw.alpha_masked { draw.plain_uv & BASE_COLOR_SLOT_BIT } else { draw.plain_uv },
             alpha_test: draw.alpha_masked,
             ..key
         };

@@ -77,6 +77,8 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         clock,
         PerFrame { animate: args.animate, shadows: args.shadow_refresh, ssao: args.ssao_refresh },
     )?;
+    // What the last timed frame did (the coverage frame after it is drawn with its maps cached).
+    let last = session.renderer.frame_stats();
     stats.covered_pixels = Some(covered_pixels(&mut session, &target)?);
     let min = gpu_ms.iter().copied().fold(f64::INFINITY, f64::min);
     let max = gpu_ms.iter().copied().fold(0.0, f64::max);
@@ -110,10 +112,10 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
             (width * height) as f64 / 1e6
         );
     }
-    println!("  {:<22}{:>10}", "shadow layers", session.renderer.frame_stats().shadow_layers_rendered);
+    println!("  {:<22}{:>10}  (last frame)", "shadow layers", last.shadow_layers_rendered);
     let ssao = if !session.settings.ssao {
         "off"
-    } else if session.renderer.frame_stats().ssao_computed {
+    } else if last.ssao_computed {
         "computed"
     } else {
         "cached"

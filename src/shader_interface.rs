@@ -70,7 +70,8 @@ pub const SPEC_ALPHA_TEST: u32 = 6;
 pub const SPEC_LIGHT_KINDS: u32 = 7;
 /// Shaders reading material textures: bit i set when slot i reads UV set 0 with no
 /// KHR_texture_transform, so that it samples with the hardware's own derivatives of the
-/// interpolated UV (on llvmpipe ~12 % of a textured frame cheaper than explicit gradients).
+/// interpolated UV (on llvmpipe, which then takes the LOD per quad instead of per pixel,
+/// DamagedHelmet's frame took half the time).
 pub const SPEC_PLAIN_UV_SLOTS: u32 = 8;
 pub const LIGHT_KIND_DIRECTIONAL: u32 = 1 << LIGHT_DIRECTIONAL;
 pub const LIGHT_KIND_POINT: u32 = 1 << LIGHT_POINT;

@@ -3,10 +3,10 @@
 
 use super::environment::Environment;
 use super::gpu_scene::GpuScene;
-use super::gpu_types::{FrameUniforms, GpuLight};
+use super::gpu_types::{shader_light_kind, FrameUniforms, GpuLight};
 use super::shadows::{ShadowPlan, CASCADE_BLEND};
 use super::FrameSettings;
-use crate::scene::{Camera, Light, LightKind};
+use crate::scene::{Camera, Light};
 use crate::shader_interface as si;
 
 pub(crate) fn uniforms(
@@ -49,22 +49,13 @@ pub(crate) fn uniforms(
     }
 }
 
-/// `LIGHT_*` of a light, the order `lights` sorts them in.
-fn shader_kind(light: &Light) -> u32 {
-    match light.kind {
-        LightKind::Directional => si::LIGHT_DIRECTIONAL,
-        LightKind::Point => si::LIGHT_POINT,
-        LightKind::Spot { .. } => si::LIGHT_SPOT,
-    }
-}
-
 fn count_kinds(lights: &[Light], keep: impl Fn(u32) -> bool) -> u32 {
-    lights.iter().filter(|l| keep(shader_kind(l))).count() as u32
+    lights.iter().filter(|l| keep(shader_light_kind(&l.kind))).count() as u32
 }
 
 /// The `LIGHT_KIND_*` bits of the kinds among `lights` (the forward pipelines' `SPEC_LIGHT_KINDS`).
 pub(crate) fn light_kinds(lights: &[Light]) -> u32 {
-    lights.iter().fold(0, |bits, l| bits | 1 << shader_kind(l))
+    lights.iter().fold(0, |bits, l| bits | 1 << shader_light_kind(&l.kind))
 }
 
 /// The frame's shadow-map layers: for the lights when shadows are on, and for the ground.

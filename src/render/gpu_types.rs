@@ -62,17 +62,26 @@ pub struct GpuLight {
 }
 const _: () = assert!(std::mem::size_of::<GpuLight>() == 64);
 
+/// The shader's `LIGHT_*` of a light kind (also the order the frame's light buffer is sorted in).
+pub(crate) fn shader_light_kind(kind: &LightKind) -> u32 {
+    match kind {
+        LightKind::Directional => si::LIGHT_DIRECTIONAL,
+        LightKind::Point => si::LIGHT_POINT,
+        LightKind::Spot { .. } => si::LIGHT_SPOT,
+    }
+}
+
 impl From<&Light> for GpuLight {
     fn from(light: &Light) -> Self {
-        let (kind, spot_scale, spot_offset) = match light.kind {
-            LightKind::Directional => (si::LIGHT_DIRECTIONAL, 0.0, 0.0),
-            LightKind::Point => (si::LIGHT_POINT, 0.0, 0.0),
+        let kind = shader_light_kind(&light.kind);
+        let (spot_scale, spot_offset) = match light.kind {
+            LightKind::Directional | LightKind::Point => (0.0, 0.0),
             LightKind::Spot { inner_cone, outer_cone } => {
                 // KHR_lights_punctual: scale = 1 / max(0.001, cos inner − cos outer),
                 // offset = −cos outer · scale, so that t = cos θ · scale + offset.
                 let (cos_inner, cos_outer) = (inner_cone.cos() as f64, outer_cone.cos() as f64);
                 let scale = 1.0 / (cos_inner - cos_outer).max(0.001);
-                (si::LIGHT_SPOT, scale as f32, (-cos_outer * scale) as f32)
+                (scale as f32, (-cos_outer * scale) as f32)
             }
         };
         Self {
@@ -123,17 +132,21 @@ impl GpuMaterial {
     /// Bit i set when texture slot i (`TextureSlot` order) names a texture: the
     /// `SPEC_TEXTURED_SLOTS` of the material's pipeline variant.
     pub fn textured_slots(m: &Material) -> u32 {
-        m.texture_slots().iter().enumerate().filter(|(_, (_, r))| r.is_some()).fold(0, |bits, (i, _)| bits | 1 << i)
+        Self::slot_bits(m, |_| true)
     }
 
     /// Bit i set when texture slot i names a texture read through UV set 0 with no
     /// KHR_texture_transform: the `SPEC_PLAIN_UV_SLOTS` of the material's pipeline variant.
     pub fn plain_uv_slots(m: &Material) -> u32 {
-        let plain = |r: &TextureRef| r.tex_coord == 0 && r.transform == UvTransform::default();
+        Self::slot_bits(m, |r| r.tex_coord == 0 && r.transform == UvTransform::default())
+    }
+
+    /// Bit i set when texture slot i names a texture that `keep` accepts.
+    fn slot_bits(m: &Material, keep: impl Fn(&TextureRef) -> bool) -> u32 {
         m.texture_slots()
             .iter()
             .enumerate()
-            .filter(|(_, (_, r))| r.as_ref().is_some_and(plain))
+            .filter(|(_, (_, r))| r.as_ref().is_some_and(&keep))
             .fold(0, |bits, (i, _)| bits | 1 << i)
     }
 

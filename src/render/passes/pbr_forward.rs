@@ -85,8 +85,8 @@ struct PipelineKey {
     light_kinds: u32,
 }
 
-/// `SPEC_PLAIN_UV_SLOTS`' bit of the base-colour slot (`TEX_BASE_COLOR`, slot 0).
-const BASE_COLOR_SLOT_BIT: u32 = 1;
+/// `SPEC_PLAIN_UV_SLOTS`' bit of the base-colour slot (`TEX_BASE_COLOR`).
+const BASE_COLOR_SLOT_BIT: u32 = 1 << crate::scene::TextureSlot::BaseColor as u32;
 
 pub struct PbrForwardPass {
     layout: PipelineLayout,

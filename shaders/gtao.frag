@@ -5,9 +5,12 @@
 // the depth buffer shows along SSAO_SLICES screen-space slices (SSAO_STEPS depth samples per
 // side, within the radius; occluders fade out over its last part). The depth buffer is taken
 // as a height field (occluders infinitely thick), the normal is rebuilt from the depth.
-// The slice angles and sample offsets follow a 4×4 pattern that gtao_denoise.frag averages.
-// A full-screen fragment pass rather than compute: llvmpipe rasterises into its tiles far
-// faster than it launches compute invocations.
+// At half resolution (ao_scale() 2) each output texel stands for the depth texel at twice its
+// coordinates: a quarter of the cost, the largest part of the occlusion's; gtao_denoise.frag
+// brings it back to one value per pixel. Positions and the radius stay in depth texels. The
+// slice angles and sample offsets follow a 4×4 pattern of output texels that the denoiser
+// averages. A full-screen fragment pass rather than compute: llvmpipe rasterises into its tiles
+// far faster than it launches compute invocations.
 // Depth samples are interpolated (see gtao.glsl), so that a plane at a grazing angle does not
 // occlude itself.
 
@@ -37,7 +40,8 @@ vec3 depth_slope(ivec2 pixel, vec3 p, ivec2 axis, ivec2 size, vec2 fsize) {
 
 void main() {
     ivec2 size = textureSize(depth_map, 0);
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    ivec2 cell = ivec2(gl_FragCoord.xy);  // the texel written
+    ivec2 pixel = min(ao_scale() * cell, size - 1);  // the depth texel it stands for
     vec2 fsize = vec2(size);
     float depth = depth_at(pixel);
     if (depth <= 0.0) {
@@ -64,7 +68,7 @@ void main() {
     radius_pixels = min(radius_pixels, 0.25 * fsize.y);
     float fade_start = ao.params.w;
 
-    uint noise = bayer4(pixel);
+    uint noise = bayer4(cell);
     float slice_offset = (float(noise) + 0.5) / 16.0;
     float step_jitter = fract(float(noise) * 0.618034 + 0.31);
     float visibility = 0.0;

@@ -1,9 +1,12 @@
 #version 450
-// Ambient-occlusion denoise: over the 4×4 box that holds each of gtao.frag's 16 slice patterns
-// once, the sum of the slices' visibility over the sum of what it would be unoccluded (a ratio
-// estimator, exactly 1 on an open surface), neighbours at another depth (more than a tenth of
-// the view depth away) weighted down so that occlusion does not bleed across silhouettes.
-// Clamped to [0, 1].
+// Ambient-occlusion denoise (and upsample, when GTAO ran at half resolution): each pixel takes,
+// over the 4×4 box of GTAO texels nearest it (which holds each of gtao.frag's 16 slice patterns
+// once), the sum of the slices' visibility over the sum of what it would be unoccluded (a ratio
+// estimator, exactly 1 on an open surface). Texels at another depth than this pixel's own (more
+// than a tenth of its view depth away) are weighted down, so that occlusion does not bleed
+// across silhouettes (at half resolution: a joint bilateral upsample). Where no texel of the
+// box lies at this pixel's depth (a feature thinner than a texel), the nearest in depth stands
+// in. Clamped to [0, 1].
 
 #include "gtao.glsl"
 
@@ -11,22 +14,34 @@ layout(set = 0, binding = BINDING_AO_INPUT) uniform sampler2D raw_visibility;
 layout(location = 0) out float visibility_out;
 
 void main() {
-    ivec2 size = textureSize(raw_visibility, 0);
+    ivec2 raw_size = textureSize(raw_visibility, 0);
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 here = texelFetch(raw_visibility, pixel, 0);
-    if (here.w == 0.0) {
+    float depth = depth_at(pixel);
+    if (depth <= 0.0) {
         visibility_out = 1.0;  // background
         return;
     }
+    float here = log2(max(view_depth(depth), 1e-30));  // as gtao.frag stores it
+    // The box whose centre is nearest this pixel's centre, in GTAO texels (at full resolution
+    // the pixel and the three before it in each axis, as when every pixel had its own texel).
+    float scale = float(ao_scale());
+    vec2 at = (vec2(pixel) + 0.5) / scale;
+    ivec2 base = ivec2(floor(at - 1.5 - 0.5 / scale));
     vec2 sum = vec2(0.0);
-    for (int y = -2; y <= 1; ++y) {
-        for (int x = -2; x <= 1; ++x) {
-            vec4 there = texelFetch(raw_visibility, clamp(pixel + ivec2(x, y), ivec2(0), size - 1), 0);
-            // The neighbour's view depth over this one's, from their log2 (w: 0 on the background).
-            float ratio = exp2(there.z - here.z);
-            float w = there.w * saturate(1.0 - abs(ratio - 1.0) / 0.1);
-            sum += w * there.xy;
+    vec2 nearest = vec2(1.0);
+    float nearest_gap = 1e30;
+    for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            vec4 there = texelFetch(raw_visibility, clamp(base + ivec2(x, y), ivec2(0), raw_size - 1), 0);
+            // The texel's view depth over this pixel's, from their log2 (w: 0 on the background).
+            float gap = abs(exp2(there.z - here) - 1.0);
+            sum += there.w * saturate(1.0 - gap / 0.1) * there.xy;
+            if (there.w > 0.0 && gap < nearest_gap) {
+                nearest_gap = gap;
+                nearest = there.xy;
+            }
         }
     }
-    visibility_out = saturate(sum.x / max(sum.y, 1e-6));
+    vec2 estimate = sum.y > 1e-6 ? sum : nearest;
+    visibility_out = saturate(estimate.x / max(estimate.y, 1e-6));
 }

@@ -70,4 +70,4 @@ pub use render::{
     MaterialFactors, MaterialHandle, MeshHandle, OffscreenTarget, RenderTarget, Renderer, SharedDepth, TextureHandle,
 };
 pub use scene::{Camera, Light, Material, Scene};
-pub use settings::{BrdfVariant, DebugView, Tonemap};
+pub use settings::{BrdfVariant, DebugView, SsaoResolution, Tonemap};

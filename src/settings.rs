@@ -149,3 +149,55 @@ impl DebugView {
             || self == DebugView::AmbientOcclusion
     }
 }
+
+/// The resolution screen-space ambient occlusion is computed at. Its denoiser always writes
+/// one visibility per output pixel, weighing the computed texels by depth (a joint bilateral
+/// upsample), so the choice trades the occlusion's detail for its cost.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum SsaoResolution {
+    /// Half for targets of at least `AUTO_HALF_FROM_PIXELS` pixels, full below. At half, the
+    /// denoiser spans 8×8 output pixels, which washes out a contact shadow a few pixels wide:
+    /// on a 256² image of a test board with raised labels (TextureSettingsTest) that moved the
+    /// image by a mean FLIP of 0.04; from 720p up such shadows are wider than the span.
+    #[default]
+    Auto,
+    /// One GTAO texel per pixel.
+    Full,
+    /// One GTAO texel per 2×2 pixels: a quarter of GTAO's cost, its largest part.
+    Half,
+}
+
+impl SsaoResolution {
+    /// The target size (in pixels) from which `Auto` computes at half resolution: 1280×720.
+    pub const AUTO_HALF_FROM_PIXELS: u64 = 1280 * 720;
+
+    /// Output pixels per GTAO texel along each axis, for a `width`×`height` target.
+    pub fn scale(self, width: u32, height: u32) -> u32 {
+        match self {
+            SsaoResolution::Full => 1,
+            SsaoResolution::Half => 2,
+            SsaoResolution::Auto => {
+                if width as u64 * height as u64 >= Self::AUTO_HALF_FROM_PIXELS {
+                    2
+                } else {
+                    1
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SsaoResolution;
+
+    #[test]
+    fn auto_ssao_resolution_halves_from_720p_up() {
+        assert_eq!(SsaoResolution::Auto.scale(1280, 720), 2);
+        assert_eq!(SsaoResolution::Auto.scale(720, 1280), 2);
+        assert_eq!(SsaoResolution::Auto.scale(1279, 720), 1);
+        assert_eq!(SsaoResolution::Auto.scale(256, 256), 1);
+        assert_eq!(SsaoResolution::Full.scale(3840, 2160), 1);
+        assert_eq!(SsaoResolution::Half.scale(16, 16), 2);
+    }
+}

@@ -1,8 +1,8 @@
 //! Screen-space ambient occlusion against rays: the f64 ray caster
 //! (`glint::reference::ambient_occlusion`, itself checked against the closed form of a floor in
 //! front of a wall) gives each pixel's cosine-weighted visibility within the radius; the GPU's
-//! GTAO must agree on a floor with a wall and a box, stay open on a plane seen from grazing to
-//! steep, dim only the environment light (by exactly its visibility), and be computed again
+//! GTAO must agree on a floor with a wall and a box, computed at full and at half resolution,
+//! stay open on a plane seen from grazing to steep, dim only the environment light (by exactly its visibility), and be computed again
 //! only when the view changes.
 
 mod common;
@@ -12,7 +12,9 @@ use glam::{DVec3, Vec3};
 use glint::reference::ambient_occlusion::{render, OccludedPixel};
 use glint::reference::shadows::{Object, Shape};
 use glint::scene::environment::EnvironmentImage;
-use glint::{Camera, DebugView, FrameSettings, Light, Material, OffscreenTarget, Renderer, Scene, Tonemap};
+use glint::{
+    Camera, DebugView, FrameSettings, Light, Material, OffscreenTarget, Renderer, Scene, SsaoResolution, Tonemap,
+};
 
 const RADIUS: f32 = 0.5;
 /// The GPU's fade of occluders over the last fifth of the radius (gtao.comp).
@@ -129,20 +131,28 @@ fn gtao_matches_ray_cast_visibility_at_a_wall_and_around_a_box() {
     let objects = floor_wall_and_box();
     let scene = gpu_scene(&objects);
     let mut failures = Vec::new();
-    for (name, eye) in [("front", Vec3::new(0.2, 1.4, 2.4)), ("side", Vec3::new(2.3, 1.1, 1.6))] {
+    for (view, eye) in [("front", Vec3::new(0.2, 1.4, 2.4)), ("side", Vec3::new(2.3, 1.1, 1.6))] {
         let camera = Camera::look_at(eye, Vec3::new(0.3, 0.2, -0.8), 50f32.to_radians());
-        let gpu = render_red(&mut renderer, &scene, &camera, &[], &settings(DebugView::AmbientOcclusion));
         let oracle = render(&objects, &camera, (SIZE, SIZE), RADIUS as f64, FADE_START, 24);
-        let c = compare(&gpu, &oracle);
-        save_side_by_side(&format!("{name}.png"), &gpu, &oracle);
-        println!(
-            "{name}: {} px, |GPU − rays| mean {:.4}, p95 {:.4}; {} occluded px, mean {:.4}",
-            c.compared, c.mean, c.p95, c.occluded, c.occluded_mean
-        );
-        assert!(c.occluded > 2000, "{name}: only {} px are occluded", c.occluded);
-        if c.mean > 0.015 || c.p95 > 0.07 || c.occluded_mean > 0.06 {
-            failures.push(name);
+        let mut images = Vec::new();
+        for (resolution, ssao_resolution) in [("full", SsaoResolution::Full), ("half", SsaoResolution::Half)] {
+            let name = format!("{view}, {resolution} resolution");
+            let s = FrameSettings { ssao_resolution, ..settings(DebugView::AmbientOcclusion) };
+            let gpu = render_red(&mut renderer, &scene, &camera, &[], &s);
+            let c = compare(&gpu, &oracle);
+            save_side_by_side(&format!("{view}-{resolution}.png"), &gpu, &oracle);
+            println!(
+                "{name}: {} px, |GPU − rays| mean {:.4}, p95 {:.4}; {} occluded px, mean {:.4}",
+                c.compared, c.mean, c.p95, c.occluded, c.occluded_mean
+            );
+            assert!(c.occluded > 2000, "{name}: only {} px are occluded", c.occluded);
+            if c.mean > 0.015 || c.p95 > 0.07 || c.occluded_mean > 0.06 {
+                failures.push(name);
+            }
+            images.push(gpu);
         }
+        assert_ne!(images[0], images[1], "{view}: half resolution drew the full-resolution image");
+        let name = view;
         // Without it every pixel shows 1, which the comparison must see.
         let off = render_red(
             &mut renderer,
@@ -164,9 +174,12 @@ fn an_open_plane_stays_unoccluded_from_grazing_to_steep_views() {
     let objects =
         vec![Object { shape: Shape::Tile { center: DVec3::ZERO, half: 4.0, checker: None }, material: grey("floor") }];
     let scene = gpu_scene(&objects);
-    for height in [0.15f32, 0.6, 2.0, 6.0] {
+    for (height, ssao_resolution) in
+        [0.15f32, 0.6, 2.0, 6.0].into_iter().flat_map(|h| [(h, SsaoResolution::Full), (h, SsaoResolution::Half)])
+    {
         let camera = Camera::look_at(Vec3::new(0.0, height, 3.0), Vec3::new(0.0, 0.0, -0.5), 50f32.to_radians());
-        let gpu = render_red(&mut renderer, &scene, &camera, &[], &settings(DebugView::AmbientOcclusion));
+        let s = FrameSettings { ssao_resolution, ..settings(DebugView::AmbientOcclusion) };
+        let gpu = render_red(&mut renderer, &scene, &camera, &[], &s);
         let oracle = render(&objects, &camera, (SIZE, SIZE), RADIUS as f64, FADE_START, 4);
         let seen: Vec<f64> = (0..SIZE * SIZE)
             .filter(|&i| interior(&oracle, i % SIZE, i / SIZE).is_some())
@@ -174,7 +187,10 @@ fn an_open_plane_stays_unoccluded_from_grazing_to_steep_views() {
             .collect();
         let lowest = seen.iter().copied().fold(1.0, f64::min);
         let mean = seen.iter().sum::<f64>() / seen.len() as f64;
-        println!("eye height {height}: {} px, visibility mean {mean:.4}, lowest {lowest:.4}", seen.len());
+        println!(
+            "eye height {height}, {ssao_resolution:?}: {} px, visibility mean {mean:.4}, lowest {lowest:.4}",
+            seen.len()
+        );
         assert!(seen.len() > 10_000, "height {height}: the plane covers {} px", seen.len());
         assert!(
             mean > 0.999 && lowest > 0.995,

@@ -14,7 +14,11 @@ layout(push_constant) uniform AoParams {
     // at any distance (orthographic), z: 1 orthographic, w: fraction of the radius where the
     // occluders start to fade out
     vec4 params;
+    // x: output pixels per GTAO texel along each axis (1, or 2 at half resolution)
+    uvec4 layout_;
 } ao;
+
+int ao_scale() { return int(ao.layout_.x); }
 
 bool orthographic() { return ao.params.z > 0.5; }
 

@@ -3,109 +3,11 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use glam::Vec3;
 
+pub use super::option_values::{BrdfArg, DebugViewArg, SsaoResolutionArg, TonemapArg};
 use glint::scene::Light;
-use glint::{BrdfVariant, Tonemap};
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum TonemapArg {
-    Aces,
-    Neutral,
-    Agx,
-    Linear,
-}
-
-impl From<TonemapArg> for Tonemap {
-    fn from(t: TonemapArg) -> Self {
-        match t {
-            TonemapArg::Aces => Tonemap::Aces,
-            TonemapArg::Neutral => Tonemap::Neutral,
-            TonemapArg::Agx => Tonemap::Agx,
-            TonemapArg::Linear => Tonemap::Linear,
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum BrdfArg {
-    /// glTF 2.0 Appendix B (height-correlated Smith)
-    Khronos,
-    /// the design notes' listing (Schlick-GGX, k = (r+1)²/8)
-    Seed,
-}
-
-impl From<BrdfArg> for BrdfVariant {
-    fn from(b: BrdfArg) -> Self {
-        match b {
-            BrdfArg::Khronos => BrdfVariant::Khronos,
-            BrdfArg::Seed => BrdfVariant::Seed,
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum DebugViewArg {
-    /// the final image
-    None,
-    /// IBL Lambert term (irradiance × diffuse colour)
-    Diffuse,
-    /// IBL specular term
-    Specular,
-    /// punctual lights only
-    Lights,
-    /// image-based lighting only
-    Ibl,
-    /// base colour (material data, shown unlit and without tone curve)
-    BaseColor,
-    /// world-space shading normal × 0.5 + 0.5
-    Normal,
-    /// metalness
-    Metallic,
-    /// perceptual roughness (after clamping)
-    Roughness,
-    /// ambient occlusion (with occlusion strength)
-    Occlusion,
-    /// emitted radiance
-    Emissive,
-    /// KHR_materials_clearcoat's reflection
-    Clearcoat,
-    /// KHR_materials_sheen's lobe
-    Sheen,
-    /// light through KHR_materials_transmission / _diffuse_transmission
-    Transmission,
-    /// KHR_materials_iridescence's thin-film Fresnel (data)
-    Iridescence,
-    /// how lit each point is by the shadow maps, tinted per directional cascade (data)
-    Shadows,
-    /// the screen-space ambient occlusion of the environment light (data)
-    AmbientOcclusion,
-}
-
-impl From<DebugViewArg> for glint::DebugView {
-    fn from(d: DebugViewArg) -> Self {
-        match d {
-            DebugViewArg::None => glint::DebugView::None,
-            DebugViewArg::Diffuse => glint::DebugView::Diffuse,
-            DebugViewArg::Specular => glint::DebugView::Specular,
-            DebugViewArg::Lights => glint::DebugView::Lights,
-            DebugViewArg::Ibl => glint::DebugView::Ibl,
-            DebugViewArg::BaseColor => glint::DebugView::BaseColor,
-            DebugViewArg::Normal => glint::DebugView::Normal,
-            DebugViewArg::Metallic => glint::DebugView::Metallic,
-            DebugViewArg::Roughness => glint::DebugView::Roughness,
-            DebugViewArg::Occlusion => glint::DebugView::Occlusion,
-            DebugViewArg::Emissive => glint::DebugView::Emissive,
-            DebugViewArg::Clearcoat => glint::DebugView::Clearcoat,
-            DebugViewArg::Sheen => glint::DebugView::Sheen,
-            DebugViewArg::Transmission => glint::DebugView::Transmission,
-            DebugViewArg::Iridescence => glint::DebugView::Iridescence,
-            DebugViewArg::Shadows => glint::DebugView::Shadows,
-            DebugViewArg::AmbientOcclusion => glint::DebugView::AmbientOcclusion,
-        }
-    }
-}
 
 /// `--background`: transparent, or linear R,G,B radiance.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -232,6 +134,11 @@ pub struct FrameOptions {
     /// Distance within which geometry occludes, scene units [default: scene radius / 10]
     #[arg(long, value_name = "R", value_parser = parse_positive)]
     pub ssao_radius: Option<f32>,
+
+    /// Resolution the ambient occlusion is computed at: `auto` is half from 1280×720 pixels
+    /// up, full below (the visibility is per pixel either way)
+    #[arg(long, value_enum, default_value_t = SsaoResolutionArg::Auto)]
+    pub ssao_resolution: SsaoResolutionArg,
 
     /// Edge of each shadow map in texels (64–8192)
     #[arg(long, value_name = "N", default_value_t = glint::shader_interface::DEFAULT_SHADOW_SIZE,

@@ -178,6 +178,7 @@ pub fn settings_for(
         shadow_size: options.shadow_size,
         ssao: !options.no_ssao,
         ssao_radius: options.ssao_radius,
+        ssao_resolution: options.ssao_resolution.into(),
         ground: ((options.ground || ground_by_default) && !options.no_ground)
             .then_some(options.ground_strength.clamp(0.0, 1.0)),
         skybox: if options.no_skybox {

@@ -4,7 +4,7 @@
 use glam::Vec3;
 
 use crate::scene::{Camera, Light};
-use crate::settings::{BrdfVariant, Tonemap};
+use crate::settings::{BrdfVariant, SsaoResolution, Tonemap};
 
 /// Per-frame choices that are not part of the scene.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,6 +48,8 @@ pub struct FrameSettings {
     /// Distance within which geometry occludes, world units; `None`: a tenth of the scene's
     /// bounding radius.
     pub ssao_radius: Option<f32>,
+    /// The resolution the occlusion is computed at (the visibility is per pixel either way).
+    pub ssao_resolution: SsaoResolution,
 }
 
 /// What one frame shows: the camera, the lights and the per-frame settings.
@@ -98,6 +100,7 @@ impl Default for FrameSettings {
             ground: None,
             ssao: true,
             ssao_radius: None,
+            ssao_resolution: SsaoResolution::Auto,
         }
     }
 }

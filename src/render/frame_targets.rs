@@ -23,10 +23,17 @@ pub struct FrameTargets {
     /// a frame of this size computes it.
     pub ambient_occlusion: Option<AoTargets>,
     pub samples: vk::SampleCountFlags,
+    /// Output pixels per ambient-occlusion texel along each axis (`SsaoResolution::scale`).
+    pub ao_scale: u32,
 }
 
 impl FrameTargets {
-    pub fn new(device: &Arc<Device>, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> Result<Self> {
+    pub fn new(
+        device: &Arc<Device>,
+        extent: vk::Extent2D,
+        samples: vk::SampleCountFlags,
+        ao_scale: u32,
+    ) -> Result<Self> {
         let (w, h) = (extent.width, extent.height);
         let msaa_color = if samples == vk::SampleCountFlags::TYPE_1 {
             None
@@ -49,7 +56,7 @@ impl FrameTargets {
             ),
             "hdr resolve",
         )?;
-        Ok(Self { msaa_color, depth, hdr, scene_color: None, ambient_occlusion: None, samples })
+        Ok(Self { msaa_color, depth, hdr, scene_color: None, ambient_occlusion: None, samples, ao_scale })
     }
 
     /// The scene colour image (HDR_FORMAT, full mips, sampled and blitted), created on first use.
@@ -67,12 +74,12 @@ impl FrameTargets {
     /// The ambient-occlusion images, created on first use.
     pub fn ensure_ambient_occlusion(&mut self, device: &Arc<Device>) -> Result<&AoTargets> {
         if self.ambient_occlusion.is_none() {
-            self.ambient_occlusion = Some(AoTargets::new(device, self.hdr.extent())?);
+            self.ambient_occlusion = Some(AoTargets::new(device, self.hdr.extent(), self.ao_scale)?);
         }
         Ok(self.ambient_occlusion.as_ref().expect("created above"))
     }
 
-    pub fn matches(&self, extent: vk::Extent2D, samples: vk::SampleCountFlags) -> bool {
-        self.hdr.extent() == extent && self.samples == samples
+    pub fn matches(&self, extent: vk::Extent2D, samples: vk::SampleCountFlags, ao_scale: u32) -> bool {
+        self.hdr.extent() == extent && self.samples == samples && self.ao_scale == ao_scale
     }
 }

@@ -311,10 +311,11 @@ impl Renderer {
     ) -> Result<()> {
         let started = std::time::Instant::now();
         let FrameView { camera, lights, settings } = *view;
-        if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples)) {
+        let ao_scale = settings.ssao_resolution.scale(target.extent.width, target.extent.height);
+        if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples, ao_scale)) {
             // The old targets may still be read by frames in flight: they are kept until this
             // slot comes round again (and then destroyed through the deletion queue).
-            let old = self.targets.replace(FrameTargets::new(&self.device, target.extent, samples)?);
+            let old = self.targets.replace(FrameTargets::new(&self.device, target.extent, samples, ao_scale)?);
             self.retired[slot_index].extend(old);
             self.ambient_occlusion.invalidate();
         }

@@ -96,6 +96,11 @@ pub fn render_command(view: &ViewDescription<'_>) -> String {
     if let Some(radius) = s.ssao_radius {
         args.push(format!("--ssao-radius {radius}"));
     }
+    match s.ssao_resolution {
+        glint::SsaoResolution::Auto => {}
+        glint::SsaoResolution::Full => args.push("--ssao-resolution full".into()),
+        glint::SsaoResolution::Half => args.push("--ssao-resolution half".into()),
+    }
     push_if(
         &mut args,
         s.shadow_size != glint::shader_interface::DEFAULT_SHADOW_SIZE,

@@ -1,8 +1,8 @@
 //! Screen-space ambient occlusion of the environment light: the camera's depth pre-pass (drawn
-//! by the forward pass, `PbrForwardPass::record_depth_prepass`), then GTAO over it
-//! (`shaders/gtao.frag`) and a depth-aware 4×4 denoise (`shaders/gtao_denoise.frag`), both
-//! full-screen fragment passes, into one
-//! visibility per pixel that opaque draws multiply into their IBL. Recomputed only when the
+//! by the forward pass, `PbrForwardPass::record_depth_prepass`), then GTAO over it at full or
+//! half resolution (`SsaoResolution`; `shaders/gtao.frag`), then a depth-aware 4×4 denoise
+//! (`shaders/gtao_denoise.frag`) that writes one visibility per pixel, which opaque draws
+//! multiply into their IBL. Both are full-screen fragment passes. Recomputed only when the
 //! camera, the target or what the draws show changed.
 
 use std::sync::Arc;
@@ -20,7 +20,8 @@ use crate::render::shaders;
 use crate::scene::Camera;
 use crate::shader_interface as si;
 
-/// GTAO's output per pixel: its visibility integral and the open one.
+/// GTAO's output per half-resolution texel: its visibility integral, the open one, the log2
+/// view depth and a surface flag.
 const RAW_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
 /// The denoised visibility.
 const VISIBILITY_FORMAT: vk::Format = vk::Format::R32_SFLOAT;
@@ -31,13 +32,16 @@ const FADE_START: f32 = 0.8;
 pub(crate) struct AoTargets {
     /// The depth pre-pass: one sample per pixel, reverse-Z like the forward pass.
     pub depth: Image,
+    /// GTAO's output, the depth's size over `scale` in each axis (rounded up).
     raw: Image,
+    /// Output pixels per GTAO texel along each axis (1 or 2).
+    scale: u32,
     /// The denoised visibility the forward pass reads (FRAGMENT_SAMPLED once computed).
     pub visibility: Image,
 }
 
 impl AoTargets {
-    pub fn new(device: &Arc<Device>, extent: vk::Extent2D) -> Result<Self> {
+    pub fn new(device: &Arc<Device>, extent: vk::Extent2D, scale: u32) -> Result<Self> {
         let (w, h) = (extent.width, extent.height);
         let depth = Image::new(
             device,
@@ -46,13 +50,14 @@ impl AoTargets {
             "ambient occlusion depth",
         )?;
         let usage = vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::SAMPLED;
-        let raw = Image::new(device, ImageDesc::d2(w, h, RAW_FORMAT).usage(usage), "raw ambient occlusion")?;
+        let (raw_w, raw_h) = (w.div_ceil(scale), h.div_ceil(scale));
+        let raw = Image::new(device, ImageDesc::d2(raw_w, raw_h, RAW_FORMAT).usage(usage), "raw ambient occlusion")?;
         let visibility = Image::new(
             device,
             ImageDesc::d2(w, h, VISIBILITY_FORMAT).usage(usage | vk::ImageUsageFlags::TRANSFER_SRC),
             "ambient occlusion",
         )?;
-        Ok(Self { depth, raw, visibility })
+        Ok(Self { depth, raw, scale, visibility })
     }
 }
 
@@ -62,6 +67,8 @@ impl AoTargets {
 struct AoParams {
     inverse_projection: [[f32; 4]; 4],
     params: [f32; 4],
+    /// x: output pixels per GTAO texel along each axis.
+    layout: [u32; 4],
 }
 
 pub(crate) struct AmbientOcclusionPass {
@@ -172,22 +179,23 @@ impl AmbientOcclusionPass {
             denoise_set,
             &[sampled(si::BINDING_AO_DEPTH, &targets.depth), sampled(si::BINDING_AO_INPUT, &targets.raw)],
         );
-        let extent = targets.visibility.extent();
         let constants = AoParams {
             inverse_projection: params.projection.inverse().to_cols_array_2d(),
             params: [params.radius, params.pixels_per_unit, if params.orthographic { 1.0 } else { 0.0 }, FADE_START],
-        };
-        let viewport = vk::Viewport {
-            x: 0.0,
-            y: 0.0,
-            width: extent.width as f32,
-            height: extent.height as f32,
-            min_depth: 0.0,
-            max_depth: 1.0,
+            layout: [targets.scale, 0, 0, 0],
         };
         // SAFETY: cmd is recording outside any rendering; the pipelines, sets and images live
         // until the frame completes (the targets are retired per frame slot).
         let draw = |pipeline: &Pipeline, set: vk::DescriptorSet, output: &Image| unsafe {
+            let extent = output.extent();
+            let viewport = vk::Viewport {
+                x: 0.0,
+                y: 0.0,
+                width: extent.width as f32,
+                height: extent.height as f32,
+                min_depth: 0.0,
+                max_depth: 1.0,
+            };
             let attachments = [vk::RenderingAttachmentInfo::default()
                 .image_view(output.view())
                 .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)

@@ -7,7 +7,8 @@
 # The scenarios are rendered by one `glint batch` (pipelines compiled and environments baked
 # once; the images are those `glint render` draws, byte for byte), then scored by the harness.
 # GLINT_FIDELITY_PROCESSES=1 runs the harness's own `glint render` per scenario instead, and so
-# do --cmd, --dry-run, --list and --no-render; --bin and --jobs apply to the batch too. Results: target/fidelity/latest/ (results.csv, summary.txt, renders/,
+# do --cmd, --dry-run, --list and --no-render; --bin and --jobs (default 2) apply to the batch too.
+# Results: target/fidelity/latest/ (results.csv, summary.txt, renders/,
 # thumbs/, logs/, batch.json); the run before it is kept in target/fidelity/previous/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -59,8 +60,9 @@ json.dump({"jobs": jobs}, sys.stdout, indent=1)
 with open(sys.argv[2], "w") as f:
     f.write(program if jobs else "target/release/glint")
 ' "$out/latest/batch" "$out/latest/batch.bin" > "$out/latest/batch.json"
-  # The harness's --jobs (renderer processes) becomes the batch's workers.
-  workers=1
+  # The harness's --jobs (renderer processes) becomes the batch's workers; by default two, so
+  # that one job's loading, pipeline compiles and PNG encoding overlap another's drawing.
+  workers=2
   previous=""
   for arg in "$@"; do
     [ "$previous" = --jobs ] && workers="$arg"

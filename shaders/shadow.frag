@@ -14,7 +14,7 @@ layout(location = 6) flat in uint in_material_index;
 
 void main() {
     if (ALPHA_TEST) {
-        UvFrame f = uv_frame(in_uv0, in_uv1);
+        UvFrame f = uv_frame(in_uv0, in_uv1, vec4(0.0));
         GpuMaterial m = materials[in_material_index];
         float alpha = m.base_color.a * sample_slot(base_color_texture, m, TEX_BASE_COLOR, f).a * in_alpha;
         float cutoff = (m.flags & MATERIAL_ALPHA_MASK) != 0u ? m.alpha_cutoff : 0.5;

@@ -73,6 +73,13 @@ pub const SPEC_LIGHT_KINDS: u32 = 7;
 /// interpolated UV (on llvmpipe, which then takes the LOD per quad instead of per pixel,
 /// DamagedHelmet's frame took half the time).
 pub const SPEC_PLAIN_UV_SLOTS: u32 = 8;
+/// pbr_forward (both stages): bit i set when slot i reads the material's first (A) or second
+/// (B) UV channel: a UV set through a KHR_texture_transform that the vertex stage applies. An
+/// affine map of the UV commutes with interpolation, so the interpolated channel is the
+/// transformed UV exactly, and it samples with implicit derivatives like a plain slot. Up to
+/// two distinct (set, transform) pairs per material; further ones keep explicit gradients.
+pub const SPEC_UV_CHANNEL_A_SLOTS: u32 = 9;
+pub const SPEC_UV_CHANNEL_B_SLOTS: u32 = 10;
 pub const LIGHT_KIND_DIRECTIONAL: u32 = 1 << LIGHT_DIRECTIONAL;
 pub const LIGHT_KIND_POINT: u32 = 1 << LIGHT_POINT;
 pub const LIGHT_KIND_SPOT: u32 = 1 << LIGHT_SPOT;
@@ -295,6 +302,8 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_ALPHA_TEST", SPEC_ALPHA_TEST),
     ("SPEC_LIGHT_KINDS", SPEC_LIGHT_KINDS),
     ("SPEC_PLAIN_UV_SLOTS", SPEC_PLAIN_UV_SLOTS),
+    ("SPEC_UV_CHANNEL_A_SLOTS", SPEC_UV_CHANNEL_A_SLOTS),
+    ("SPEC_UV_CHANNEL_B_SLOTS", SPEC_UV_CHANNEL_B_SLOTS),
     ("LIGHT_KIND_DIRECTIONAL", LIGHT_KIND_DIRECTIONAL),
     ("LIGHT_KIND_POINT", LIGHT_KIND_POINT),
     ("LIGHT_KIND_SPOT", LIGHT_KIND_SPOT),

@@ -9,11 +9,14 @@
 // lavapipe (Mesa 22.3) wherever a 2×2 quad straddles a triangle edge — helper invocations
 // there do not see the material data — which drew every triangle edge as a line of wrong-mip
 // texels. The explicit form is exact for the affine UV transform and driver-independent.
-// A slot that reads UV set 0 untransformed (PLAIN_UV_SLOTS) samples the interpolated UV with
-// implicit derivatives instead: no storage-buffer data is involved, and llvmpipe takes the LOD
-// once per quad rather than per pixel (DamagedHelmet's frame about twice as fast there).
+// A slot that reads UV set 0 untransformed (PLAIN_UV_SLOTS), or a UV channel the vertex stage
+// transformed (UV_CHANNEL_A_SLOTS, UV_CHANNEL_B_SLOTS; see uv_channels.glsl), samples the
+// interpolated UV with implicit derivatives instead: no storage-buffer data is involved in the
+// fragment stage, and llvmpipe takes the LOD once per quad rather than per pixel
+// (DamagedHelmet's frame about twice as fast there).
 
 #include "bindings.glsl"
+#include "uv_channels.glsl"
 
 // Texture slots, in the order of GpuMaterial::uv_transforms.
 const uint TEX_BASE_COLOR = 0u;
@@ -36,17 +39,19 @@ const uint TEX_THICKNESS = 16u;
 const uint TEX_DIFFUSE_TRANSMISSION = 17u;
 const uint TEX_DIFFUSE_TRANSMISSION_COLOR = 18u;
 
-// Both UV sets and their screen-space derivatives.
+// Both UV sets and their screen-space derivatives, and the vertex stage's UV channels.
 struct UvFrame {
     vec2 uv[2];
     vec2 dx[2];
     vec2 dy[2];
+    vec4 channels;  // A in xy, B in zw
 };
 
-UvFrame uv_frame(vec2 uv0, vec2 uv1) {
+UvFrame uv_frame(vec2 uv0, vec2 uv1, vec4 channels) {
     UvFrame f;
     f.uv[0] = uv0;
     f.uv[1] = uv1;
+    f.channels = channels;
     f.dx[0] = dFdx(uv0);
     f.dy[0] = dFdy(uv0);
     f.dx[1] = dFdx(uv1);
@@ -75,6 +80,12 @@ vec4 sample_slot(sampler2D tex, GpuMaterial m, uint slot, UvFrame f) {
     }
     if ((PLAIN_UV_SLOTS & (1u << slot)) != 0u) {
         return texture(tex, f.uv[0]);
+    }
+    if ((UV_CHANNEL_A_SLOTS & (1u << slot)) != 0u) {
+        return texture(tex, f.channels.xy);
+    }
+    if ((UV_CHANNEL_B_SLOTS & (1u << slot)) != 0u) {
+        return texture(tex, f.channels.zw);
     }
     uint set = min(m.tex_coords[slot / 4u][slot % 4u], 1u);
     vec3 r0 = m.uv_transforms[2u * slot].xyz;

@@ -69,8 +69,8 @@ pub struct GraphicsPipelineDesc {
     pub blend: bool,
     /// Depth test and write (when there is a depth attachment); off for backgrounds.
     pub depth_test: bool,
-    /// (constant_id, value) for the fragment stage.
-    pub fragment_specialization: Vec<(u32, u32)>,
+    /// (constant_id, value) for both stages (an ID a stage does not declare leaves it as it is).
+    pub specialization: Vec<(u32, u32)>,
     /// A pipeline without a colour attachment, and which depth convention it renders.
     pub depth_only: Option<DepthOnly>,
 }
@@ -101,19 +101,19 @@ impl Pipeline {
         let fragment = ShaderModule::new(device, desc.fragment)?;
 
         let spec_entries: Vec<_> = desc
-            .fragment_specialization
+            .specialization
             .iter()
             .enumerate()
             .map(|(i, &(id, _))| vk::SpecializationMapEntry { constant_id: id, offset: 4 * i as u32, size: 4 })
             .collect();
-        let spec_data: Vec<u8> =
-            desc.fragment_specialization.iter().flat_map(|&(_, value)| value.to_ne_bytes()).collect();
+        let spec_data: Vec<u8> = desc.specialization.iter().flat_map(|&(_, value)| value.to_ne_bytes()).collect();
         let specialization = vk::SpecializationInfo::default().map_entries(&spec_entries).data(&spec_data);
         let stages = [
             vk::PipelineShaderStageCreateInfo::default()
                 .stage(vk::ShaderStageFlags::VERTEX)
                 .module(vertex.raw)
-                .name(c"main"),
+                .name(c"main")
+                .specialization_info(&specialization),
             vk::PipelineShaderStageCreateInfo::default()
                 .stage(vk::ShaderStageFlags::FRAGMENT)
                 .module(fragment.raw)

@@ -25,7 +25,8 @@ pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
             (si::BINDING_PREFILTERED, sampled, fragment),
             (si::BINDING_BRDF_LUT, sampled, fragment),
             (si::BINDING_INSTANCES, storage, vk::ShaderStageFlags::VERTEX),
-            (si::BINDING_MATERIALS, storage, fragment),
+            // The vertex stage reads the UV channels' transforms.
+            (si::BINDING_MATERIALS, storage, vk::ShaderStageFlags::VERTEX | fragment),
             (si::BINDING_SHEEN_PREFILTERED, sampled, fragment),
             (si::BINDING_SHEEN_LUT, sampled, fragment),
             (si::BINDING_SCENE_COLOR, sampled, fragment),

@@ -43,6 +43,8 @@ pub(crate) struct MaterialSlot {
     pub textured: u32,
     /// Its textured slots read through UV set 0 untransformed (`SPEC_PLAIN_UV_SLOTS`).
     pub plain_uv: u32,
+    /// Its slots read through the vertex stage's UV channels A and B (`SPEC_UV_CHANNEL_*`).
+    pub uv_channels: [u32; 2],
     /// The texture indices its set binds (for `remove_texture`'s use check).
     pub textures: Vec<usize>,
 }
@@ -64,6 +66,7 @@ pub(crate) struct Draw {
     pub features: u32,
     pub textured: u32,
     pub plain_uv: u32,
+    pub uv_channels: [u32; 2],
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
     /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.

@@ -154,6 +154,7 @@ impl GpuScene {
             features,
             textured: GpuMaterial::textured_slots(material),
             plain_uv: GpuMaterial::plain_uv_slots(material),
+            uv_channels: GpuMaterial::uv_channel_slots(material),
             textures: used,
         }));
         Ok(MaterialHandle(index as u32))

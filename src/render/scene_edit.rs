@@ -85,6 +85,7 @@ impl GpuScene {
             features: slot.features,
             textured: slot.textured,
             plain_uv: slot.plain_uv,
+            uv_channels: slot.uv_channels,
             center: world_bounds.center(),
             world_bounds,
             instance,
@@ -152,8 +153,15 @@ impl GpuScene {
             .get(material.index())
             .and_then(Option::as_ref)
             .ok_or(Error::InvalidHandle { kind: "material" })?;
-        let (double_sided, blend, alpha_masked, features, textured, plain_uv) =
-            (slot.double_sided, slot.blend, slot.alpha_masked, slot.features, slot.textured, slot.plain_uv);
+        let (double_sided, blend, alpha_masked, features, textured, plain_uv, uv_channels) = (
+            slot.double_sided,
+            slot.blend,
+            slot.alpha_masked,
+            slot.features,
+            slot.textured,
+            slot.plain_uv,
+            slot.uv_channels,
+        );
         let draw = &mut self.draws[index];
         draw.material = material.index();
         draw.double_sided = double_sided;
@@ -162,6 +170,7 @@ impl GpuScene {
         draw.features = features;
         draw.textured = textured;
         draw.plain_uv = plain_uv;
+        draw.uv_channels = uv_channels;
         Ok(())
     }
 

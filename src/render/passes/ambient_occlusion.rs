@@ -101,7 +101,7 @@ fn fullscreen(
         dynamic_cull: false,
         blend: false,
         depth_test: false,
-        fragment_specialization: Vec::new(),
+        specialization: Vec::new(),
         depth_only: None,
     };
     Pipeline::graphics(device, &desc, layout, name)

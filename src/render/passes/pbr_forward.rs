@@ -79,13 +79,15 @@ struct PipelineKey {
     textured: u32,
     /// The textured slots that read UV set 0 untransformed (`SPEC_PLAIN_UV_SLOTS`).
     plain_uv: u32,
+    /// The slots that read the vertex stage's UV channels A and B (`SPEC_UV_CHANNEL_*`).
+    uv_channels: [u32; 2],
     /// alphaMode MASK: the variant with the alpha test's `discard`.
     alpha_test: bool,
     /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
     light_kinds: u32,
 }
 
-/// `SPEC_PLAIN_UV_SLOTS`' bit of the base-colour slot (`TEX_BASE_COLOR`).
+/// The base-colour slot's bit (`TEX_BASE_COLOR`) in the slot masks.
 const BASE_COLOR_SLOT_BIT: u32 = 1 << crate::scene::TextureSlot::BaseColor as u32;
 
 pub struct PbrForwardPass {
@@ -151,7 +153,7 @@ impl PbrForwardPass {
             dynamic_cull: !key.skybox && !key.ground,
             blend: key.blend || key.ground,
             depth_test: !key.skybox,
-            fragment_specialization: vec![
+            specialization: vec![
                 (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
                 (si::SPEC_IBL, key.ibl as u32),
                 (si::SPEC_SHADOWS, key.shadows as u32),
@@ -160,12 +162,14 @@ impl PbrForwardPass {
                 (si::SPEC_TEXTURED_SLOTS, key.textured),
                 (si::SPEC_ALPHA_TEST, key.alpha_test as u32),
                 (si::SPEC_PLAIN_UV_SLOTS, key.plain_uv),
+                (si::SPEC_UV_CHANNEL_A_SLOTS, key.uv_channels[0]),
+                (si::SPEC_UV_CHANNEL_B_SLOTS, key.uv_channels[1]),
                 (si::SPEC_LIGHT_KINDS, key.light_kinds),
             ],
             depth_only: None,
         };
         let name = format!(
-            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x} plain uv {:#x} lights {:#x}",
+            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}",
             key.brdf,
             key.samples.as_raw(),
             if key.blend { " blend" } else { "" },
@@ -173,6 +177,8 @@ impl PbrForwardPass {
             key.features,
             key.textured,
             key.plain_uv,
+            key.uv_channels[0],
+            key.uv_channels[1],
             key.light_kinds
         );
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
@@ -210,6 +216,7 @@ impl PbrForwardPass {
             features: 0,
             textured: 0,
             plain_uv: 0,
+            uv_channels: [0, 0],
             alpha_test: false,
             light_kinds,
         };
@@ -221,6 +228,7 @@ impl PbrForwardPass {
             // After an alpha test's `discard` the quad's derivatives are undefined where a
             // neighbour was cut out: only the base colour, sampled before it, uses them there.
             plain_uv: if draw.alpha_masked { draw.plain_uv & BASE_COLOR_SLOT_BIT } else { draw.plain_uv },
+            uv_channels: draw.uv_channels.map(|bits| if draw.alpha_masked { bits & BASE_COLOR_SLOT_BIT } else { bits }),
             alpha_test: draw.alpha_masked,
             ..key
         };

@@ -50,7 +50,7 @@ impl TonemapPass {
             dynamic_cull: false,
             blend: false,
             depth_test: false,
-            fragment_specialization: vec![(si::SPEC_TONEMAP_OPERATOR, op.shader_id())],
+            specialization: vec![(si::SPEC_TONEMAP_OPERATOR, op.shader_id())],
             depth_only: None,
         };
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &format!("tonemap {op:?}"))?;

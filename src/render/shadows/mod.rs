@@ -220,7 +220,7 @@ impl ShadowPass {
             dynamic_cull: false,
             blend: false,
             depth_test: true,
-            fragment_specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
+            specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
             depth_only: Some(DepthOnly::ShadowCaster),
         };
         let name = if alpha_test { "shadow caster (alpha test)" } else { "shadow caster" };

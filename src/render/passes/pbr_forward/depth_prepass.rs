@@ -28,7 +28,7 @@ impl PbrForwardPass {
             dynamic_cull: true,
             blend: false,
             depth_test: true,
-            fragment_specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
+            specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
             depth_only: Some(DepthOnly::Prepass),
         };
         let name = if alpha_test { "depth pre-pass (alpha test)" } else { "depth pre-pass" };

@@ -37,6 +37,8 @@ const bool IRIDESCENT = IRIDESCENCE && BRDF_VARIANT == BRDF_KHRONOS;
 const bool TRANSMISSIVE = (TRANSMISSION || DIFFUSE_TRANSMISSION) && BRDF_VARIANT == BRDF_KHRONOS;
 // Only alphaMode MASK pipelines may discard (a shader that can costs more on llvmpipe).
 layout(constant_id = SPEC_ALPHA_TEST) const bool ALPHA_TEST = true;
+// A packed ORM map: occlusion in the red channel of the metallic-roughness texture, read once.
+layout(constant_id = SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS) const bool OCCLUSION_IN_METALLIC_ROUGHNESS = false;
 // LIGHT_KIND_* bits: the kinds whose loops the pipeline contains.
 layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_KIND_DIRECTIONAL | LIGHT_KIND_POINT | LIGHT_KIND_SPOT;
 
@@ -268,7 +270,7 @@ void main() {
         vec3 coat_punctual = sums.coat;
         vec3 sheen_term = sums.sheen;  // DEBUG_VIEW_SHEEN
         vec3 transmission_term = sums.transmission;  // DEBUG_VIEW_TRANSMISSION
-        float ao = sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
+        float ao = OCCLUSION_IN_METALLIC_ROUGHNESS ? mr.r : sample_slot(occlusion_texture, m, TEX_OCCLUSION, f).r;
         float occlusion = 1.0 + m.occlusion_strength * (ao - 1.0);
         // What reaches the point of the diffuse (x) and specular (y) environment light: the
         // material's occlusion, and the screen-space occlusion where the depth pre-pass saw this

@@ -80,6 +80,9 @@ pub const SPEC_PLAIN_UV_SLOTS: u32 = 8;
 /// two distinct (set, transform) pairs per material; further ones keep explicit gradients.
 pub const SPEC_UV_CHANNEL_A_SLOTS: u32 = 9;
 pub const SPEC_UV_CHANNEL_B_SLOTS: u32 = 10;
+/// pbr_forward.frag: the occlusion and metallic-roughness slots read one texture alike (a packed
+/// ORM map), so the occlusion is the metallic-roughness sample's red channel.
+pub const SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS: u32 = 11;
 pub const LIGHT_KIND_DIRECTIONAL: u32 = 1 << LIGHT_DIRECTIONAL;
 pub const LIGHT_KIND_POINT: u32 = 1 << LIGHT_POINT;
 pub const LIGHT_KIND_SPOT: u32 = 1 << LIGHT_SPOT;
@@ -304,6 +307,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_PLAIN_UV_SLOTS", SPEC_PLAIN_UV_SLOTS),
     ("SPEC_UV_CHANNEL_A_SLOTS", SPEC_UV_CHANNEL_A_SLOTS),
     ("SPEC_UV_CHANNEL_B_SLOTS", SPEC_UV_CHANNEL_B_SLOTS),
+    ("SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS", SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS),
     ("LIGHT_KIND_DIRECTIONAL", LIGHT_KIND_DIRECTIONAL),
     ("LIGHT_KIND_POINT", LIGHT_KIND_POINT),
     ("LIGHT_KIND_SPOT", LIGHT_KIND_SPOT),

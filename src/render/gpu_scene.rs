@@ -12,6 +12,7 @@ use glam::{Mat4, Vec3};
 use super::deform::{DeformBuffers, DeformJob};
 use super::handles::{LightHandle, MaterialHandle, MeshHandle, TextureHandle};
 use super::material_table::MaterialTable;
+use super::material_variant::MaterialVariant;
 use super::retired::Retired;
 use super::textures::{upload_image, GpuTexture, SceneImages, TextureStore};
 use super::uploader::SceneUploader;
@@ -38,13 +39,8 @@ pub(crate) struct MaterialSlot {
     pub blend: bool,
     /// alphaMode MASK: casts shadows through the alpha test.
     pub alpha_masked: bool,
-    /// `MATERIAL_FEATURE_*` bits and textured slots: the pipeline variant its draws use.
-    pub features: u32,
-    pub textured: u32,
-    /// Its textured slots read through UV set 0 untransformed (`SPEC_PLAIN_UV_SLOTS`).
-    pub plain_uv: u32,
-    /// Its slots read through the vertex stage's UV channels A and B (`SPEC_UV_CHANNEL_*`).
-    pub uv_channels: [u32; 2],
+    /// The pipeline variant its draws use.
+    pub variant: MaterialVariant,
     /// The texture indices its set binds (for `remove_texture`'s use check).
     pub textures: Vec<usize>,
 }
@@ -61,12 +57,8 @@ pub(crate) struct Draw {
     pub blend: bool,
     /// Its material is alphaMode MASK (shadow casters are alpha-tested).
     pub alpha_masked: bool,
-    /// Its material's `MATERIAL_FEATURE_*` bits and textured slots (which pipeline variant
-    /// draws it).
-    pub features: u32,
-    pub textured: u32,
-    pub plain_uv: u32,
-    pub uv_channels: [u32; 2],
+    /// Its material's pipeline variant.
+    pub variant: MaterialVariant,
     /// World-space centre of the draw's bounds, for back-to-front sorting of blended draws.
     pub center: Vec3,
     /// The mesh's bounds in world space (at rest for deformed draws), for frustum culling.
@@ -87,7 +79,7 @@ impl Draw {
     /// Whether its material transmits (KHR_materials_transmission): drawn after the opaque
     /// draws, reading their colour.
     pub fn transmissive(&self) -> bool {
-        self.features & si::MATERIAL_FEATURE_TRANSMISSION != 0
+        self.variant.features & si::MATERIAL_FEATURE_TRANSMISSION != 0
     }
 }
 

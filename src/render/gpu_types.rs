@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4};
 
-use crate::scene::{AlphaMode, Light, LightKind, Material, TextureRef, TextureSlot, UvTransform};
+use crate::scene::{AlphaMode, Light, LightKind, Material, TextureSlot};
 use crate::shader_interface as si;
 
 /// std140 `FrameUniforms`.
@@ -129,46 +129,6 @@ const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 880);
 
 impl GpuMaterial {
     /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
-    /// Bit i set when texture slot i (`TextureSlot` order) names a texture: the
-    /// `SPEC_TEXTURED_SLOTS` of the material's pipeline variant.
-    pub fn textured_slots(m: &Material) -> u32 {
-        Self::slot_bits(m, |_| true)
-    }
-
-    /// Bit i set when texture slot i names a texture read through UV set 0 with no
-    /// KHR_texture_transform: the `SPEC_PLAIN_UV_SLOTS` of the material's pipeline variant.
-    pub fn plain_uv_slots(m: &Material) -> u32 {
-        Self::slot_bits(m, |r| r.tex_coord == 0 && r.transform == UvTransform::default())
-    }
-
-    /// The `SPEC_UV_CHANNEL_A_SLOTS` and `SPEC_UV_CHANNEL_B_SLOTS` of the material's pipeline
-    /// variant: its textured slots that are not plain, grouped by (UV set, transform) in slot
-    /// order; the first two groups become the vertex stage's UV channels A and B.
-    pub fn uv_channel_slots(m: &Material) -> [u32; 2] {
-        let mut groups: Vec<((u32, UvTransform), u32)> = Vec::new();
-        for (i, (_, r)) in m.texture_slots().iter().enumerate() {
-            let Some(r) = r.filter(|r| !(r.tex_coord == 0 && r.transform == UvTransform::default())) else {
-                continue;
-            };
-            // The shaders read set min(tex_coord, 1).
-            let key = (r.tex_coord.min(1), r.transform);
-            match groups.iter_mut().find(|(k, _)| *k == key) {
-                Some((_, bits)) => *bits |= 1 << i,
-                None => groups.push((key, 1 << i)),
-            }
-        }
-        [groups.first().map_or(0, |g| g.1), groups.get(1).map_or(0, |g| g.1)]
-    }
-
-    /// Bit i set when texture slot i names a texture that `keep` accepts.
-    fn slot_bits(m: &Material, keep: impl Fn(&TextureRef) -> bool) -> u32 {
-        m.texture_slots()
-            .iter()
-            .enumerate()
-            .filter(|(_, (_, r))| r.as_ref().is_some_and(&keep))
-            .fold(0, |bits, (i, _)| bits | 1 << i)
-    }
-
     pub fn features(m: &Material) -> u32 {
         let mut features = 0;
         if m.clearcoat.is_some() {
@@ -305,32 +265,3 @@ pub struct Vertex {
     pub color: [f32; 4],
 }
 const _: () = assert!(std::mem::size_of::<Vertex>() == 72);
-
-#[cfg(test)]
-mod tests {
-    use super::GpuMaterial;
-    use crate::scene::material::{TextureRef, TextureSlot, UvTransform};
-    use crate::scene::Material;
-    use glam::{Vec2, Vec3};
-
-    #[test]
-    fn uv_channels_group_slots_by_set_and_transform() {
-        let tiled = UvTransform { scale: Vec2::splat(30.0), ..Default::default() };
-        let shifted = UvTransform { offset: Vec2::new(0.5, 0.0), ..Default::default() };
-        let mut m = Material::new("m", Vec3::ONE, 0.0, 1.0);
-        let mut set = |slot: TextureSlot, tex_coord: u32, transform: UvTransform| {
-            *m.texture_slot_mut(slot).expect("a core slot") = Some(TextureRef { texture: 0, tex_coord, transform });
-        };
-        set(TextureSlot::BaseColor, 0, tiled);
-        set(TextureSlot::MetallicRoughness, 0, UvTransform::default()); // plain
-        set(TextureSlot::Normal, 0, tiled);
-        set(TextureSlot::Occlusion, 1, tiled); // another set: another channel
-        set(TextureSlot::Emissive, 0, shifted); // a third pair keeps explicit gradients
-        let bit = |slot: TextureSlot| 1u32 << slot as u32;
-        assert_eq!(GpuMaterial::plain_uv_slots(&m), bit(TextureSlot::MetallicRoughness));
-        assert_eq!(
-            GpuMaterial::uv_channel_slots(&m),
-            [bit(TextureSlot::BaseColor) | bit(TextureSlot::Normal), bit(TextureSlot::Occlusion)]
-        );
-    }
-}

@@ -17,6 +17,7 @@ pub mod handles;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod ibl;
 pub(crate) mod material_table;
+pub(crate) mod material_variant;
 pub(crate) mod mipmaps;
 pub(crate) mod passes;
 mod readback;

@@ -7,6 +7,7 @@ use ash::vk;
 use super::gpu_scene::{GpuMesh, GpuScene, MaterialSlot};
 use super::gpu_types::{GpuMaterial, Vertex};
 use super::handles::{ColorSpace, MaterialHandle, MeshHandle, TextureHandle};
+use super::material_variant::MaterialVariant;
 use super::textures::{slot_binding, slot_fallback, upload_image, GpuTexture};
 use crate::gpu::descriptors::{write_descriptors, DescriptorWrite};
 use crate::gpu::upload::Uploader;
@@ -144,17 +145,14 @@ impl GpuScene {
         write_descriptors(self.device(), set, &writes);
         let row = self.material_table.push(GpuMaterial::from(material), &mut self.retired.borrow_mut())?;
         debug_assert_eq!(row, index, "material slots and table rows stay in step");
-        let features = GpuMaterial::features(material);
-        self.features_used |= features;
+        let variant = MaterialVariant::of(material);
+        self.features_used |= variant.features;
         self.materials.push(Some(MaterialSlot {
             set,
             double_sided: material.double_sided,
             blend: material.alpha_mode == AlphaMode::Blend,
             alpha_masked: matches!(material.alpha_mode, AlphaMode::Mask(_)),
-            features,
-            textured: GpuMaterial::textured_slots(material),
-            plain_uv: GpuMaterial::plain_uv_slots(material),
-            uv_channels: GpuMaterial::uv_channel_slots(material),
+            variant,
             textures: used,
         }));
         Ok(MaterialHandle(index as u32))

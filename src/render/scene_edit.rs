@@ -82,10 +82,7 @@ impl GpuScene {
             mirrored: transform.determinant() < 0.0,
             blend: slot.blend,
             alpha_masked: slot.alpha_masked,
-            features: slot.features,
-            textured: slot.textured,
-            plain_uv: slot.plain_uv,
-            uv_channels: slot.uv_channels,
+            variant: slot.variant,
             center: world_bounds.center(),
             world_bounds,
             instance,
@@ -153,24 +150,14 @@ impl GpuScene {
             .get(material.index())
             .and_then(Option::as_ref)
             .ok_or(Error::InvalidHandle { kind: "material" })?;
-        let (double_sided, blend, alpha_masked, features, textured, plain_uv, uv_channels) = (
-            slot.double_sided,
-            slot.blend,
-            slot.alpha_masked,
-            slot.features,
-            slot.textured,
-            slot.plain_uv,
-            slot.uv_channels,
-        );
+        let (double_sided, blend, alpha_masked, variant) =
+            (slot.double_sided, slot.blend, slot.alpha_masked, slot.variant);
         let draw = &mut self.draws[index];
         draw.material = material.index();
         draw.double_sided = double_sided;
         draw.blend = blend;
         draw.alpha_masked = alpha_masked;
-        draw.features = features;
-        draw.textured = textured;
-        draw.plain_uv = plain_uv;
-        draw.uv_channels = uv_channels;
+        draw.variant = variant;
         Ok(())
     }
 

@@ -17,6 +17,7 @@ use crate::gpu::{Device, Image, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_scene::{Draw, GpuScene};
 use crate::render::gpu_types::Vertex;
+use crate::render::material_variant::MaterialVariant;
 use crate::render::shaders;
 use crate::render::target::SharedDepth;
 use crate::settings::BrdfVariant;
@@ -73,22 +74,13 @@ struct PipelineKey {
     ibl: bool,
     shadows: bool,
     ssao: bool,
-    /// `MATERIAL_FEATURE_*` bits: the material extensions the variant evaluates.
-    features: u32,
-    /// The texture slots it samples (`SPEC_TEXTURED_SLOTS`).
-    textured: u32,
-    /// The textured slots that read UV set 0 untransformed (`SPEC_PLAIN_UV_SLOTS`).
-    plain_uv: u32,
-    /// The slots that read the vertex stage's UV channels A and B (`SPEC_UV_CHANNEL_*`).
-    uv_channels: [u32; 2],
+    /// The material's part (default for the skybox and ground).
+    material: MaterialVariant,
     /// alphaMode MASK: the variant with the alpha test's `discard`.
     alpha_test: bool,
     /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
     light_kinds: u32,
 }
-
-/// The base-colour slot's bit (`TEX_BASE_COLOR`) in the slot masks.
-const BASE_COLOR_SLOT_BIT: u32 = 1 << crate::scene::TextureSlot::BaseColor as u32;
 
 pub struct PbrForwardPass {
     layout: PipelineLayout,
@@ -158,27 +150,29 @@ impl PbrForwardPass {
                 (si::SPEC_IBL, key.ibl as u32),
                 (si::SPEC_SHADOWS, key.shadows as u32),
                 (si::SPEC_SSAO, key.ssao as u32),
-                (si::SPEC_MATERIAL_FEATURES, key.features),
-                (si::SPEC_TEXTURED_SLOTS, key.textured),
+                (si::SPEC_MATERIAL_FEATURES, key.material.features),
+                (si::SPEC_TEXTURED_SLOTS, key.material.textured),
                 (si::SPEC_ALPHA_TEST, key.alpha_test as u32),
-                (si::SPEC_PLAIN_UV_SLOTS, key.plain_uv),
-                (si::SPEC_UV_CHANNEL_A_SLOTS, key.uv_channels[0]),
-                (si::SPEC_UV_CHANNEL_B_SLOTS, key.uv_channels[1]),
+                (si::SPEC_PLAIN_UV_SLOTS, key.material.plain_uv),
+                (si::SPEC_UV_CHANNEL_A_SLOTS, key.material.uv_channels[0]),
+                (si::SPEC_UV_CHANNEL_B_SLOTS, key.material.uv_channels[1]),
+                (si::SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS, key.material.occlusion_in_metallic_roughness as u32),
                 (si::SPEC_LIGHT_KINDS, key.light_kinds),
             ],
             depth_only: None,
         };
         let name = format!(
-            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}",
+            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x}{} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}",
             key.brdf,
             key.samples.as_raw(),
             if key.blend { " blend" } else { "" },
             if key.alpha_test { " mask" } else { "" },
-            key.features,
-            key.textured,
-            key.plain_uv,
-            key.uv_channels[0],
-            key.uv_channels[1],
+            key.material.features,
+            key.material.textured,
+            if key.material.occlusion_in_metallic_roughness { " (orm)" } else { "" },
+            key.material.plain_uv,
+            key.material.uv_channels[0],
+            key.material.uv_channels[1],
             key.light_kinds
         );
         let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
@@ -213,22 +207,14 @@ impl PbrForwardPass {
             ibl,
             shadows,
             ssao,
-            features: 0,
-            textured: 0,
-            plain_uv: 0,
-            uv_channels: [0, 0],
+            material: MaterialVariant::default(),
             alpha_test: false,
             light_kinds,
         };
         // Every material variant this frame draws, created before recording.
         let material_variant = |draw: &Draw| PipelineKey {
             blend: draw.blend,
-            features: draw.features,
-            textured: draw.textured,
-            // After an alpha test's `discard` the quad's derivatives are undefined where a
-            // neighbour was cut out: only the base colour, sampled before it, uses them there.
-            plain_uv: if draw.alpha_masked { draw.plain_uv & BASE_COLOR_SLOT_BIT } else { draw.plain_uv },
-            uv_channels: draw.uv_channels.map(|bits| if draw.alpha_masked { bits & BASE_COLOR_SLOT_BIT } else { bits }),
+            material: if draw.alpha_masked { draw.variant.alpha_tested() } else { draw.variant },
             alpha_test: draw.alpha_masked,
             ..key
         };

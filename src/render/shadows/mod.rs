@@ -412,7 +412,7 @@ pub(crate) fn content_key(
         }
     }
     for d in &scene.draws {
-        (d.mesh, d.material, d.features, d.alpha_masked).hash(&mut h);
+        (d.mesh, d.material, d.variant.features, d.alpha_masked).hash(&mut h);
         for x in d.transform.to_cols_array() {
             x.to_bits().hash(&mut h);
         }

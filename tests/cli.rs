@@ -191,7 +191,9 @@ fn stats_prints_one_json_line() {
     assert!(out.status.success(), "render failed: {}", stderr(&out));
     let stdout = String::from_utf8_lossy(&out.stdout);
     let line = stdout.lines().next().expect("a stats line");
-    for key in ["load_ms", "upload_ms", "first_frame_ms", "frame_ms", "frame_cpu_ms", "peak_rss_mb"] {
+    let mut values = std::collections::HashMap::new();
+    let keys = ["load_ms", "upload_ms", "first_frame_ms", "frame_ms", "frame_cpu_ms", "peak_rss_mb"];
+    for key in keys.into_iter().chain(["pipelines_ms", "readback_ms", "write_ms"]) {
         let value = line
             .split(&format!("\"{key}\":"))
             .nth(1)
@@ -199,8 +201,12 @@ fn stats_prints_one_json_line() {
             .and_then(|v| v.parse::<f64>().ok())
             .unwrap_or_else(|| panic!("{key} missing in {line}"));
         assert!(value >= 0.0 && value.is_finite(), "{key} = {value}");
+        values.insert(key, value);
     }
     assert!(line.contains("\"frames\":3"), "{line}");
+    // A first render compiles its pipelines (no cache holds llvmpipe's code), within its start-up.
+    assert!(values["pipelines_ms"] > 0.0, "{line}");
+    assert!(values["pipelines_ms"] < values["first_frame_ms"], "{line}");
 }
 
 #[test]

@@ -26,6 +26,12 @@ pub struct Stats {
     pub culled: usize,
     /// Pixels the scene covers (`bench`): the frame drawn once more with no background.
     pub covered_pixels: Option<u64>,
+    /// Pipeline creation, all of it up to the stats line (part of `first_frame_ms` and of the
+    /// renderer's set-up before it).
+    pub pipelines_ms: f64,
+    /// `render`: reading the image back from the device, and encoding and writing the file.
+    pub readback_ms: Option<f64>,
+    pub write_ms: Option<f64>,
 }
 
 impl Stats {
@@ -37,11 +43,15 @@ impl Stats {
             Some(px) => format!(",\"covered_pixels\":{px}"),
             None => String::new(),
         };
+        let mut extra = format!(",\"pipelines_ms\":{:.3}", self.pipelines_ms);
+        if let (Some(readback), Some(write)) = (self.readback_ms, self.write_ms) {
+            extra += &format!(",\"readback_ms\":{readback:.3},\"write_ms\":{write:.3}");
+        }
         let json = format!(
             "{{\"load_ms\":{:.3},\"bake_ms\":{:.3},\"upload_ms\":{:.3},\"first_frame_ms\":{:.3},\"frame_ms\":{:.3},\"frame_cpu_ms\":{:.3},\"frames\":{},\"peak_rss_mb\":{:.1},\"pose_ms\":{:.4},\"draw_calls\":{},\"objects\":{},\"culled\":{}}}",
             self.load_ms, self.bake_ms, self.upload_ms, self.first_frame_ms, self.frame_ms, self.frame_cpu_ms, self.frames, self.peak_rss_mb, self.pose_ms, self.draw_calls, self.objects, self.culled
         );
-        format!("{}{coverage}}}", &json[..json.len() - 1])
+        format!("{}{coverage}{extra}}}", &json[..json.len() - 1])
     }
 }
 

@@ -70,6 +70,9 @@ pub fn render_frames(
         objects: session.renderer.frame_stats().objects,
         culled: session.renderer.frame_stats().culled,
         covered_pixels: None,
+        pipelines_ms: session.device.pipeline_creation_ms(),
+        readback_ms: None,
+        write_ms: None,
     };
     Ok((stats, gpu_ms))
 }

@@ -1,6 +1,7 @@
 //! `glint render`: one image of a scene to PNG or EXR.
 
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use anyhow::Result;
 use clap::Args;
@@ -8,7 +9,7 @@ use clap::Args;
 use super::frames::render_frames;
 use crate::app::options::{FrameOptions, SceneArg};
 use crate::app::output::{OutputFile, OutputFormat};
-use crate::app::setup;
+use crate::app::setup::{self, ms_since};
 use crate::app::stats::ProcessClock;
 use glint::{Camera, OffscreenTarget, Renderer};
 
@@ -47,8 +48,9 @@ pub fn run(args: RenderArgs, clock: &ProcessClock) -> Result<()> {
         if args.orbit_steps.is_some() {
             session.camera = turned(&first, &args.frame, k as f32 * 360.0 / steps as f32);
         }
-        let (stats, _) = render_frames(&mut session, &target, args.frames, clock, Default::default())?;
-        write_output(output, &target, &mut session.renderer)?;
+        let (mut stats, _) = render_frames(&mut session, &target, args.frames, clock, Default::default())?;
+        let (readback_ms, write_ms) = write_output(output, &target, &mut session.renderer)?;
+        (stats.readback_ms, stats.write_ms) = (Some(readback_ms), Some(write_ms));
         if args.frame.stats {
             println!("{}", stats.to_json());
         }
@@ -56,13 +58,29 @@ pub fn run(args: RenderArgs, clock: &ProcessClock) -> Result<()> {
     Ok(())
 }
 
-/// Writes the frame last rendered into `target`: tone-mapped to PNG, or its linear radiance to EXR.
-pub(crate) fn write_output(output: OutputFile, target: &OffscreenTarget, renderer: &mut Renderer) -> Result<()> {
+/// Writes the frame last rendered into `target`: tone-mapped to PNG, or its linear radiance to
+/// EXR. Returns how long the read-back and the file's encoding and writing took (ms).
+pub(crate) fn write_output(
+    output: OutputFile,
+    target: &OffscreenTarget,
+    renderer: &mut Renderer,
+) -> Result<(f64, f64)> {
     let extent = target.image.extent();
     let (width, height) = (extent.width, extent.height);
+    let started = Instant::now();
     match output.format {
-        OutputFormat::Png => output.write_png(width, height, &target.read_back(renderer.device())?),
-        OutputFormat::Exr => output.write_exr(width, height, &renderer.read_back_hdr()?),
+        OutputFormat::Png => {
+            let rgba = target.read_back(renderer.device())?;
+            let read = ms_since(started);
+            output.write_png(width, height, &rgba)?;
+            Ok((read, ms_since(started) - read))
+        }
+        OutputFormat::Exr => {
+            let rgba = renderer.read_back_hdr()?;
+            let read = ms_since(started);
+            output.write_exr(width, height, &rgba)?;
+            Ok((read, ms_since(started) - read))
+        }
     }
 }
 

@@ -208,7 +208,7 @@ impl Pipeline {
         let raw = unsafe { device.raw.create_graphics_pipelines(device.pipeline_cache, &[info], None) }
             .map_err(|(_, result)| result)
             .context("vkCreateGraphicsPipelines")?[0];
-        log::debug!("pipeline '{name}' created in {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
+        device.record_pipeline_creation(name, started.elapsed());
         device.set_name(raw, name);
         device.count_created(ObjectKind::Pipeline);
         Ok(Self { raw, device: device.clone() })
@@ -247,7 +247,7 @@ impl Pipeline {
         let raw = unsafe { device.raw.create_compute_pipelines(device.pipeline_cache, &[info], None) }
             .map_err(|(_, result)| result)
             .context("vkCreateComputePipelines")?[0];
-        log::debug!("pipeline '{name}' created in {:.1} ms", started.elapsed().as_secs_f64() * 1e3);
+        device.record_pipeline_creation(name, started.elapsed());
         device.set_name(raw, name);
         device.count_created(ObjectKind::Pipeline);
         Ok(Self { raw, device: device.clone() })

@@ -2,12 +2,27 @@
 //! contents as bytes to keep between runs: a driver that compiles shaders at pipeline creation
 //! (llvmpipe compiles each through LLVM) then skips the work it has done before.
 
+use std::sync::atomic::Ordering;
+use std::time::Duration;
+
 use ash::vk;
 
 use super::device::Device;
 use super::error::{Error, VkContext};
 
 impl Device {
+    /// Milliseconds this device has spent creating pipelines (every `Pipeline::graphics` and
+    /// `Pipeline::compute`), for start-up breakdowns: llvmpipe compiles each through LLVM here.
+    pub fn pipeline_creation_ms(&self) -> f64 {
+        self.pipeline_creation_ns.load(Ordering::Relaxed) as f64 / 1e6
+    }
+
+    /// Counts one pipeline's creation time (and logs it at debug level).
+    pub(crate) fn record_pipeline_creation(&self, name: &str, elapsed: Duration) {
+        self.pipeline_creation_ns.fetch_add(elapsed.as_nanos() as u64, Ordering::Relaxed);
+        log::debug!("pipeline '{name}' created in {:.1} ms", elapsed.as_secs_f64() * 1e3);
+    }
+
     /// The driver's `pipelineCacheUUID`, as hex: a stored cache is only worth loading on a
     /// device whose UUID matches (the driver checks it too and ignores a foreign cache).
     pub fn pipeline_cache_key(&self) -> String {

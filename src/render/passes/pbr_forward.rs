@@ -12,18 +12,19 @@ use super::draw_plan::{Batch, DrawPlan};
 use super::{flipped_viewport, full_scissor, FrameCtx};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::DescriptorSetLayout;
-use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
+use crate::gpu::pipeline::{Pipeline, PipelineLayout};
 use crate::gpu::{Device, Image, Result};
-use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT, HDR_FORMAT};
+use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT};
 use crate::render::gpu_scene::{Draw, GpuScene};
-use crate::render::gpu_types::Vertex;
 use crate::render::material_variant::MaterialVariant;
-use crate::render::shaders;
 use crate::render::target::SharedDepth;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
 
 mod depth_prepass;
+mod variants;
+
+use variants::PipelineKey;
 
 /// A depth resolve target: resolves run in the colour-attachment-output stage with colour
 /// attachment accesses (Vulkan 1.3 §8.9, "Multisample Resolve Operations").
@@ -63,47 +64,12 @@ pub struct Extras {
     pub light_kinds: u32,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-struct PipelineKey {
-    samples: vk::SampleCountFlags,
-    brdf: BrdfVariant,
-    blend: bool,
-    skybox: bool,
-    /// The contact-shadow ground (a full-screen pass), not a scene pipeline.
-    ground: bool,
-    ibl: bool,
-    shadows: bool,
-    ssao: bool,
-    /// The material's part (default for the skybox and ground).
-    material: MaterialVariant,
-    /// alphaMode MASK: the variant with the alpha test's `discard`.
-    alpha_test: bool,
-    /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
-    light_kinds: u32,
-}
-
 pub struct PbrForwardPass {
     layout: PipelineLayout,
     pipelines: HashMap<PipelineKey, Pipeline>,
     /// The depth pre-pass's pipelines, by alpha test.
     prepass: HashMap<bool, Pipeline>,
     device: Arc<Device>,
-}
-
-fn vertex_layout() -> VertexLayout {
-    use std::mem::offset_of;
-    let f = vk::Format::R32G32B32_SFLOAT;
-    VertexLayout {
-        stride: std::mem::size_of::<Vertex>() as u32,
-        attributes: vec![
-            (si::LOCATION_POSITION, f, offset_of!(Vertex, position) as u32),
-            (si::LOCATION_NORMAL, f, offset_of!(Vertex, normal) as u32),
-            (si::LOCATION_TANGENT, vk::Format::R32G32B32A32_SFLOAT, offset_of!(Vertex, tangent) as u32),
-            (si::LOCATION_UV0, vk::Format::R32G32_SFLOAT, offset_of!(Vertex, uv0) as u32),
-            (si::LOCATION_UV1, vk::Format::R32G32_SFLOAT, offset_of!(Vertex, uv1) as u32),
-            (si::LOCATION_COLOR, vk::Format::R32G32B32A32_SFLOAT, offset_of!(Vertex, color) as u32),
-        ],
-    }
 }
 
 impl PbrForwardPass {
@@ -123,62 +89,18 @@ impl PbrForwardPass {
         Ok(Self { layout, pipelines: HashMap::new(), prepass: HashMap::new(), device: device.clone() })
     }
 
-    fn pipeline(&mut self, key: PipelineKey) -> Result<vk::Pipeline> {
-        if let Some(p) = self.pipelines.get(&key) {
-            return Ok(p.raw());
+    /// Creates the pipelines of `keys` this pass has none of yet, several at a time on the
+    /// CPU's cores (`variants::create_all`).
+    fn ensure(&mut self, keys: &[PipelineKey]) -> Result<()> {
+        let mut missing: Vec<PipelineKey> = Vec::new();
+        for key in keys {
+            if !self.pipelines.contains_key(key) && !missing.contains(key) {
+                missing.push(*key);
+            }
         }
-        let (vertex, fragment, layout) = if key.ground {
-            (shaders::SKYBOX_VERT, shaders::GROUND_FRAG, None)
-        } else if key.skybox {
-            (shaders::SKYBOX_VERT, shaders::SKYBOX_FRAG, None)
-        } else {
-            (shaders::PBR_FORWARD_VERT, shaders::PBR_FORWARD_FRAG, Some(vertex_layout()))
-        };
-        let desc = GraphicsPipelineDesc {
-            vertex,
-            fragment,
-            vertex_layout: layout,
-            color_format: HDR_FORMAT,
-            depth_format: Some(DEPTH_FORMAT),
-            samples: key.samples,
-            cull_mode: if key.skybox || key.ground { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK },
-            dynamic_cull: !key.skybox && !key.ground,
-            blend: key.blend || key.ground,
-            depth_test: !key.skybox,
-            specialization: vec![
-                (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
-                (si::SPEC_IBL, key.ibl as u32),
-                (si::SPEC_SHADOWS, key.shadows as u32),
-                (si::SPEC_SSAO, key.ssao as u32),
-                (si::SPEC_MATERIAL_FEATURES, key.material.features),
-                (si::SPEC_TEXTURED_SLOTS, key.material.textured),
-                (si::SPEC_ALPHA_TEST, key.alpha_test as u32),
-                (si::SPEC_PLAIN_UV_SLOTS, key.material.plain_uv),
-                (si::SPEC_UV_CHANNEL_A_SLOTS, key.material.uv_channels[0]),
-                (si::SPEC_UV_CHANNEL_B_SLOTS, key.material.uv_channels[1]),
-                (si::SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS, key.material.occlusion_in_metallic_roughness as u32),
-                (si::SPEC_LIGHT_KINDS, key.light_kinds),
-            ],
-            depth_only: None,
-        };
-        let name = format!(
-            "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x}{} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}",
-            key.brdf,
-            key.samples.as_raw(),
-            if key.blend { " blend" } else { "" },
-            if key.alpha_test { " mask" } else { "" },
-            key.material.features,
-            key.material.textured,
-            if key.material.occlusion_in_metallic_roughness { " (orm)" } else { "" },
-            key.material.plain_uv,
-            key.material.uv_channels[0],
-            key.material.uv_channels[1],
-            key.light_kinds
-        );
-        let pipeline = Pipeline::graphics(&self.device, &desc, &self.layout, &name)?;
-        let raw = pipeline.raw();
-        self.pipelines.insert(key, pipeline);
-        Ok(raw)
+        let created = variants::create_all(&self.device, &self.layout, &missing)?;
+        self.pipelines.extend(missing.into_iter().zip(created));
+        Ok(())
     }
 
     /// Records the pass as `plan` says (the frame set's instance buffer holds the records of
@@ -218,17 +140,20 @@ impl PbrForwardPass {
             alpha_test: draw.alpha_masked,
             ..key
         };
-        let mut variants: Vec<(PipelineKey, vk::Pipeline)> = Vec::new();
+        let mut keys: Vec<PipelineKey> = Vec::new();
         for batch in &plan.batches {
             let variant = material_variant(&scene.draws[plan.order[batch.first as usize]]);
-            if !variants.iter().any(|(v, _)| *v == variant) {
-                variants.push((variant, self.pipeline(variant)?));
+            if !keys.contains(&variant) {
+                keys.push(variant);
             }
         }
-        let skybox_pipeline =
-            if skybox { Some(self.pipeline(PipelineKey { skybox: true, light_kinds: 0, ..key })?) } else { None };
-        let ground_pipeline =
-            if ground { Some(self.pipeline(PipelineKey { ground: true, light_kinds: 0, ..key })?) } else { None };
+        let skybox_key = skybox.then_some(PipelineKey { skybox: true, light_kinds: 0, ..key });
+        let ground_key = ground.then_some(PipelineKey { ground: true, light_kinds: 0, ..key });
+        let all: Vec<PipelineKey> = keys.iter().copied().chain(skybox_key).chain(ground_key).collect();
+        self.ensure(&all)?;
+        let variants: Vec<(PipelineKey, vk::Pipeline)> = keys.iter().map(|&k| (k, self.pipelines[&k].raw())).collect();
+        let skybox_pipeline = skybox_key.map(|k| self.pipelines[&k].raw());
+        let ground_pipeline = ground_key.map(|k| self.pipelines[&k].raw());
         let shaded = |draw: &Draw| {
             let variant = variants.iter().find(|(v, _)| *v == material_variant(draw));
             variant.map(|(_, p)| *p).expect("created above")

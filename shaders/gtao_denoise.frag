@@ -21,9 +21,11 @@ void main() {
         visibility_out = 1.0;  // background
         return;
     }
-    float here = log2(max(view_depth(depth), 1e-30));  // as gtao.frag stores it
+    // As gtao.frag stores it, rounded to half precision like the stored values, so that a
+    // texel at this very depth weighs fully.
+    float here = unpackHalf2x16(packHalf2x16(vec2(log2(max(view_depth(depth), 1e-30)), 0.0))).x;
     // The box whose centre is nearest this pixel's centre, in GTAO texels (at full resolution
-    // the pixel and the three before it in each axis, as when every pixel had its own texel).
+    // two texels before the pixel's own and one after, in each axis).
     float scale = float(ao_scale());
     vec2 at = (vec2(pixel) + 0.5) / scale;
     ivec2 base = ivec2(floor(at - 1.5 - 0.5 / scale));

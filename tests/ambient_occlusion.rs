@@ -2,8 +2,8 @@
 //! (`glint::reference::ambient_occlusion`, itself checked against the closed form of a floor in
 //! front of a wall) gives each pixel's cosine-weighted visibility within the radius; the GPU's
 //! GTAO must agree on a floor with a wall and a box, computed at full and at half resolution,
-//! stay open on a plane seen from grazing to steep, dim only the environment light (by exactly its visibility), and be computed again
-//! only when the view changes.
+//! stay open on a plane seen from grazing to steep, dim only the environment light (by exactly
+//! its visibility), and be computed again only when the view changes.
 
 mod common;
 
@@ -17,7 +17,7 @@ use glint::{
 };
 
 const RADIUS: f32 = 0.5;
-/// The GPU's fade of occluders over the last fifth of the radius (gtao.comp).
+/// The GPU's fade of occluders over the last fifth of the radius (gtao.frag).
 const FADE_START: f64 = 0.8;
 
 fn settings(debug_view: DebugView) -> FrameSettings {

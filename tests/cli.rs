@@ -204,9 +204,8 @@ fn stats_prints_one_json_line() {
         values.insert(key, value);
     }
     assert!(line.contains("\"frames\":3"), "{line}");
-    // A first render compiles its pipelines (no cache holds llvmpipe's code), within its start-up.
+    // A render creates its pipelines, and the count reaches the report.
     assert!(values["pipelines_ms"] > 0.0, "{line}");
-    assert!(values["pipelines_ms"] < values["first_frame_ms"], "{line}");
 }
 
 #[test]

@@ -2,7 +2,7 @@
 #define AMBIENT_OCCLUSION_GLSL
 
 // The screen-space ambient occlusion the forward pass multiplies into the environment light
-// (computed before it by shaders/gtao.comp and gtao_denoise.comp from the depth pre-pass).
+// (computed before it by shaders/gtao.frag and gtao_denoise.frag from the depth pre-pass).
 
 #include "bindings.glsl"
 #include "common.glsl"

@@ -51,7 +51,9 @@ impl Device {
         }
         let info = vk::PipelineCacheCreateInfo::default().initial_data(data);
         // SAFETY: valid device; `data` outlives the call; the source cache is destroyed after
-        // the merge, and the destination is internally synchronized.
+        // the merge. vkMergePipelineCaches needs the destination externally synchronized: this
+        // runs at start-up, before any pipeline is created (they may be created on several
+        // threads later).
         unsafe {
             let loaded = self.raw.create_pipeline_cache(&info, None).context("vkCreatePipelineCache")?;
             let merged =

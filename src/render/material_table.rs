@@ -102,21 +102,25 @@ impl MaterialTable {
 
     /// Records the copy of the entries changed since the last frame into the frame's `cmd`,
     /// from the frame's ring. The first barrier orders the copy after every earlier frame's
-    /// fragment reads on the queue, the second makes it visible to this frame's.
+    /// reads on the queue, the second makes it visible to this frame's: the fragment stage reads
+    /// the rows, and the vertex stage their UV channels' transforms.
     pub fn record_update(&self, cmd: vk::CommandBuffer, ring: &mut FrameRing) -> Result<()> {
         let Some((start, end)) = self.dirty.take() else { return Ok(()) };
         let bytes: &[u8] = bytemuck::cast_slice(&self.entries[start..end]);
         let (offset, _) = ring.push(bytes)?;
         let copy =
             vk::BufferCopy { src_offset: offset, dst_offset: (start * ENTRY_BYTES) as u64, size: bytes.len() as u64 };
-        let fragment_read = (vk::PipelineStageFlags2::FRAGMENT_SHADER, vk::AccessFlags2::SHADER_STORAGE_READ);
+        let shader_read = (
+            vk::PipelineStageFlags2::VERTEX_SHADER | vk::PipelineStageFlags2::FRAGMENT_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ,
+        );
         let copy_write = (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE);
         let device = &self.device;
-        memory_barrier(device, cmd, fragment_read, copy_write);
+        memory_barrier(device, cmd, shader_read, copy_write);
         // SAFETY: cmd is recording; the ring outlives the frame by its slot, the table buffer by
         // the scene's contract (and retirement when replaced).
         unsafe { device.raw.cmd_copy_buffer(cmd, ring.buffer.raw(), self.buffer.raw(), &[copy]) };
-        memory_barrier(device, cmd, copy_write, fragment_read);
+        memory_barrier(device, cmd, copy_write, shader_read);
         Ok(())
     }
 }

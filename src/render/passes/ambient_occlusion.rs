@@ -20,8 +20,8 @@ use crate::render::shaders;
 use crate::scene::Camera;
 use crate::shader_interface as si;
 
-/// GTAO's output per half-resolution texel: its visibility integral, the open one, the log2
-/// view depth and a surface flag.
+/// GTAO's output per texel (one per pixel, or per 2×2 pixels at half resolution): its
+/// visibility integral, the open one, the log2 view depth and a surface flag.
 const RAW_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
 /// The denoised visibility.
 const VISIBILITY_FORMAT: vk::Format = vk::Format::R32_SFLOAT;

@@ -51,7 +51,10 @@ fn floor_wall_and_box() -> Vec<Object> {
     ]
 }
 
-/// The red channel of each pixel of a frame (the debug views write grey values).
+/// Width and height in pixels.
+type Size = (u32, u32);
+
+/// The red channel of each pixel of a SIZE² frame (the debug views write grey values).
 fn render_red(
     renderer: &mut Renderer,
     scene: &Scene,
@@ -59,8 +62,20 @@ fn render_red(
     lights: &[Light],
     s: &FrameSettings,
 ) -> Vec<f64> {
+    render_red_at((SIZE, SIZE), renderer, scene, camera, lights, s)
+}
+
+/// The red channel of each pixel of a frame of `size`.
+fn render_red_at(
+    (w, h): Size,
+    renderer: &mut Renderer,
+    scene: &Scene,
+    camera: &Camera,
+    lights: &[Light],
+    s: &FrameSettings,
+) -> Vec<f64> {
     let device = renderer.device().clone();
-    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let target = OffscreenTarget::new(&device, w, h).expect("target");
     let gpu = renderer.upload(scene).expect("upload");
     renderer.render(&gpu, camera, lights, s, &target.target()).expect("render");
     renderer.read_back_hdr().expect("read back").iter().map(|p| p[0] as f64).collect()
@@ -68,14 +83,14 @@ fn render_red(
 
 /// Pixels whose 5×5 neighbourhood shows one object (GTAO rebuilds normals from neighbours and
 /// the denoiser spans 4×4).
-fn interior(oracle: &[Option<OccludedPixel>], x: u32, y: u32) -> Option<&OccludedPixel> {
-    let p = oracle[(y * SIZE + x) as usize].as_ref()?;
+fn interior(oracle: &[Option<OccludedPixel>], (w, h): Size, x: u32, y: u32) -> Option<&OccludedPixel> {
+    let p = oracle[(y * w + x) as usize].as_ref()?;
     let same = (-2i64..=2).all(|dy| {
         (-2i64..=2).all(|dx| {
             let (nx, ny) = (x as i64 + dx, y as i64 + dy);
-            (0..SIZE as i64).contains(&nx)
-                && (0..SIZE as i64).contains(&ny)
-                && oracle[(ny as u32 * SIZE + nx as u32) as usize].as_ref().is_some_and(|q| q.object == p.object)
+            (0..w as i64).contains(&nx)
+                && (0..h as i64).contains(&ny)
+                && oracle[(ny as u32 * w + nx as u32) as usize].as_ref().is_some_and(|q| q.object == p.object)
         })
     });
     same.then_some(p)
@@ -90,13 +105,13 @@ struct Comparison {
     occluded_mean: f64,
 }
 
-fn compare(gpu: &[f64], oracle: &[Option<OccludedPixel>]) -> Comparison {
+fn compare(gpu: &[f64], oracle: &[Option<OccludedPixel>], (w, h): Size) -> Comparison {
     let mut errors = Vec::new();
     let mut occluded = Vec::new();
-    for y in 0..SIZE {
-        for x in 0..SIZE {
-            let Some(p) = interior(oracle, x, y) else { continue };
-            let e = (gpu[(y * SIZE + x) as usize] - p.visibility).abs();
+    for y in 0..h {
+        for x in 0..w {
+            let Some(p) = interior(oracle, (w, h), x, y) else { continue };
+            let e = (gpu[(y * w + x) as usize] - p.visibility).abs();
             errors.push(e);
             if p.visibility < 0.9 {
                 occluded.push(e);
@@ -111,14 +126,14 @@ fn compare(gpu: &[f64], oracle: &[Option<OccludedPixel>]) -> Comparison {
 }
 
 /// The GPU's visibility beside the rays', for a look (target/test-artefacts).
-fn save_side_by_side(file: &str, gpu: &[f64], oracle: &[Option<OccludedPixel>]) {
-    let mut image = image::GrayImage::new(2 * SIZE, SIZE);
-    for y in 0..SIZE {
-        for x in 0..SIZE {
-            let i = (y * SIZE + x) as usize;
+fn save_side_by_side(file: &str, gpu: &[f64], oracle: &[Option<OccludedPixel>], (w, h): Size) {
+    let mut image = image::GrayImage::new(2 * w, h);
+    for y in 0..h {
+        for x in 0..w {
+            let i = (y * w + x) as usize;
             let rays = oracle[i].map_or(0.0, |p| p.visibility);
             image.put_pixel(x, y, image::Luma([(gpu[i].clamp(0.0, 1.0) * 255.0).round() as u8]));
-            image.put_pixel(SIZE + x, y, image::Luma([(rays * 255.0).round() as u8]));
+            image.put_pixel(w + x, y, image::Luma([(rays * 255.0).round() as u8]));
         }
     }
     image.save(common::artefact_dir("ambient_occlusion").join(file)).expect("save");
@@ -134,13 +149,26 @@ fn gtao_matches_ray_cast_visibility_at_a_wall_and_around_a_box() {
     for (view, eye) in [("front", Vec3::new(0.2, 1.4, 2.4)), ("side", Vec3::new(2.3, 1.1, 1.6))] {
         let camera = Camera::look_at(eye, Vec3::new(0.3, 0.2, -0.8), 50f32.to_radians());
         let oracle = render(&objects, &camera, (SIZE, SIZE), RADIUS as f64, FADE_START, 24);
+        // An odd size too: the half-resolution texels then round up at the right and bottom.
+        let odd = (SIZE - 1, SIZE - 3);
+        let odd_oracle = render(&objects, &camera, odd, RADIUS as f64, FADE_START, 24);
         let mut images = Vec::new();
-        for (resolution, ssao_resolution) in [("full", SsaoResolution::Full), ("half", SsaoResolution::Half)] {
-            let name = format!("{view}, {resolution} resolution");
+        let runs = [
+            ("full resolution", SsaoResolution::Full, (SIZE, SIZE), &oracle),
+            ("half resolution", SsaoResolution::Half, (SIZE, SIZE), &oracle),
+            ("half resolution, odd size", SsaoResolution::Half, odd, &odd_oracle),
+        ];
+        for (label, ssao_resolution, size, oracle) in runs {
+            let name = format!("{view}, {label}");
             let s = FrameSettings { ssao_resolution, ..settings(DebugView::AmbientOcclusion) };
-            let gpu = render_red(&mut renderer, &scene, &camera, &[], &s);
-            let c = compare(&gpu, &oracle);
-            save_side_by_side(&format!("{view}-{resolution}.png"), &gpu, &oracle);
+            let gpu = render_red_at(size, &mut renderer, &scene, &camera, &[], &s);
+            let c = compare(&gpu, oracle, size);
+            save_side_by_side(
+                &format!("{view}-{}.png", label.replace(", ", "-").replace(' ', "-")),
+                &gpu,
+                oracle,
+                size,
+            );
             println!(
                 "{name}: {} px, |GPU − rays| mean {:.4}, p95 {:.4}; {} occluded px, mean {:.4}",
                 c.compared, c.mean, c.p95, c.occluded, c.occluded_mean
@@ -161,7 +189,7 @@ fn gtao_matches_ray_cast_visibility_at_a_wall_and_around_a_box() {
             &[],
             &FrameSettings { ssao: false, ..settings(DebugView::AmbientOcclusion) },
         );
-        assert!(compare(&off, &oracle).occluded_mean > 0.1, "{name}: no occlusion and yet agreement");
+        assert!(compare(&off, &oracle, (SIZE, SIZE)).occluded_mean > 0.1, "{name}: no occlusion and yet agreement");
     }
     assert!(failures.is_empty(), "ambient occlusion mismatches: {failures:?}");
     common::assert_validation_clean(&device);
@@ -182,7 +210,7 @@ fn an_open_plane_stays_unoccluded_from_grazing_to_steep_views() {
         let gpu = render_red(&mut renderer, &scene, &camera, &[], &s);
         let oracle = render(&objects, &camera, (SIZE, SIZE), RADIUS as f64, FADE_START, 4);
         let seen: Vec<f64> = (0..SIZE * SIZE)
-            .filter(|&i| interior(&oracle, i % SIZE, i / SIZE).is_some())
+            .filter(|&i| interior(&oracle, (SIZE, SIZE), i % SIZE, i / SIZE).is_some())
             .map(|i| gpu[i as usize])
             .collect();
         let lowest = seen.iter().copied().fold(1.0, f64::min);

@@ -312,7 +312,11 @@ impl Renderer {
     ) -> Result<()> {
         let started = std::time::Instant::now();
         let FrameView { camera, lights, settings } = *view;
-        let ao_scale = settings.ssao_resolution.scale(target.extent.width, target.extent.height);
+        // Without SSAO its resolution does not matter: the targets keep theirs.
+        let ao_scale = match &self.targets {
+            Some(t) if !settings.ssao => t.ao_scale,
+            _ => settings.ssao_resolution.scale(target.extent.width, target.extent.height),
+        };
         if !self.targets.as_ref().is_some_and(|t| t.matches(target.extent, samples, ao_scale)) {
             // The old targets may still be read by frames in flight: they are kept until this
             // slot comes round again (and then destroyed through the deletion queue).

@@ -5,6 +5,9 @@ use super::container::{image_bytes, Container};
 use crate::scene::texture::{Image, ImageData};
 
 fn decode(bytes: &[u8], name: &str) -> Result<Image, String> {
+    if let Some(image) = decode_jpeg_rgba(bytes, name) {
+        return Ok(image);
+    }
     let decoded = super::guard::catch(|| image::load_from_memory(bytes))
         .map_err(|panic| format!("the image decoder failed ({panic})"))?
         .map_err(|e| e.to_string())?;
@@ -20,6 +23,35 @@ fn decode(bytes: &[u8], name: &str) -> Result<Image, String> {
         other => ImageData::Rgba8(other.into_rgba8().into_raw()),
     };
     Ok(Image { name: name.to_string(), width, height, data })
+}
+
+/// A colour JPEG decoded straight to RGBA8. Through the image crate it decodes to RGB and is
+/// then copied into a second, RGBA buffer: for DamagedHelmet's five 2048² JPEGs that is 80 MiB
+/// more memory touched and one more pass over it. `None` for anything else (grey or CMYK
+/// JPEGs, other formats, anything this path fails on), which the general path then decodes or
+/// reports.
+fn decode_jpeg_rgba(bytes: &[u8], name: &str) -> Option<Image> {
+    use zune_core::bytestream::ZCursor;
+    use zune_core::colorspace::ColorSpace;
+    use zune_core::options::DecoderOptions;
+    if !bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        return None;
+    }
+    let options = DecoderOptions::default()
+        .set_max_width(usize::MAX)
+        .set_max_height(usize::MAX)
+        .jpeg_set_out_colorspace(ColorSpace::RGBA);
+    let mut decoder = zune_jpeg::JpegDecoder::new_with_options(ZCursor::new(bytes), options);
+    super::guard::catch(|| decoder.decode_headers()).ok()?.ok()?;
+    if !matches!(decoder.input_colorspace(), Some(ColorSpace::YCbCr | ColorSpace::RGB)) {
+        return None;
+    }
+    let pixels = super::guard::catch(|| decoder.decode()).ok()?.ok()?;
+    let (width, height) = decoder.dimensions()?;
+    if width == 0 || height == 0 || pixels.len() != width * height * 4 {
+        return None;
+    }
+    Some(Image { name: name.to_string(), width: width as u32, height: height as u32, data: ImageData::Rgba8(pixels) })
 }
 
 /// Decodes every image; index i of the result is glTF image i.
@@ -67,4 +99,38 @@ pub fn decode_all(container: &Container, warnings: &mut Vec<String>) -> Vec<Opti
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{decode, decode_jpeg_rgba};
+    use crate::scene::texture::ImageData;
+
+    fn rgba(data: &ImageData) -> &[u8] {
+        match data {
+            ImageData::Rgba8(bytes) => bytes,
+            ImageData::Rgba16(_) => panic!("a JPEG decodes to 8 bits"),
+        }
+    }
+
+    #[test]
+    fn a_colour_jpeg_decodes_to_the_image_crates_texels() {
+        let path =
+            concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/LightsPunctualLamp/glTF/material0_basecolor.jpeg");
+        let bytes = std::fs::read(path).expect("the sample JPEG");
+        let fast = decode_jpeg_rgba(&bytes, "base colour").expect("a colour JPEG takes the direct path");
+        let general = image::load_from_memory(&bytes).expect("image decodes it").into_rgba8();
+        assert_eq!((fast.width, fast.height), general.dimensions());
+        assert!(rgba(&fast.data) == general.as_raw().as_slice(), "the direct path's texels differ");
+    }
+
+    #[test]
+    fn a_grey_jpeg_takes_the_general_path() {
+        let mut bytes = Vec::new();
+        let grey = image::GrayImage::from_fn(16, 8, |x, y| image::Luma([(x * 16 + y) as u8]));
+        grey.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Jpeg).expect("encode");
+        assert!(decode_jpeg_rgba(&bytes, "grey").is_none());
+        let image = decode(&bytes, "grey").expect("the general path decodes it");
+        assert_eq!((image.width, image.height, rgba(&image.data).len()), (16, 8, 16 * 8 * 4));
+    }
 }

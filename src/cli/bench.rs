@@ -95,6 +95,7 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
     println!("  {:<22}{:>10.1} ms", "IBL bake", stats.bake_ms);
     println!("  {:<22}{:>10.1} ms", "upload", stats.upload_ms);
     println!("  {:<22}{:>10.1} ms", "start to first frame", stats.first_frame_ms);
+    println!("  {:<22}{:>10.1} ms  (summed over the pipelines created)", "pipeline creation", stats.pipelines_ms);
     println!(
         "  {:<22}{:>10.1} ms  (median of {}, min {min:.1}, max {max:.1})",
         "frame, GPU",

@@ -87,13 +87,9 @@ vec4 sample_slot(sampler2D tex, GpuMaterial m, uint slot, UvFrame f) {
     if ((UV_CHANNEL_B_SLOTS & (1u << slot)) != 0u) {
         return texture(tex, f.channels.zw);
     }
-    uint set = min(m.tex_coords[slot / 4u][slot % 4u], 1u);
-    vec3 r0 = m.uv_transforms[2u * slot].xyz;
-    vec3 r1 = m.uv_transforms[2u * slot + 1u].xyz;
-    vec2 uv = vec2(dot(r0.xy, f.uv[set]) + r0.z, dot(r1.xy, f.uv[set]) + r1.z);
-    vec2 dx = vec2(dot(r0.xy, f.dx[set]), dot(r1.xy, f.dx[set]));
-    vec2 dy = vec2(dot(r0.xy, f.dy[set]), dot(r1.xy, f.dy[set]));
-    return textureGrad(tex, uv, dx, dy);
+    SlotUv t = slot_uv(m, slot);
+    vec2 uv = transform_uv(t, f.uv[t.set]);
+    return textureGrad(tex, uv, transform_uv_derivative(t, f.dx[t.set]), transform_uv_derivative(t, f.dy[t.set]));
 }
 
 #endif

@@ -68,20 +68,20 @@ pub(crate) fn write_output(
     let extent = target.image.extent();
     let (width, height) = (extent.width, extent.height);
     let started = Instant::now();
+    let read_ms;
     match output.format {
         OutputFormat::Png => {
             let rgba = target.read_back(renderer.device())?;
-            let read = ms_since(started);
+            read_ms = ms_since(started);
             output.write_png(width, height, &rgba)?;
-            Ok((read, ms_since(started) - read))
         }
         OutputFormat::Exr => {
             let rgba = renderer.read_back_hdr()?;
-            let read = ms_since(started);
+            read_ms = ms_since(started);
             output.write_exr(width, height, &rgba)?;
-            Ok((read, ms_since(started) - read))
         }
     }
+    Ok((read_ms, ms_since(started) - read_ms))
 }
 
 /// The files a render writes: OUT itself, or OUT-000 … for a turntable of `steps`.

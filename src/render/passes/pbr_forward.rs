@@ -92,6 +92,9 @@ impl PbrForwardPass {
     /// Creates the pipelines of `keys` this pass has none of yet, several at a time on the
     /// CPU's cores (`variants::create_all`).
     fn ensure(&mut self, keys: &[PipelineKey]) -> Result<()> {
+        if keys.iter().all(|key| self.pipelines.contains_key(key)) {
+            return Ok(()); // every frame after the first
+        }
         let mut missing: Vec<PipelineKey> = Vec::new();
         for key in keys {
             if !self.pipelines.contains_key(key) && !missing.contains(key) {

@@ -48,7 +48,6 @@ layout(location = 2) in vec4 in_world_tangent;
 layout(location = 3) in vec2 in_uv0;
 layout(location = 4) in vec2 in_uv1;
 layout(location = 5) in vec4 in_color;
-layout(location = 6) flat in uint in_material_index;
 layout(location = 7) in vec4 in_uv_channels;
 
 layout(location = 0) out vec4 out_radiance;
@@ -169,7 +168,7 @@ void add_light(uint kind, GpuLight light, LightingInputs x, inout LightSums sums
 
 void main() {
     UvFrame f = uv_frame(in_uv0, in_uv1, in_uv_channels);
-    GpuMaterial m = materials[in_material_index];
+    GpuMaterial m = material;
     vec4 base = m.base_color * sample_slot(base_color_texture, m, TEX_BASE_COLOR, f) * in_color;
     if (ALPHA_TEST && (m.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < m.alpha_cutoff) {
         discard;

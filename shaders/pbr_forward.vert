@@ -18,7 +18,6 @@ layout(location = 2) out vec4 out_world_tangent;
 layout(location = 3) out vec2 out_uv0;
 layout(location = 4) out vec2 out_uv1;
 layout(location = 5) out vec4 out_color;
-layout(location = 6) flat out uint out_material_index;
 layout(location = 7) out vec4 out_uv_channels;
 
 void main() {
@@ -31,7 +30,6 @@ void main() {
     out_uv0 = in_uv0;
     out_uv1 = in_uv1;
     out_color = in_color;
-    out_material_index = draw.material_index;
-    out_uv_channels = uv_channels(materials[draw.material_index], in_uv0, in_uv1);
+    out_uv_channels = uv_channels(material, in_uv0, in_uv1);
     gl_Position = frame.view_proj * world;
 }

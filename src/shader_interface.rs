@@ -5,7 +5,7 @@
 // id or a capacity can never drift between the two languages. Keep this file free of `use`
 // statements and of anything but plain constants: build.rs compiles it without the crate.
 
-/// Capacity of the light storage buffer (lights per frame).
+/// Lights per frame: 64 KiB of `GpuLight`, the light uniform buffer's declared size.
 pub const MAX_LIGHTS: u32 = 1024;
 
 /// `GpuLight::kind` values (KHR_lights_punctual light types).
@@ -101,6 +101,10 @@ pub const DEFAULT_SHADOW_SIZE: u32 = 1024;
 /// one material's textures.
 pub const SET_FRAME: u32 = 0;
 pub const BINDING_FRAME_UNIFORMS: u32 = 0;
+/// The frame's lights (`GpuLight`, sorted by kind) in set 0: a uniform buffer in the frame's
+/// ring, not a storage buffer, since llvmpipe (Mesa 22.3) loads storage lane by lane: the box
+/// filling a 720p view with one directional light took 47 ms reading a storage buffer and 28 ms
+/// reading a uniform block. The device's `maxUniformBufferRange` may hold fewer than MAX_LIGHTS.
 pub const BINDING_LIGHTS: u32 = 1;
 /// Image-based lighting in set 0: irradiance cube, prefiltered cube, BRDF LUT.
 pub const BINDING_IRRADIANCE: u32 = 2;
@@ -113,7 +117,7 @@ pub const BINDING_SHEEN_LUT: u32 = 8;
 /// exposure), read by transmissive draws.
 pub const BINDING_SCENE_COLOR: u32 = 9;
 /// Shadows in set 0: every shadow-map layer (a D32 2D array, compared) and each layer's
-/// `GpuShadow` (its light-space matrix).
+/// `GpuShadow` (its light-space matrix; a uniform buffer, as the lights are).
 pub const BINDING_SHADOW_MAPS: u32 = 10;
 pub const BINDING_SHADOWS: u32 = 11;
 /// Screen-space ambient occlusion in set 0: the frame's visibility per pixel (R32_SFLOAT), read
@@ -127,6 +131,16 @@ pub const IBL_MULTISCATTER: u32 = 2;
 /// The scene's material table (`GpuMaterial` per material handle) in set 0: growing it
 /// replaces one frame-set binding, not every material's set.
 pub const BINDING_MATERIALS: u32 = 6;
+/// The drawn material's row of the same table in set 0, as a dynamic uniform buffer (offset
+/// `material index × MATERIAL_ENTRY_BYTES`, set per draw): the forward pass reads its material
+/// there. llvmpipe (Mesa 22.3) loads a storage buffer one lane at a time, with a bounds check
+/// per lane and component, even at a uniform index, but a uniform buffer at a constant offset
+/// with one scalar load: the box filling a 720p view with one light took 100-118 ms reading
+/// the table, 59-67 ms reading a uniform block.
+pub const BINDING_MATERIAL_UNIFORMS: u32 = 13;
+/// Bytes per material-table row: `GpuMaterial` padded to a multiple of 256, the largest
+/// `minUniformBufferOffsetAlignment` Vulkan allows, so every row is a valid dynamic offset.
+pub const MATERIAL_ENTRY_BYTES: u32 = 1024;
 pub const SET_MATERIAL: u32 = 1;
 /// Textures in each material's set.
 pub const MATERIAL_TEXTURE_COUNT: u32 = 19;
@@ -337,6 +351,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("IBL_MULTISCATTER", IBL_MULTISCATTER),
     ("SET_MATERIAL", SET_MATERIAL),
     ("BINDING_MATERIALS", BINDING_MATERIALS),
+    ("BINDING_MATERIAL_UNIFORMS", BINDING_MATERIAL_UNIFORMS),
     ("BINDING_BASE_COLOR_TEXTURE", BINDING_BASE_COLOR_TEXTURE),
     ("BINDING_METALLIC_ROUGHNESS_TEXTURE", BINDING_METALLIC_ROUGHNESS_TEXTURE),
     ("BINDING_NORMAL_TEXTURE", BINDING_NORMAL_TEXTURE),

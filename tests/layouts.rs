@@ -143,6 +143,7 @@ fn rust_mirrors_match_spirv_offsets() {
             ("attenuation", offset_of!(GpuMaterial, attenuation)),
             ("diffuse_transmission", offset_of!(GpuMaterial, diffuse_transmission)),
             ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
+            ("_pad2", offset_of!(GpuMaterial, _pad2)),
         ],
     );
     check(

@@ -8,8 +8,11 @@ layout(set = SET_FRAME, binding = BINDING_FRAME_UNIFORMS, std140) uniform FrameB
     FrameUniforms frame;
 };
 
-layout(set = SET_FRAME, binding = BINDING_LIGHTS, std430) readonly buffer LightBlock {
-    GpuLight lights[];
+// The frame's lights, bound over the frame's count (at most MAX_LIGHTS, 64 KiB). A uniform
+// block, not a storage buffer: llvmpipe loads storage lane by lane with a bounds check per lane
+// (one light over a full 720p view: see BINDING_LIGHTS in shader_interface.rs).
+layout(set = SET_FRAME, binding = BINDING_LIGHTS, std140) uniform LightBlock {
+    GpuLight lights[MAX_LIGHTS];
 };
 
 layout(set = SET_FRAME, binding = BINDING_IRRADIANCE) uniform samplerCube irradiance_map;
@@ -21,6 +24,12 @@ layout(set = SET_FRAME, binding = BINDING_SCENE_COLOR) uniform sampler2D scene_c
 
 layout(set = SET_FRAME, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
+};
+// The drawn material's row of the table (a dynamic offset per draw). The forward pass reads its
+// material here: on llvmpipe a storage-buffer load runs lane by lane, a uniform block's at a
+// constant offset once (shader_interface.rs, BINDING_MATERIAL_UNIFORMS).
+layout(set = SET_FRAME, binding = BINDING_MATERIAL_UNIFORMS, std140) uniform MaterialUniformBlock {
+    GpuMaterial material;
 };
 layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D base_color_texture;
 layout(set = SET_MATERIAL, binding = BINDING_METALLIC_ROUGHNESS_TEXTURE) uniform sampler2D metallic_roughness_texture;

@@ -13,8 +13,9 @@
 #include "common.glsl"
 
 layout(set = SET_FRAME, binding = BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadow_maps;
-layout(set = SET_FRAME, binding = BINDING_SHADOWS, std430) readonly buffer ShadowBlock {
-    GpuShadow shadows[];
+// A uniform block for the same reason as the lights' (bindings.glsl).
+layout(set = SET_FRAME, binding = BINDING_SHADOWS, std140) uniform ShadowBlock {
+    GpuShadow shadows[MAX_SHADOW_LAYERS];
 };
 
 // Texels of normal offset: at normal incidence, and added towards grazing incidence.

@@ -85,6 +85,7 @@ struct GpuMaterial {
     vec4 attenuation;       // KHR_materials_volume: rgb attenuation colour
     vec4 diffuse_transmission; // rgb colour factor, a factor
     vec4 uv_transforms[38];
+    vec4 _pad2[9];          // to MATERIAL_ENTRY_BYTES: each row is a uniform-buffer offset
 };
 
 #endif

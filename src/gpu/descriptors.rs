@@ -151,11 +151,39 @@ impl GrowingDescriptorPool {
 
 /// One write into a descriptor set.
 pub enum DescriptorWrite<'a> {
-    UniformBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },
-    StorageBuffer { binding: u32, buffer: &'a Buffer, offset: u64, range: u64 },
-    SampledImage { binding: u32, image: &'a Image, sampler: &'a Sampler },
-    SampledView { binding: u32, view: &'a ImageView, sampler: &'a Sampler },
-    StorageView { binding: u32, view: &'a ImageView },
+    UniformBuffer {
+        binding: u32,
+        buffer: &'a Buffer,
+        offset: u64,
+        range: u64,
+    },
+    /// A UNIFORM_BUFFER_DYNAMIC binding: `offset` is the base the bind's dynamic offset adds to.
+    DynamicUniformBuffer {
+        binding: u32,
+        buffer: &'a Buffer,
+        offset: u64,
+        range: u64,
+    },
+    StorageBuffer {
+        binding: u32,
+        buffer: &'a Buffer,
+        offset: u64,
+        range: u64,
+    },
+    SampledImage {
+        binding: u32,
+        image: &'a Image,
+        sampler: &'a Sampler,
+    },
+    SampledView {
+        binding: u32,
+        view: &'a ImageView,
+        sampler: &'a Sampler,
+    },
+    StorageView {
+        binding: u32,
+        view: &'a ImageView,
+    },
 }
 
 pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[DescriptorWrite<'_>]) {
@@ -163,6 +191,7 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
         .iter()
         .map(|w| match w {
             DescriptorWrite::UniformBuffer { buffer, offset, range, .. }
+            | DescriptorWrite::DynamicUniformBuffer { buffer, offset, range, .. }
             | DescriptorWrite::StorageBuffer { buffer, offset, range, .. } => {
                 vk::DescriptorBufferInfo { buffer: buffer.raw, offset: *offset, range: *range }
             }
@@ -197,6 +226,9 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
             let base = vk::WriteDescriptorSet::default().dst_set(set);
             let (binding, ty) = match w {
                 DescriptorWrite::UniformBuffer { binding, .. } => (*binding, vk::DescriptorType::UNIFORM_BUFFER),
+                DescriptorWrite::DynamicUniformBuffer { binding, .. } => {
+                    (*binding, vk::DescriptorType::UNIFORM_BUFFER_DYNAMIC)
+                }
                 DescriptorWrite::StorageBuffer { binding, .. } => (*binding, vk::DescriptorType::STORAGE_BUFFER),
                 DescriptorWrite::SampledImage { binding, .. } | DescriptorWrite::SampledView { binding, .. } => {
                     (*binding, vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
@@ -205,9 +237,9 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
             };
             let base = base.dst_binding(binding).descriptor_type(ty);
             match w {
-                DescriptorWrite::UniformBuffer { .. } | DescriptorWrite::StorageBuffer { .. } => {
-                    base.buffer_info(std::slice::from_ref(&buffer_infos[i]))
-                }
+                DescriptorWrite::UniformBuffer { .. }
+                | DescriptorWrite::DynamicUniformBuffer { .. }
+                | DescriptorWrite::StorageBuffer { .. } => base.buffer_info(std::slice::from_ref(&buffer_infos[i])),
                 _ => base.image_info(std::slice::from_ref(&image_infos[i])),
             }
         })

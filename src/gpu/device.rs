@@ -42,6 +42,8 @@ pub struct DeviceInfo {
     pub color_sample_counts: vk::SampleCountFlags,
     /// Required alignment in bytes of uniform-buffer binding offsets (`minUniformBufferOffsetAlignment`).
     pub min_uniform_offset_alignment: u64,
+    /// The largest uniform-buffer binding in bytes (`maxUniformBufferRange`).
+    pub max_uniform_buffer_range: u32,
     /// Required alignment in bytes of storage-buffer binding offsets (`minStorageBufferOffsetAlignment`).
     pub min_storage_offset_alignment: u64,
     /// Maximum sampler anisotropy, 0 when the feature is off.
@@ -201,6 +203,7 @@ impl Device {
             color_sample_counts: limits.framebuffer_color_sample_counts & limits.framebuffer_depth_sample_counts,
             min_uniform_offset_alignment: limits.min_uniform_buffer_offset_alignment,
             min_storage_offset_alignment: limits.min_storage_buffer_offset_alignment,
+            max_uniform_buffer_range: limits.max_uniform_buffer_range,
             max_anisotropy: if sampler_anisotropy { limits.max_sampler_anisotropy as u32 } else { 0 },
         };
         let debug_utils = instance.debug_utils_enabled.then(|| ext::debug_utils::Device::new(&instance.raw, &raw));

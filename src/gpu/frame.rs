@@ -42,6 +42,7 @@ impl FrameSlot {
                 256,
                 &[
                     (vk::DescriptorType::UNIFORM_BUFFER, 64),
+                    (vk::DescriptorType::UNIFORM_BUFFER_DYNAMIC, 16),
                     (vk::DescriptorType::STORAGE_BUFFER, 1536),
                     (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 64),
                 ],

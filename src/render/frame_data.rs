@@ -107,6 +107,12 @@ pub(crate) fn ssao_key(
 
 /// The lights' GPU records, each with its first shadow-map layer, sorted by kind (stably:
 /// directional, point, spot) so that the forward shader loops over each kind's run apart.
+/// The most lights a frame may have: `MAX_LIGHTS`, or fewer where the device's largest
+/// uniform-buffer binding cannot hold as many (they are one binding).
+pub(crate) fn max_lights(device: &crate::gpu::DeviceInfo) -> usize {
+    (si::MAX_LIGHTS as usize).min(device.max_uniform_buffer_range as usize / std::mem::size_of::<GpuLight>())
+}
+
 pub(crate) fn lights(lights: &[Light], shadows: &ShadowPlan) -> Vec<GpuLight> {
     let mut records: Vec<GpuLight> = lights
         .iter()

@@ -20,18 +20,24 @@ pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
         device,
         &[
             (si::BINDING_FRAME_UNIFORMS, vk::DescriptorType::UNIFORM_BUFFER, vk::ShaderStageFlags::VERTEX | fragment),
-            (si::BINDING_LIGHTS, storage, fragment),
+            (si::BINDING_LIGHTS, vk::DescriptorType::UNIFORM_BUFFER, fragment),
             (si::BINDING_IRRADIANCE, sampled, fragment),
             (si::BINDING_PREFILTERED, sampled, fragment),
             (si::BINDING_BRDF_LUT, sampled, fragment),
             (si::BINDING_INSTANCES, storage, vk::ShaderStageFlags::VERTEX),
-            // The vertex stage reads the UV channels' transforms.
-            (si::BINDING_MATERIALS, storage, vk::ShaderStageFlags::VERTEX | fragment),
+            // The whole table, for the depth pre-pass's alpha test.
+            (si::BINDING_MATERIALS, storage, fragment),
+            // The drawn material's row (its dynamic offset is bound per draw).
+            (
+                si::BINDING_MATERIAL_UNIFORMS,
+                vk::DescriptorType::UNIFORM_BUFFER_DYNAMIC,
+                vk::ShaderStageFlags::VERTEX | fragment,
+            ),
             (si::BINDING_SHEEN_PREFILTERED, sampled, fragment),
             (si::BINDING_SHEEN_LUT, sampled, fragment),
             (si::BINDING_SCENE_COLOR, sampled, fragment),
             (si::BINDING_SHADOW_MAPS, sampled, fragment),
-            (si::BINDING_SHADOWS, storage, fragment),
+            (si::BINDING_SHADOWS, vk::DescriptorType::UNIFORM_BUFFER, fragment),
             (si::BINDING_AMBIENT_OCCLUSION, sampled, fragment),
         ],
         "frame set layout",
@@ -64,6 +70,8 @@ pub(crate) struct FrameSetData<'a> {
 pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData<'_>) {
     let env = data.environment;
     let ring = |binding, (offset, range)| DescriptorWrite::StorageBuffer { binding, buffer: data.ring, offset, range };
+    let uniforms =
+        |binding, (offset, range)| DescriptorWrite::UniformBuffer { binding, buffer: data.ring, offset, range };
     write_descriptors(
         device,
         set,
@@ -74,13 +82,19 @@ pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData
                 offset: data.uniforms.0,
                 range: data.uniforms.1,
             },
-            ring(si::BINDING_LIGHTS, data.lights),
+            uniforms(si::BINDING_LIGHTS, data.lights),
             ring(si::BINDING_INSTANCES, data.instances),
             DescriptorWrite::StorageBuffer {
                 binding: si::BINDING_MATERIALS,
                 buffer: data.materials,
                 offset: 0,
                 range: vk::WHOLE_SIZE,
+            },
+            DescriptorWrite::DynamicUniformBuffer {
+                binding: si::BINDING_MATERIAL_UNIFORMS,
+                buffer: data.materials,
+                offset: 0,
+                range: si::MATERIAL_ENTRY_BYTES as u64,
             },
             DescriptorWrite::SampledImage {
                 binding: si::BINDING_IRRADIANCE,
@@ -117,7 +131,7 @@ pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData
                 image: data.shadow_maps,
                 sampler: data.shadow_sampler,
             },
-            ring(si::BINDING_SHADOWS, data.shadows),
+            uniforms(si::BINDING_SHADOWS, data.shadows),
             DescriptorWrite::SampledImage {
                 binding: si::BINDING_AMBIENT_OCCLUSION,
                 image: data.ambient_occlusion,

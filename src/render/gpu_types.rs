@@ -124,8 +124,10 @@ pub struct GpuMaterial {
     pub attenuation: [f32; 4],
     pub diffuse_transmission: [f32; 4],
     pub uv_transforms: [[f32; 4]; 2 * TextureSlot::COUNT],
+    /// To `MATERIAL_ENTRY_BYTES`, so that every row starts at a valid uniform-buffer offset.
+    pub _pad2: [[f32; 4]; 9],
 }
-const _: () = assert!(std::mem::size_of::<GpuMaterial>() == 880);
+const _: () = assert!(std::mem::size_of::<GpuMaterial>() == si::MATERIAL_ENTRY_BYTES as usize);
 
 impl GpuMaterial {
     /// The `MATERIAL_FEATURE_*` bits of the extensions `m` uses (the pipeline variant it needs).
@@ -224,6 +226,7 @@ impl From<&Material> for GpuMaterial {
             attenuation: volume.attenuation_color.extend(0.0).to_array(),
             diffuse_transmission: diffuse_transmission.color.extend(diffuse_transmission.factor).to_array(),
             uv_transforms,
+            _pad2: [[0.0; 4]; 9],
         }
     }
 }

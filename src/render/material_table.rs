@@ -38,7 +38,9 @@ impl MaterialTable {
         let mut bytes = vec![0u8; capacity * ENTRY_BYTES];
         bytes[..entries.len() * ENTRY_BYTES].copy_from_slice(bytemuck::cast_slice(entries));
         let mut uploader = Uploader::new(device);
-        let buffer = uploader.buffer(vk::BufferUsageFlags::STORAGE_BUFFER, &bytes, "material table")?;
+        // Read whole as a storage buffer (alpha tests) and one row at a time as a uniform buffer.
+        let usage = vk::BufferUsageFlags::STORAGE_BUFFER | vk::BufferUsageFlags::UNIFORM_BUFFER;
+        let buffer = uploader.buffer(usage, &bytes, "material table")?;
         uploader.finish()?;
         Ok((buffer, capacity))
     }
@@ -103,7 +105,8 @@ impl MaterialTable {
     /// Records the copy of the entries changed since the last frame into the frame's `cmd`,
     /// from the frame's ring. The first barrier orders the copy after every earlier frame's
     /// reads on the queue, the second makes it visible to this frame's: the fragment stage reads
-    /// the rows, and the vertex stage their UV channels' transforms.
+    /// the rows (as uniforms, and as storage for alpha tests), and the vertex stage their UV
+    /// channels' transforms.
     pub fn record_update(&self, cmd: vk::CommandBuffer, ring: &mut FrameRing) -> Result<()> {
         let Some((start, end)) = self.dirty.take() else { return Ok(()) };
         let bytes: &[u8] = bytemuck::cast_slice(&self.entries[start..end]);
@@ -112,7 +115,7 @@ impl MaterialTable {
             vk::BufferCopy { src_offset: offset, dst_offset: (start * ENTRY_BYTES) as u64, size: bytes.len() as u64 };
         let shader_read = (
             vk::PipelineStageFlags2::VERTEX_SHADER | vk::PipelineStageFlags2::FRAGMENT_SHADER,
-            vk::AccessFlags2::SHADER_STORAGE_READ,
+            vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::UNIFORM_READ,
         );
         let copy_write = (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE);
         let device = &self.device;

@@ -292,8 +292,9 @@ impl Renderer {
         let samples = sample_count_flags(settings.msaa)
             .filter(|s| self.device.info.color_sample_counts.contains(*s))
             .ok_or(Error::UnsupportedSampleCount { requested: settings.msaa })?;
-        if lights.len() > si::MAX_LIGHTS as usize {
-            return Err(Error::TooManyLights { count: lights.len(), max: si::MAX_LIGHTS as usize });
+        let max = frame_data::max_lights(&self.device.info);
+        if lights.len() > max {
+            return Err(Error::TooManyLights { count: lights.len(), max });
         }
         Ok(samples)
     }

@@ -258,15 +258,22 @@ impl PbrForwardPass {
     /// # Safety
     /// `cmd` is recording inside the pass's rendering.
     unsafe fn bind(&self, cmd: vk::CommandBuffer, pipeline: vk::Pipeline, frame_set: vk::DescriptorSet) {
-        let device = &self.device;
-        device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
-        device.raw.cmd_bind_descriptor_sets(
+        self.device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
+        self.bind_frame_set(cmd, frame_set, 0);
+    }
+
+    /// Binds the frame set with its material-uniform binding at row `material` of the table.
+    ///
+    /// # Safety
+    /// `cmd` is recording inside the pass's rendering; `material` is below the table's capacity.
+    unsafe fn bind_frame_set(&self, cmd: vk::CommandBuffer, frame_set: vk::DescriptorSet, material: usize) {
+        self.device.raw.cmd_bind_descriptor_sets(
             cmd,
             vk::PipelineBindPoint::GRAPHICS,
             self.layout.raw(),
             si::SET_FRAME,
             &[frame_set],
-            &[],
+            &[material as u32 * si::MATERIAL_ENTRY_BYTES],
         );
     }
 
@@ -292,11 +299,12 @@ impl PbrForwardPass {
             let draw = &scene.draws[plan.order[batch.first as usize]];
             let pipeline = pipeline_for(draw);
             if pipeline != bound_pipeline {
-                self.bind(cmd, pipeline, frame_set);
+                device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
                 bound_pipeline = pipeline;
                 bound_material = usize::MAX;
             }
             if draw.material != bound_material {
+                self.bind_frame_set(cmd, frame_set, draw.material);
                 device.raw.cmd_bind_descriptor_sets(
                     cmd,
                     vk::PipelineBindPoint::GRAPHICS,

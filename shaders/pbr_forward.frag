@@ -68,8 +68,10 @@ mat3 tangent_frame(vec3 geometric) {
 
 // Normal mapping in MikkTSpace: n = normalize(T·x + B·y + N·z), B = cross(N, T)·w, with the
 // tangent-space normal scaled in x and y by the texture's scale (glTF 2.0 §3.9.3).
+// Without a normal texture the normal is the geometric one (glTF 2.0 §3.9.3), not the flat
+// fallback texel's 128/255, which would tilt it by 0.3° and cost a tangent frame per pixel.
 vec3 mapped_normal(sampler2D tex, GpuMaterial m, uint slot, float scale, vec3 geometric, UvFrame f) {
-    if (dot(in_world_tangent.xyz, in_world_tangent.xyz) < 1e-12) {
+    if ((TEXTURED_SLOTS & (1u << slot)) == 0u || dot(in_world_tangent.xyz, in_world_tangent.xyz) < 1e-12) {
         return geometric;
     }
     vec3 n = sample_slot(tex, m, slot, f).xyz * 2.0 - 1.0;

@@ -66,11 +66,13 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         None => load_scene(scene_path)?,
     };
     let load_ms = ms_since(load_start);
+    crate::app::stats::log_rss("load");
 
     // Everything that needs the CPU scene is decided before the upload consumes it.
     let (camera, lights, background) = view_of(&scene, options, environment_image.is_some())?;
 
     let device = Device::new(&start.device)?;
+    crate::app::stats::log_rss("device");
     let pipeline_cache = super::pipeline_cache::PipelineCacheFile::open(&device, cache_dir(options).as_deref());
     let renderer = Renderer::new(&device)?;
     let mut renderer = renderer;
@@ -81,6 +83,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         renderer.set_environment(Some(std::sync::Arc::new(environment)));
     }
     let bake_ms = ms_since(bake_start);
+    crate::app::stats::log_rss("bake");
     if let Some(inspect) = start.inspect {
         inspect(&scene);
     }
@@ -93,6 +96,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         gpu_scene.pose(Some((index, time)));
     }
     let upload_ms = ms_since(upload_start);
+    crate::app::stats::log_rss("upload");
     for warning in &gpu_scene.warnings {
         log::warn!("{scene_name}: {warning}");
     }

@@ -76,6 +76,11 @@ pub fn peak_rss_mb() -> f64 {
 }
 
 /// Current resident set size (VmRSS) in MiB, 0 where /proc is unavailable.
+/// Logs (at debug level) the resident memory after a start-up stage: where the peak comes from.
+pub fn log_rss(stage: &str) {
+    log::debug!("resident memory after {stage}: {:.1} MiB", current_rss_mb());
+}
+
 pub fn current_rss_mb() -> f64 {
     proc_status_mb("VmRSS:")
 }

@@ -54,6 +54,7 @@ pub fn render_frames(
         cpu_ms.push(ms_since(start));
         if i == 0 {
             first_frame_ms = ms_since(clock.0);
+            crate::app::stats::log_rss("first frame");
         }
     }
     let stats = Stats {

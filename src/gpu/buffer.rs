@@ -19,20 +19,35 @@ pub struct BufferDesc {
     pub usage: vk::BufferUsageFlags,
     /// Where gpu-allocator places the memory: device-local, CPU-to-GPU or GPU-to-CPU (host-visible).
     pub location: MemoryLocation,
+    /// A VkDeviceMemory of its own instead of a range of one of gpu-allocator's blocks, so that
+    /// freeing the buffer frees the memory: for large, short-lived staging buffers.
+    pub dedicated: bool,
 }
 
 impl BufferDesc {
     /// Device-local memory, filled by a transfer.
     pub fn gpu_only(size: u64, usage: vk::BufferUsageFlags) -> Self {
-        Self { size, usage: usage | vk::BufferUsageFlags::TRANSFER_DST, location: MemoryLocation::GpuOnly }
+        Self {
+            size,
+            usage: usage | vk::BufferUsageFlags::TRANSFER_DST,
+            location: MemoryLocation::GpuOnly,
+            dedicated: false,
+        }
     }
     /// Host-visible memory written by the CPU every frame or as a staging source.
     pub fn host_to_gpu(size: u64, usage: vk::BufferUsageFlags) -> Self {
-        Self { size, usage, location: MemoryLocation::CpuToGpu }
+        Self { size, usage, location: MemoryLocation::CpuToGpu, dedicated: false }
+    }
+    /// The source of one upload. From 4 MiB up it has memory of its own: gpu-allocator keeps
+    /// its last block of a memory type when that empties, and on a device whose memory is the
+    /// host's (lavapipe) a texture's staging range stayed resident after its copy (DamagedHelmet
+    /// peak RSS 340 -> 315 MiB).
+    pub fn staging(size: u64) -> Self {
+        Self { dedicated: size >= 4 << 20, ..Self::host_to_gpu(size, vk::BufferUsageFlags::TRANSFER_SRC) }
     }
     /// Host-visible memory the GPU writes and the CPU reads back.
     pub fn readback(size: u64) -> Self {
-        Self { size, usage: vk::BufferUsageFlags::TRANSFER_DST, location: MemoryLocation::GpuToCpu }
+        Self { size, usage: vk::BufferUsageFlags::TRANSFER_DST, location: MemoryLocation::GpuToCpu, dedicated: false }
     }
 }
 
@@ -64,7 +79,11 @@ impl Buffer {
                 requirements,
                 location: desc.location,
                 linear: true,
-                allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+                allocation_scheme: if desc.dedicated {
+                    AllocationScheme::DedicatedBuffer(raw)
+                } else {
+                    AllocationScheme::GpuAllocatorManaged
+                },
             })
             .map_err(|source| {
                 // SAFETY: raw is unused and unbound.

@@ -52,11 +52,8 @@ impl Uploader {
     }
 
     fn stage(&mut self, bytes: &[u8], name: &str) -> Result<usize> {
-        let mut staging = Buffer::new(
-            &self.device,
-            BufferDesc::host_to_gpu(bytes.len() as u64, vk::BufferUsageFlags::TRANSFER_SRC),
-            &format!("{name} staging"),
-        )?;
+        let mut staging =
+            Buffer::new(&self.device, BufferDesc::staging(bytes.len() as u64), &format!("{name} staging"))?;
         staging.write(0, bytes);
         self.staging.push(staging);
         Ok(self.staging.len() - 1)

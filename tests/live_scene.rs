@@ -150,6 +150,26 @@ fn a_textured_scene_built_from_handles_renders_like_its_upload() {
     wrong.base_color_texture.as_mut().expect("Avocado's base colour texture").texture = textures[&linear].index();
     let error = live.add_material(&wrong).expect_err("a linear texture as base colour");
     assert!(error.to_string().contains("base colour texture is linear"), "{error}");
+
+    // The upload kept only the channels its materials read: Avocado's metallic-roughness map
+    // (green and blue) serves that slot again, and a slot reading red as well is refused.
+    let mut uploaded = uploaded;
+    let reference = scene.materials[0].metallic_roughness_texture.expect("Avocado's metallic-roughness texture");
+    let mut packed = Vec::new();
+    for handle in uploaded.texture_handles() {
+        let mut as_normal = scene.materials[0].clone();
+        as_normal.normal_texture = Some(glint::scene::TextureRef { texture: handle.index(), ..reference });
+        if let Err(error) = uploaded.add_material(&as_normal) {
+            if error.to_string().contains("only the channels") {
+                packed.push(handle);
+            }
+        }
+    }
+    assert_eq!(packed.len(), 1, "one texture (metallic-roughness) was packed");
+    let mut as_metallic_roughness = scene.materials[0].clone();
+    as_metallic_roughness.metallic_roughness_texture =
+        Some(glint::scene::TextureRef { texture: packed[0].index(), ..reference });
+    uploaded.add_material(&as_metallic_roughness).expect("the packed texture in the slot it was packed for");
     common::assert_validation_clean(&device);
 }
 

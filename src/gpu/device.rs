@@ -10,7 +10,9 @@ use ash::{ext, vk};
 use gpu_allocator::vulkan::{Allocator, AllocatorCreateDesc};
 
 use super::deletion::{DeletionQueue, Garbage};
+pub use super::device_info::DeviceInfo;
 use super::error::{Error, Result, VkContext};
+use super::features;
 use super::instance::{Instance, ValidationCounters};
 
 /// How to pick and set up the device.
@@ -23,31 +25,6 @@ pub struct DeviceDesc {
     /// The window system to present to (the viewer): enables its surface extensions and
     /// VK_KHR_swapchain. `None` for headless rendering.
     pub display: Option<raw_window_handle::RawDisplayHandle>,
-}
-
-/// What the renderer needs to know about the chosen device.
-#[derive(Clone, Debug)]
-pub struct DeviceInfo {
-    /// The device name the driver reports (`VkPhysicalDeviceProperties::deviceName`).
-    pub name: String,
-    /// Discrete, integrated, virtual or CPU (lavapipe) device.
-    pub device_type: vk::PhysicalDeviceType,
-    /// Nanoseconds per timestamp-query tick (`timestampPeriod`).
-    pub timestamp_period_ns: f32,
-    /// Glint's queue family writes timestamps (nonzero `timestampValidBits`), so GPU pass times can be measured.
-    pub timestamps_supported: bool,
-    /// The largest width or height of a 2D image (`maxImageDimension2D`).
-    pub max_image_dimension_2d: u32,
-    /// MSAA sample counts supported by both colour and depth framebuffer attachments.
-    pub color_sample_counts: vk::SampleCountFlags,
-    /// Required alignment in bytes of uniform-buffer binding offsets (`minUniformBufferOffsetAlignment`).
-    pub min_uniform_offset_alignment: u64,
-    /// The largest uniform-buffer binding in bytes (`maxUniformBufferRange`).
-    pub max_uniform_buffer_range: u32,
-    /// Required alignment in bytes of storage-buffer binding offsets (`minStorageBufferOffsetAlignment`).
-    pub min_storage_offset_alignment: u64,
-    /// Maximum sampler anisotropy, 0 when the feature is off.
-    pub max_anisotropy: u32,
 }
 
 /// Object kinds with live counters (wgpu-hal's `counters`), checked at device destruction.
@@ -106,6 +83,9 @@ pub(super) struct DeviceParts {
     pub name: String,
     pub device_type: vk::PhysicalDeviceType,
     pub sampler_anisotropy: bool,
+    /// shaderStorageImageExtendedFormats is on and R8 / R8G8 images are storable
+    /// (`DeviceInfo::packed_storage`).
+    pub packed_storage: bool,
     pub owned: bool,
 }
 
@@ -133,8 +113,10 @@ impl Device {
         let queue_infos = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(candidate.queue_family)
             .queue_priorities(&priorities)];
-        let features =
-            vk::PhysicalDeviceFeatures::default().sampler_anisotropy(supports_anisotropy(&instance, physical));
+        let packed_storage = features::supports_packed_storage(&instance, physical);
+        let features = vk::PhysicalDeviceFeatures::default()
+            .sampler_anisotropy(features::supports_anisotropy(&instance, physical))
+            .shader_storage_image_extended_formats(packed_storage);
         let mut features12 = vk::PhysicalDeviceVulkan12Features::default().timeline_semaphore(true);
         // maintenance4: glslang emits LocalSizeId for SPIR-V 1.6 compute shaders (SETUP.md).
         let mut features13 = vk::PhysicalDeviceVulkan13Features::default()
@@ -160,6 +142,7 @@ impl Device {
             name: candidate.name,
             device_type: candidate.device_type,
             sampler_anisotropy: features.sampler_anisotropy == vk::TRUE,
+            packed_storage,
             owned: true,
         };
         // SAFETY: the device was just created from this instance with the features Glint needs.
@@ -173,7 +156,17 @@ impl Device {
     /// dynamicRendering, synchronization2 and maintenance4 enabled, and `parts.queue` belongs to
     /// `parts.queue_family` of it.
     pub(super) unsafe fn assemble(instance: Instance, parts: DeviceParts) -> Result<Arc<Self>> {
-        let DeviceParts { raw, physical, queue_family, queue, name, device_type, sampler_anisotropy, owned } = parts;
+        let DeviceParts {
+            raw,
+            physical,
+            queue_family,
+            queue,
+            name,
+            device_type,
+            sampler_anisotropy,
+            packed_storage,
+            owned,
+        } = parts;
         let allocator = Allocator::new(&AllocatorCreateDesc {
             instance: instance.raw.clone(),
             device: raw.clone(),
@@ -204,6 +197,7 @@ impl Device {
             min_uniform_offset_alignment: limits.min_uniform_buffer_offset_alignment,
             min_storage_offset_alignment: limits.min_storage_buffer_offset_alignment,
             max_uniform_buffer_range: limits.max_uniform_buffer_range,
+            packed_storage,
             max_anisotropy: if sampler_anisotropy { limits.max_sampler_anisotropy as u32 } else { 0 },
         };
         let debug_utils = instance.debug_utils_enabled.then(|| ext::debug_utils::Device::new(&instance.raw, &raw));
@@ -431,11 +425,6 @@ impl Drop for Device {
             }
         }
     }
-}
-
-fn supports_anisotropy(instance: &Instance, physical: vk::PhysicalDevice) -> bool {
-    // SAFETY: plain query.
-    unsafe { instance.raw.get_physical_device_features(physical) }.sampler_anisotropy == vk::TRUE
 }
 
 /// Rank: discrete > integrated > virtual > CPU; `DeviceDesc::preferred_name` overrides.

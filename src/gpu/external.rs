@@ -72,6 +72,7 @@ impl Device {
             name,
             device_type: properties.device_type,
             sampler_anisotropy: external.sampler_anisotropy,
+            packed_storage: false,
             owned: false,
         };
         // SAFETY: the caller guarantees the device's features, origin and queue.

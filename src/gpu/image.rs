@@ -33,6 +33,8 @@ pub struct ImageDesc {
     pub array_layers: u32,
     /// The default view is a 2D array (even of one layer), for `sampler2DArray*` bindings.
     pub array: bool,
+    /// The default view's component mapping (r, g, b, a); identity unless set.
+    pub swizzle: [vk::ComponentSwizzle; 4],
 }
 
 impl ImageDesc {
@@ -48,6 +50,7 @@ impl ImageDesc {
             cube: false,
             array_layers: 1,
             array: false,
+            swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
         }
     }
     /// A `layers`-layer 2D array image.
@@ -65,6 +68,11 @@ impl ImageDesc {
         } else {
             self.array_layers
         }
+    }
+    /// Sets the default view's component mapping (r, g, b, a).
+    pub fn swizzle(mut self, swizzle: [vk::ComponentSwizzle; 4]) -> Self {
+        self.swizzle = swizzle;
+        self
     }
     /// Sets `mutable_format`, so the image can also be viewed as a storage image in its format's UNORM twin.
     pub fn mutable_format(mut self) -> Self {
@@ -171,6 +179,12 @@ impl Image {
                 vk::ImageViewType::TYPE_2D
             })
             .format(desc.format)
+            .components(vk::ComponentMapping {
+                r: desc.swizzle[0],
+                g: desc.swizzle[1],
+                b: desc.swizzle[2],
+                a: desc.swizzle[3],
+            })
             .subresource_range(full_range(desc.aspect(), desc.mip_levels));
         if desc.mutable_format {
             view_info = view_info.push_next(&mut view_usage);

@@ -8,8 +8,10 @@ mod deletion;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod descriptors;
 pub mod device;
+mod device_info;
 pub mod error;
 pub mod external;
+mod features;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod format;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API

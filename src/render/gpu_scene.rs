@@ -14,6 +14,7 @@ use super::handles::{LightHandle, MaterialHandle, MeshHandle, TextureHandle};
 use super::material_table::MaterialTable;
 use super::material_variant::MaterialVariant;
 use super::retired::Retired;
+use super::texture_channels;
 use super::textures::{upload_image, GpuTexture, SceneImages, TextureStore};
 use super::uploader::SceneUploader;
 use crate::gpu::descriptors::GrowingDescriptorPool;
@@ -179,31 +180,37 @@ impl GpuScene {
 
         // Textures, in image order so each decoded image is freed after its last upload.
         let mut wanted: Vec<(usize, bool, usize)> = Vec::new(); // (image, sRGB, texture)
+                                                                // The channels any material reads of each (image, colour space): what its upload keeps.
+        let mut channels: HashMap<(usize, bool), u8> = HashMap::new();
         for m in &scene.materials {
             for (slot, reference) in m.texture_slots() {
                 if let Some(r) = reference.filter(|r| r.texture < scene.textures.len()) {
-                    wanted.push((scene.textures[r.texture].image, slot.is_srgb(), r.texture));
+                    let key = (scene.textures[r.texture].image, slot.is_srgb());
+                    wanted.push((key.0, key.1, r.texture));
+                    *channels.entry(key).or_default() |= texture_channels::slot_channels(slot);
                 }
             }
         }
         wanted.sort_unstable();
         wanted.dedup();
         let mut by_texture: HashMap<(usize, bool), usize> = HashMap::new();
-        let mut uploaded: Option<((usize, bool), Arc<crate::gpu::Image>)> = None;
+        let mut uploaded: Option<((usize, bool), Arc<crate::gpu::Image>, u8)> = None;
         for (k, &(image_index, srgb, texture)) in wanted.iter().enumerate() {
             let Some(source) = images.get(image_index) else { continue };
-            let image = match &uploaded {
-                Some((key, image)) if *key == (image_index, srgb) => image.clone(),
+            let (image, held) = match &uploaded {
+                Some((key, image, held)) if *key == (image_index, srgb) => (image.clone(), *held),
                 _ => {
-                    let (image, warning) = upload_image(&device, source, srgb, &|| uploader.mipgen())?;
+                    let read = channels[&(image_index, srgb)];
+                    let (image, held, warning) = upload_image(&device, source, srgb, read, &|| uploader.mipgen())?;
                     gpu.warnings.extend(warning);
                     let image = Arc::new(image);
-                    uploaded = Some(((image_index, srgb), image.clone()));
-                    image
+                    uploaded = Some(((image_index, srgb), image.clone(), held));
+                    (image, held)
                 }
             };
             let sampler = gpu.textures.sampler(&device, scene.textures[texture].sampler)?;
-            by_texture.insert((texture, srgb), gpu.textures.push(GpuTexture { image, sampler, srgb }));
+            let texture_record = GpuTexture { image, sampler, srgb, channels: held };
+            by_texture.insert((texture, srgb), gpu.textures.push(texture_record));
             if wanted.get(k + 1).is_none_or(|next| next.0 != image_index) {
                 images.release(image_index);
             }

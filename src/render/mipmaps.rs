@@ -1,4 +1,4 @@
-//! Mip chains on the GPU with a compute downsampler (`shaders/mipgen_rgba8.comp`), one
+//! Mip chains on the GPU with a compute downsampler (`shaders/include/mipgen.glsl`), one
 //! dispatch per level. On lavapipe a chain of vkCmdBlitImage cost ~290 ms of DamagedHelmet's
 //! ~390 ms upload; with this pass the upload measures ~190 ms. 16-bit textures (rare) still
 //! use blits: rgba16 storage images need an optional device feature.
@@ -21,6 +21,8 @@ pub struct MipGenerator {
     layout: PipelineLayout,
     srgb: Pipeline,
     unorm: Pipeline,
+    /// R8 and R8G8 (textures packed to the channels read of them), where the device can store them.
+    packed: Option<(Pipeline, Pipeline)>,
     sampler: Sampler,
     device: Arc<Device>,
 }
@@ -51,13 +53,25 @@ impl MipGenerator {
             &layout,
             "mipgen UNORM",
         )?;
+        let packed = if device.info.packed_storage {
+            let r8 = Pipeline::compute(device, shaders::MIPGEN_R8_COMP, &[], &layout, "mipgen R8")?;
+            let rg8 = Pipeline::compute(device, shaders::MIPGEN_RG8_COMP, &[], &layout, "mipgen R8G8")?;
+            Some((r8, rg8))
+        } else {
+            None
+        };
         let sampler = Sampler::new(device, SamplerDesc::linear_clamp(), "mipgen source sampler")?;
-        Ok(Self { set_layout, layout, srgb, unorm, sampler, device: device.clone() })
+        Ok(Self { set_layout, layout, srgb, unorm, packed, sampler, device: device.clone() })
     }
 
-    /// Formats this generator writes (the image must be created `mutable_format` with STORAGE).
-    pub fn supports(format: vk::Format) -> bool {
-        matches!(format, vk::Format::R8G8B8A8_SRGB | vk::Format::R8G8B8A8_UNORM)
+    /// Formats this generator writes on `device` (the image needs STORAGE usage; an sRGB one is
+    /// created `mutable_format`).
+    pub fn supports(device: &Device, format: vk::Format) -> bool {
+        match format {
+            vk::Format::R8G8B8A8_SRGB | vk::Format::R8G8B8A8_UNORM => true,
+            vk::Format::R8_UNORM | vk::Format::R8G8_UNORM => device.info.packed_storage,
+            _ => false,
+        }
     }
 
     /// Fills levels 1.. of `image` from level 0, which must be in COMPUTE_SAMPLED; leaves every
@@ -70,10 +84,12 @@ impl MipGenerator {
         for level in 0..levels {
             let sampled =
                 ImageView::new(device, image, format, (level, 1), vk::ImageUsageFlags::SAMPLED, "mip source view")?;
+            // An sRGB image is written through its UNORM twin.
+            let storage_format = if format == vk::Format::R8G8B8A8_SRGB { vk::Format::R8G8B8A8_UNORM } else { format };
             let storage = ImageView::new(
                 device,
                 image,
-                vk::Format::R8G8B8A8_UNORM,
+                storage_format,
                 (level, 1),
                 vk::ImageUsageFlags::STORAGE,
                 "mip storage view",
@@ -87,7 +103,12 @@ impl MipGenerator {
             &[(vk::DescriptorType::COMBINED_IMAGE_SAMPLER, sets), (vk::DescriptorType::STORAGE_IMAGE, sets)],
             "mipgen descriptors",
         )?;
-        let pipeline = if format == vk::Format::R8G8B8A8_SRGB { &self.srgb } else { &self.unorm };
+        let pipeline = match (format, &self.packed) {
+            (vk::Format::R8G8B8A8_SRGB, _) => &self.srgb,
+            (vk::Format::R8_UNORM, Some((r8, _))) => r8,
+            (vk::Format::R8G8_UNORM, Some((_, rg8))) => rg8,
+            _ => &self.unorm,
+        };
         submit_and_wait(device, "mip generation", |cmd| {
             // SAFETY: cmd is recording; the pipeline, views and sets outlive the submission
             // (this function waits for it before they drop).

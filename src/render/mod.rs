@@ -28,6 +28,7 @@ mod scene_edit;
 pub mod shaders;
 pub(crate) mod shadows;
 pub mod target;
+pub(crate) mod texture_channels;
 pub(crate) mod textures;
 pub mod uploader;
 

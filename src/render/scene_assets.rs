@@ -8,6 +8,7 @@ use super::gpu_scene::{GpuMesh, GpuScene, MaterialSlot};
 use super::gpu_types::{GpuMaterial, Vertex};
 use super::handles::{ColorSpace, MaterialHandle, MeshHandle, TextureHandle};
 use super::material_variant::MaterialVariant;
+use super::texture_channels;
 use super::textures::{slot_binding, slot_fallback, upload_image, GpuTexture};
 use crate::gpu::descriptors::{write_descriptors, DescriptorWrite};
 use crate::gpu::upload::Uploader;
@@ -86,13 +87,15 @@ impl GpuScene {
     ) -> Result<TextureHandle> {
         let srgb = color == ColorSpace::Srgb;
         let uploader = self.uploader.clone();
-        let (gpu_image, warning) = upload_image(self.device(), image, srgb, &|| uploader.mipgen())?;
+        // Any slot of its colour space may read it: every channel is kept.
+        let all = texture_channels::RGBA;
+        let (gpu_image, channels, warning) = upload_image(self.device(), image, srgb, all, &|| uploader.mipgen())?;
         if let Some(warning) = warning {
             log::warn!("{warning}");
             self.warnings.push(warning);
         }
         let sampler = self.textures.sampler(&uploader.device, sampler)?;
-        let index = self.textures.push(GpuTexture { image: std::sync::Arc::new(gpu_image), sampler, srgb });
+        let index = self.textures.push(GpuTexture { image: std::sync::Arc::new(gpu_image), sampler, srgb, channels });
         Ok(TextureHandle(index as u32))
     }
 
@@ -124,6 +127,15 @@ impl GpuScene {
                 let (has, wants) = if slot.is_srgb() { ("linear", "sRGB") } else { ("sRGB", "linear") };
                 return Err(Error::Unsupported(format!(
                     "material '{}': its {} texture is {has}, and that slot is read as {wants}",
+                    material.name,
+                    slot.label()
+                )));
+            }
+            let missing = texture_channels::slot_channels(slot) & !texture.channels;
+            if missing != 0 {
+                return Err(Error::Unsupported(format!(
+                    "material '{}': its {} texture was uploaded with its scene holding only the channels that \
+                     scene's materials read, and this slot reads others (add the image again with add_texture)",
                     material.name,
                     slot.label()
                 )));

@@ -12,6 +12,8 @@ pub const FULLSCREEN_VERT: ShaderSource = ShaderSource { name: "fullscreen.vert"
 pub const TONEMAP_FRAG: ShaderSource = ShaderSource { name: "tonemap.frag", spirv: spirv::TONEMAP_FRAG };
 
 pub const MIPGEN_RGBA8_COMP: ShaderSource = ShaderSource { name: "mipgen_rgba8.comp", spirv: spirv::MIPGEN_RGBA8_COMP };
+pub const MIPGEN_RG8_COMP: ShaderSource = ShaderSource { name: "mipgen_rg8.comp", spirv: spirv::MIPGEN_RG8_COMP };
+pub const MIPGEN_R8_COMP: ShaderSource = ShaderSource { name: "mipgen_r8.comp", spirv: spirv::MIPGEN_R8_COMP };
 
 pub const BRDF_LUT_COMP: ShaderSource = ShaderSource { name: "ibl/brdf_lut.comp", spirv: spirv::IBL__BRDF_LUT_COMP };
 

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use ash::vk;
 
 use super::mipmaps::MipGenerator;
+use super::texture_channels;
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Access, Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::scene::texture::{Filter, ImageData, SamplerInfo, Wrap};
@@ -131,13 +132,16 @@ fn fit(image: &SceneImage, max: u32) -> Option<SceneImage> {
 
 /// Uploads one image in one colour space with its full mip chain, in its own submission (so at
 /// most two images' staging memory is alive at a time instead of every texture's: DamagedHelmet
-/// peak RSS 401 → 369 MiB). Returns a warning when it had to be downscaled to the device limit.
+/// peak RSS 401 → 369 MiB). A linear 8-bit image of which only one or two of `channels` are
+/// read is stored in those alone (`texture_channels`). Returns the image, the channels it
+/// holds, and a warning when it had to be downscaled to the device limit.
 pub(crate) fn upload_image(
     device: &Arc<Device>,
     source: &SceneImage,
     srgb: bool,
+    channels: u8,
     mipgen: &dyn Fn() -> Result<Arc<MipGenerator>>,
-) -> Result<(Image, Option<String>)> {
+) -> Result<(Image, u8, Option<String>)> {
     let max = device.info.max_image_dimension_2d;
     let resized = fit(source, max);
     let warning = resized.is_some().then(|| {
@@ -147,16 +151,31 @@ pub(crate) fn upload_image(
         )
     });
     let source = resized.as_ref().unwrap_or(source);
-    let (format, bytes) = texels(source, srgb);
-    let compute_mips = MipGenerator::supports(format);
+    // Packed to the channels read of it, where the mip generator can write the packed format.
+    let packed = match (&source.data, srgb) {
+        (ImageData::Rgba8(data), false) if device.info.packed_storage => {
+            texture_channels::pack(source.width, source.height, data, channels)
+        }
+        _ => None,
+    };
+    let held = if packed.is_some() { channels } else { texture_channels::RGBA };
+    let (format, bytes, swizzle) = match packed {
+        Some(p) => (p.format, Cow::Owned(p.texels), p.swizzle),
+        None => {
+            let (format, bytes) = texels(source, srgb);
+            (format, bytes, [vk::ComponentSwizzle::IDENTITY; 4])
+        }
+    };
+    let compute_mips = MipGenerator::supports(device, format);
     let mut desc = ImageDesc::d2(source.width, source.height, format)
         .usage(
             vk::ImageUsageFlags::SAMPLED
                 | vk::ImageUsageFlags::TRANSFER_DST
                 | if compute_mips { vk::ImageUsageFlags::STORAGE } else { vk::ImageUsageFlags::TRANSFER_SRC },
         )
-        .full_mips();
-    if compute_mips {
+        .full_mips()
+        .swizzle(swizzle);
+    if compute_mips && format == vk::Format::R8G8B8A8_SRGB {
         desc = desc.mutable_format();
     }
     let name = format!("{} ({})", source.name, if srgb { "sRGB" } else { "linear" });
@@ -172,7 +191,7 @@ pub(crate) fn upload_image(
         drop(bytes);
         own.finish()?;
     }
-    Ok((image, warning))
+    Ok((image, held, warning))
 }
 
 /// A texture of a live scene: an image in one colour space and how it is sampled.
@@ -180,6 +199,8 @@ pub(crate) struct GpuTexture {
     pub image: Arc<Image>,
     pub sampler: Arc<Sampler>,
     pub srgb: bool,
+    /// `texture_channels` bits the image holds (all but where a scene's upload packed it).
+    pub channels: u8,
 }
 
 /// A scene's textures by handle index (`None` once removed), the samplers they share, and the

@@ -76,9 +76,19 @@ pub fn peak_rss_mb() -> f64 {
 }
 
 /// Current resident set size (VmRSS) in MiB, 0 where /proc is unavailable.
-/// Logs (at debug level) the resident memory after a start-up stage: where the peak comes from.
+/// Logs (at debug level) the resident memory and the CPU time used so far (all threads) after a
+/// start-up stage: where the peak comes from, and how busy the cores were.
 pub fn log_rss(stage: &str) {
-    log::debug!("resident memory after {stage}: {:.1} MiB", current_rss_mb());
+    log::debug!("after {stage}: resident memory {:.1} MiB, CPU time {:.0} ms", current_rss_mb(), cpu_time_ms());
+}
+
+/// User and system time of the whole process, from /proc/self/stat (clock ticks of 10 ms).
+fn cpu_time_ms() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // Fields after the command name (which may hold spaces) start at the state, field 3.
+    let fields: Vec<&str> = stat.rsplit_once(')').map_or(vec![], |(_, rest)| rest.split_whitespace().collect());
+    let ticks = |i: usize| fields.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
+    (ticks(11) + ticks(12)) * 10.0
 }
 
 pub fn current_rss_mb() -> f64 {

@@ -20,10 +20,12 @@ run "box full view, 1 point" $BOX $FULL --env none --no-lights --light point:0,0
 run "box full view, 4 directional" $BOX $FULL --env none --no-lights --light dir:0,-1,-1:1 --light dir:0,-1,-1:1 --light dir:0,-1,-1:1 --light dir:0,-1,-1:1 $Q
 run "box full view, IBL only (studio)" $BOX $FULL --env studio --no-lights $Q
 run "box full view, 1 directional, msaa 4" $BOX $FULL --env none $DIR --msaa 4 --no-shadows --no-ssao --frames 12
+run "box full view, 1 dir, shadow map cached" $BOX $FULL --env none $DIR --msaa 1 --no-ssao --frames 12
 run "box full view, 1 dir, shadow map each frame" $BOX $FULL --env none $DIR --msaa 1 --no-ssao --shadow-refresh --frames 12
 run "box full view, IBL + SSAO each frame" $BOX $FULL --env studio --no-lights --msaa 1 --no-shadows --ssao-refresh --frames 12
 run "textured box full view, 1 directional" $TEX $FULL --env none $DIR $Q
 run "box far away, skybox (studio)" $BOX --orbit 0,90,50 --env studio --no-lights --skybox $Q
 run "helmet, park, msaa 1, no SSAO" $HELMET --orbit 0,90,2 --fov 45 --env $PARK $Q
+run "helmet, park, msaa 1, SSAO each frame" $HELMET --orbit 0,90,2 --fov 45 --env $PARK --msaa 1 --no-shadows --ssao-refresh --frames 12
 run "helmet, park, msaa 4, no SSAO" $HELMET --orbit 0,90,2 --fov 45 --env $PARK --msaa 4 --no-shadows --no-ssao --frames 12
 run "helmet, park, msaa 4, SSAO each frame" $HELMET --orbit 0,90,2 --fov 45 --env $PARK --msaa 4 --no-shadows --ssao-refresh --frames 12

@@ -39,8 +39,6 @@ const bool TRANSMISSIVE = (TRANSMISSION || DIFFUSE_TRANSMISSION) && BRDF_VARIANT
 layout(constant_id = SPEC_ALPHA_TEST) const bool ALPHA_TEST = true;
 // A packed ORM map: occlusion in the red channel of the metallic-roughness texture, read once.
 layout(constant_id = SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS) const bool OCCLUSION_IN_METALLIC_ROUGHNESS = false;
-// The DEBUG_VIEW_* this pipeline outputs (a constant: llvmpipe would run every case).
-layout(constant_id = SPEC_DEBUG_VIEW) const uint DEBUG_VIEW = DEBUG_VIEW_NONE;
 // LIGHT_KIND_* bits: the kinds whose loops the pipeline contains.
 layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_KIND_DIRECTIONAL | LIGHT_KIND_POINT | LIGHT_KIND_SPOT;
 
@@ -342,7 +340,7 @@ void main() {
             ibl.specular = ibl.specular * (1.0 - w) + coat_ibl * w;
             ibl.lambert *= 1.0 - w;
         }
-        switch (DEBUG_VIEW) {
+        switch (frame.debug_view) {
             case DEBUG_VIEW_BASE_COLOR: radiance = s.base_color; break;
             case DEBUG_VIEW_NORMAL: radiance = s.normal * 0.5 + 0.5; break;
             case DEBUG_VIEW_METALLIC: radiance = vec3(s.metallic); break;
@@ -369,9 +367,9 @@ void main() {
         }
     }
     // Material data views are shown as values, not scaled by exposure.
-    const bool data_view = (DEBUG_VIEW >= DEBUG_VIEW_FIRST_DATA && DEBUG_VIEW <= DEBUG_VIEW_LAST_DATA)
-        || DEBUG_VIEW == DEBUG_VIEW_IRIDESCENCE || DEBUG_VIEW == DEBUG_VIEW_SHADOWS
-        || DEBUG_VIEW == DEBUG_VIEW_AMBIENT_OCCLUSION;
+    bool data_view = (frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA)
+        || frame.debug_view == DEBUG_VIEW_IRIDESCENCE || frame.debug_view == DEBUG_VIEW_SHADOWS
+        || frame.debug_view == DEBUG_VIEW_AMBIENT_OCCLUSION;
     float exposure = data_view ? 1.0 : frame.exposure;
     out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

@@ -83,10 +83,6 @@ pub const SPEC_UV_CHANNEL_B_SLOTS: u32 = 10;
 /// pbr_forward.frag: the occlusion and metallic-roughness slots read one texture alike (a packed
 /// ORM map), so the occlusion is the metallic-roughness sample's red channel.
 pub const SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS: u32 = 11;
-/// pbr_forward.frag: the `DEBUG_VIEW_*` it outputs. A constant, not the frame's uniform: llvmpipe
-/// runs every case of a switch on a uniform (the box filling a 720p view with one light: 30 → 23
-/// ms without it), and a debug view is a pipeline of its own.
-pub const SPEC_DEBUG_VIEW: u32 = 12;
 pub const LIGHT_KIND_DIRECTIONAL: u32 = 1 << LIGHT_DIRECTIONAL;
 pub const LIGHT_KIND_POINT: u32 = 1 << LIGHT_POINT;
 pub const LIGHT_KIND_SPOT: u32 = 1 << LIGHT_SPOT;
@@ -326,7 +322,6 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_UV_CHANNEL_A_SLOTS", SPEC_UV_CHANNEL_A_SLOTS),
     ("SPEC_UV_CHANNEL_B_SLOTS", SPEC_UV_CHANNEL_B_SLOTS),
     ("SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS", SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS),
-    ("SPEC_DEBUG_VIEW", SPEC_DEBUG_VIEW),
     ("LIGHT_KIND_DIRECTIONAL", LIGHT_KIND_DIRECTIONAL),
     ("LIGHT_KIND_POINT", LIGHT_KIND_POINT),
     ("LIGHT_KIND_SPOT", LIGHT_KIND_SPOT),

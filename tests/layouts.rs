@@ -89,7 +89,7 @@ fn rust_mirrors_match_spirv_offsets() {
             ("ibl_flags", offset_of!(FrameUniforms, ibl_flags)),
             ("inverse_view_proj", offset_of!(FrameUniforms, inverse_view_proj)),
             ("environment_rotation", offset_of!(FrameUniforms, environment_rotation)),
-            ("_pad1", offset_of!(FrameUniforms, _pad1)),
+            ("debug_view", offset_of!(FrameUniforms, debug_view)),
             ("cascade_count", offset_of!(FrameUniforms, cascade_count)),
             ("cascade_blend", offset_of!(FrameUniforms, cascade_blend)),
             ("_pad0", offset_of!(FrameUniforms, _pad0)),

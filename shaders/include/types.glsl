@@ -14,7 +14,7 @@ struct FrameUniforms {
     uint ibl_flags;         // IBL_ENABLED | IBL_MULTISCATTER
     mat4 inverse_view_proj; // clip → world, for the skybox's view rays
     vec4 environment_rotation; // x: cos, y: sin of the rotation about +Y; z: skybox LOD
-    uint _pad1;             // (the debug view is a specialization constant)
+    uint debug_view;        // DEBUG_VIEW_*
     uint cascade_count;     // directional shadow cascades in use (0: no shadows this frame)
     float cascade_blend;    // fraction of each cascade blended into the next at its far end
     uint _pad0;

@@ -35,7 +35,7 @@ pub(crate) fn uniforms(
         },
         inverse_view_proj: view_proj.inverse().to_cols_array_2d(),
         environment_rotation: [rotation.cos(), rotation.sin(), skybox_lod, 0.0],
-        _pad1: 0,
+        debug_view: settings.debug_view.shader_id(),
         cascade_count: shadows.cascades,
         cascade_blend: CASCADE_BLEND,
         _pad0: 0,

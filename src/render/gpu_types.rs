@@ -20,7 +20,7 @@ pub struct FrameUniforms {
     pub ibl_flags: u32,
     pub inverse_view_proj: [[f32; 4]; 4],
     pub environment_rotation: [f32; 4],
-    pub _pad1: u32,
+    pub debug_view: u32,
     pub cascade_count: u32,
     pub cascade_blend: f32,
     pub _pad0: u32,

@@ -433,7 +433,6 @@ impl Renderer {
                 ground: shadow_plan.ground.is_some(),
                 ssao,
                 light_kinds: frame_data::light_kinds(lights),
-                debug_view: settings.debug_view.shader_id(),
             },
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;

@@ -62,8 +62,6 @@ pub struct Extras {
     pub ssao: bool,
     /// `LIGHT_KIND_*` bits of the frame's lights.
     pub light_kinds: u32,
-    /// `DEBUG_VIEW_*`: what the scene's pipelines output.
-    pub debug_view: u32,
 }
 
 pub struct PbrForwardPass {
@@ -124,7 +122,7 @@ impl PbrForwardPass {
         extras: Extras,
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds, debug_view } = extras;
+        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds } = extras;
         let key = PipelineKey {
             samples: targets.samples,
             brdf,
@@ -137,7 +135,6 @@ impl PbrForwardPass {
             material: MaterialVariant::default(),
             alpha_test: false,
             light_kinds,
-            debug_view,
         };
         // Every material variant this frame draws, created before recording.
         let material_variant = |draw: &Draw| PipelineKey {
@@ -153,8 +150,8 @@ impl PbrForwardPass {
                 keys.push(variant);
             }
         }
-        let skybox_key = skybox.then_some(PipelineKey { skybox: true, light_kinds: 0, debug_view: 0, ..key });
-        let ground_key = ground.then_some(PipelineKey { ground: true, light_kinds: 0, debug_view: 0, ..key });
+        let skybox_key = skybox.then_some(PipelineKey { skybox: true, light_kinds: 0, ..key });
+        let ground_key = ground.then_some(PipelineKey { ground: true, light_kinds: 0, ..key });
         let all: Vec<PipelineKey> = keys.iter().copied().chain(skybox_key).chain(ground_key).collect();
         self.ensure(&all)?;
         let variants: Vec<(PipelineKey, vk::Pipeline)> = keys.iter().map(|&k| (k, self.pipelines[&k].raw())).collect();

@@ -34,8 +34,6 @@ pub(super) struct PipelineKey {
     pub alpha_test: bool,
     /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
     pub light_kinds: u32,
-    /// What it outputs (`SPEC_DEBUG_VIEW`; 0 for the skybox and ground, which ignore it).
-    pub debug_view: u32,
 }
 
 fn vertex_layout() -> VertexLayout {
@@ -87,12 +85,11 @@ fn create(device: &Arc<Device>, layout: &PipelineLayout, key: PipelineKey) -> Re
             (si::SPEC_UV_CHANNEL_B_SLOTS, key.material.uv_channels[1]),
             (si::SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS, key.material.occlusion_in_metallic_roughness as u32),
             (si::SPEC_LIGHT_KINDS, key.light_kinds),
-            (si::SPEC_DEBUG_VIEW, key.debug_view),
         ],
         depth_only: None,
     };
     let name = format!(
-        "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x}{} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}{}",
+        "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x}{} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}",
         key.brdf,
         key.samples.as_raw(),
         if key.blend { " blend" } else { "" },
@@ -103,8 +100,7 @@ fn create(device: &Arc<Device>, layout: &PipelineLayout, key: PipelineKey) -> Re
         key.material.plain_uv,
         key.material.uv_channels[0],
         key.material.uv_channels[1],
-        key.light_kinds,
-        if key.debug_view != 0 { format!(" debug view {}", key.debug_view) } else { String::new() }
+        key.light_kinds
     );
     Pipeline::graphics(device, &desc, layout, &name)
 }

@@ -29,7 +29,7 @@ struct FrameUniforms {
     uint first_spot_light;
 };
 
-// One KHR_lights_punctual light (std430).
+// One KHR_lights_punctual light (std140 and std430 alike).
 struct GpuLight {
     vec3 position;          // world space (point, spot)
     float range;            // <= 0: infinite
@@ -43,7 +43,7 @@ struct GpuLight {
     float _pad0;
 };
 
-// One shadow-map layer (std430): world → light clip space, and the world size of a texel
+// One shadow-map layer (std140 and std430 alike): world → light clip space, and the world size of a texel
 // (x; per unit of distance from the light when y = 1, a perspective layer).
 struct GpuShadow {
     mat4 view_proj;
@@ -59,7 +59,7 @@ struct GpuInstance {
     uint material_index;
 };
 
-// Metallic-roughness material (std430). Texture i's UV transform is the 3×2 matrix
+// Metallic-roughness material (std140 and std430 alike). Texture i's UV transform is the 3×2 matrix
 // (uv_transforms[2i].xyz, uv_transforms[2i+1].xyz) applied as vec3(uv, 1) · rows.
 struct GpuMaterial {
     vec4 base_color;        // linear RGBA factor

@@ -146,6 +146,15 @@ impl FrameRing {
         Ok((offset, size))
     }
 
+    /// Copies `bytes` to the start of a `block`-byte range (at least `bytes.len()`) and returns
+    /// (offset, size): a uniform block bound at its declared size (some drivers, Metal's among
+    /// them, check the bound range against it) while only its first records are written.
+    pub fn push_block(&mut self, bytes: &[u8], block: usize) -> Result<(u64, u64)> {
+        let (offset, size, destination) = self.reserve(block.max(bytes.len()))?;
+        destination[..bytes.len()].copy_from_slice(bytes);
+        Ok((offset, size))
+    }
+
     /// Reserves `len` bytes (at least 16) for the caller to write in place; returns (offset,
     /// size, the mapped bytes).
     pub fn reserve(&mut self, len: usize) -> Result<(u64, u64, &mut [u8])> {

@@ -105,14 +105,32 @@ pub(crate) fn ssao_key(
     h.finish()
 }
 
-/// The lights' GPU records, each with its first shadow-map layer, sorted by kind (stably:
-/// directional, point, spot) so that the forward shader loops over each kind's run apart.
 /// The most lights a frame may have: `MAX_LIGHTS`, or fewer where the device's largest
 /// uniform-buffer binding cannot hold as many (they are one binding).
 pub(crate) fn max_lights(device: &crate::gpu::DeviceInfo) -> usize {
     (si::MAX_LIGHTS as usize).min(device.max_uniform_buffer_range as usize / std::mem::size_of::<GpuLight>())
 }
 
+/// Writes the frame's uniforms, lights and shadow layers into its ring; returns their (offset,
+/// size) ranges. The lights and layers are bound at their uniform blocks' declared sizes (the
+/// device's largest binding where that is smaller), of which only the first records are set.
+pub(crate) fn push_records(
+    ring: &mut crate::gpu::frame::FrameRing,
+    device: &crate::gpu::DeviceInfo,
+    uniforms: &FrameUniforms,
+    lights: &[GpuLight],
+    shadows: &ShadowPlan,
+) -> crate::gpu::Result<[(u64, u64); 3]> {
+    let uniforms = ring.push(bytemuck::bytes_of(uniforms))?;
+    let light_bytes: &[u8] = if lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(lights) };
+    let lights = ring.push_block(light_bytes, max_lights(device) * std::mem::size_of::<GpuLight>())?;
+    let layer_bytes = si::MAX_SHADOW_LAYERS as usize * std::mem::size_of::<super::gpu_types::GpuShadow>();
+    let shadows = ring.push_block(bytemuck::cast_slice(&shadows.records()), layer_bytes)?;
+    Ok([uniforms, lights, shadows])
+}
+
+/// The lights' GPU records, each with its first shadow-map layer, sorted by kind (stably:
+/// directional, point, spot) so that the forward shader loops over each kind's run apart.
 pub(crate) fn lights(lights: &[Light], shadows: &ShadowPlan) -> Vec<GpuLight> {
     let mut records: Vec<GpuLight> = lights
         .iter()

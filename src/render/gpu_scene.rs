@@ -179,8 +179,9 @@ impl GpuScene {
         let mut gpu = Self::empty(uploader)?;
 
         // Textures, in image order so each decoded image is freed after its last upload.
-        let mut wanted: Vec<(usize, bool, usize)> = Vec::new(); // (image, sRGB, texture)
-                                                                // The channels any material reads of each (image, colour space): what its upload keeps.
+        // (image, sRGB, texture), and the channels any material reads of each (image, colour
+        // space): what its upload keeps.
+        let mut wanted: Vec<(usize, bool, usize)> = Vec::new();
         let mut channels: HashMap<(usize, bool), u8> = HashMap::new();
         for m in &scene.materials {
             for (slot, reference) in m.texture_slots() {

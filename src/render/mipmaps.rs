@@ -103,10 +103,11 @@ impl MipGenerator {
             &[(vk::DescriptorType::COMBINED_IMAGE_SAMPLER, sets), (vk::DescriptorType::STORAGE_IMAGE, sets)],
             "mipgen descriptors",
         )?;
-        let pipeline = match (format, &self.packed) {
-            (vk::Format::R8G8B8A8_SRGB, _) => &self.srgb,
-            (vk::Format::R8_UNORM, Some((r8, _))) => r8,
-            (vk::Format::R8G8_UNORM, Some((_, rg8))) => rg8,
+        let packed = || self.packed.as_ref().expect("`supports` admits packed formats only with their pipelines");
+        let pipeline = match format {
+            vk::Format::R8G8B8A8_SRGB => &self.srgb,
+            vk::Format::R8_UNORM => &packed().0,
+            vk::Format::R8G8_UNORM => &packed().1,
             _ => &self.unorm,
         };
         submit_and_wait(device, "mip generation", |cmd| {

@@ -340,10 +340,8 @@ impl Renderer {
         let gpu_lights = frame_data::lights(lights, &shadow_plan);
         self.shadows.prepare(&shadow_plan, settings.shadow_size, &mut self.retired_shadow_maps[slot_index])?;
         let slot = &mut self.slots[slot_index];
-        let (uniform_offset, uniform_size) = slot.ring.push(bytemuck::bytes_of(&uniforms))?;
-        let light_bytes: &[u8] = if gpu_lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(&gpu_lights) };
-        let (light_offset, light_size) = slot.ring.push(light_bytes)?;
-        let (shadow_offset, shadow_size) = slot.ring.push(bytemuck::cast_slice(&shadow_plan.records()))?;
+        let [(uniform_offset, uniform_size), (light_offset, light_size), (shadow_offset, shadow_size)] =
+            frame_data::push_records(&mut slot.ring, &self.device.info, &uniforms, &gpu_lights, &shadow_plan)?;
         let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
         let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
         let targets = self.targets.as_mut().expect("frame targets were created above");

@@ -102,9 +102,9 @@ pub const DEFAULT_SHADOW_SIZE: u32 = 1024;
 pub const SET_FRAME: u32 = 0;
 pub const BINDING_FRAME_UNIFORMS: u32 = 0;
 /// The frame's lights (`GpuLight`, sorted by kind) in set 0: a uniform buffer in the frame's
-/// ring, not a storage buffer, since llvmpipe (Mesa 22.3) loads storage lane by lane: the box
-/// filling a 720p view with one directional light took 47 ms reading a storage buffer and 28 ms
-/// reading a uniform block. The device's `maxUniformBufferRange` may hold fewer than MAX_LIGHTS.
+/// ring, for the reason given at BINDING_MATERIAL_UNIFORMS (one directional light over the box
+/// filling a 720p view: 47 ms read from a storage buffer, 28 ms from a uniform block). The
+/// device's `maxUniformBufferRange` may hold fewer than MAX_LIGHTS.
 pub const BINDING_LIGHTS: u32 = 1;
 /// Image-based lighting in set 0: irradiance cube, prefiltered cube, BRDF LUT.
 pub const BINDING_IRRADIANCE: u32 = 2;

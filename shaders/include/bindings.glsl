@@ -8,9 +8,8 @@ layout(set = SET_FRAME, binding = BINDING_FRAME_UNIFORMS, std140) uniform FrameB
     FrameUniforms frame;
 };
 
-// The frame's lights, bound over the frame's count (at most MAX_LIGHTS, 64 KiB). A uniform
-// block, not a storage buffer: llvmpipe loads storage lane by lane with a bounds check per lane
-// (one light over a full 720p view: see BINDING_LIGHTS in shader_interface.rs).
+// The frame's lights (the first light_count records are set). A uniform block, not a storage
+// buffer, as the material row below is: see BINDING_MATERIAL_UNIFORMS in shader_interface.rs.
 layout(set = SET_FRAME, binding = BINDING_LIGHTS, std140) uniform LightBlock {
     GpuLight lights[MAX_LIGHTS];
 };
@@ -25,9 +24,9 @@ layout(set = SET_FRAME, binding = BINDING_SCENE_COLOR) uniform sampler2D scene_c
 layout(set = SET_FRAME, binding = BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
 };
-// The drawn material's row of the table (a dynamic offset per draw). The forward pass reads its
-// material here: on llvmpipe a storage-buffer load runs lane by lane, a uniform block's at a
-// constant offset once (shader_interface.rs, BINDING_MATERIAL_UNIFORMS).
+// The drawn material's row of the table (a dynamic offset per draw), which the forward pass
+// reads: on llvmpipe a storage-buffer load runs lane by lane, a uniform block's at a constant
+// offset once (shader_interface.rs, BINDING_MATERIAL_UNIFORMS).
 layout(set = SET_FRAME, binding = BINDING_MATERIAL_UNIFORMS, std140) uniform MaterialUniformBlock {
     GpuMaterial material;
 };

@@ -122,8 +122,7 @@ pub(crate) fn push_records(
     shadows: &ShadowPlan,
 ) -> crate::gpu::Result<[(u64, u64); 3]> {
     let uniforms = ring.push(bytemuck::bytes_of(uniforms))?;
-    let light_bytes: &[u8] = if lights.is_empty() { &[0u8; 64] } else { bytemuck::cast_slice(lights) };
-    let lights = ring.push_block(light_bytes, max_lights(device) * std::mem::size_of::<GpuLight>())?;
+    let lights = ring.push_block(bytemuck::cast_slice(lights), max_lights(device) * std::mem::size_of::<GpuLight>())?;
     let layer_bytes = si::MAX_SHADOW_LAYERS as usize * std::mem::size_of::<super::gpu_types::GpuShadow>();
     let shadows = ring.push_block(bytemuck::cast_slice(&shadows.records()), layer_bytes)?;
     Ok([uniforms, lights, shadows])

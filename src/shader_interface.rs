@@ -189,10 +189,8 @@ pub const DEFORM_GROUP_SIZE: u32 = 64;
 pub const VERTEX_FLOATS: u32 = 18;
 pub const BINDING_MIP_DESTINATION: u32 = 1;
 pub const SPEC_MIP_ENCODE_SRGB: u32 = 0;
-/// prefilter.comp: integrate by quadrature over a mip level instead of importance sampling.
-pub const SPEC_PREFILTER_QUADRATURE: u32 = 0;
-/// prefilter.comp: weight by the Charlie sheen distribution instead of GGX (always quadrature).
-pub const SPEC_PREFILTER_CHARLIE: u32 = 1;
+/// prefilter_quadrature.comp: weight by the Charlie sheen distribution instead of GGX.
+pub const SPEC_PREFILTER_CHARLIE: u32 = 0;
 /// Workgroup edge of the 2D compute passes.
 pub const COMPUTE_TILE: u32 = 8;
 
@@ -202,8 +200,8 @@ pub const BRDF_LUT_SIZE: u32 = 128;
 /// The Charlie-prefiltered cube's faces (one mip per sheen roughness step): the sheen lobe
 /// spans most of the hemisphere at every roughness, so a small cube holds it.
 pub const SHEEN_PREFILTER_SIZE: u32 = 16;
-/// The environment level the Charlie quadrature sums over (SHEEN_SOURCE_SIZE² faces): 32² cost
-/// 550 ms of bake on lavapipe for a lobe tens of texels wide even at 16².
+/// The environment level the Charlie quadrature sums over (SHEEN_SOURCE_SIZE² faces): a lobe
+/// tens of texels wide even at 16², where 32² cost four times the bake.
 pub const SHEEN_SOURCE_SIZE: u32 = 16;
 /// The sheen albedo LUT E(N·V, sheen roughness): a smooth function of both.
 pub const SHEEN_LUT_SIZE: u32 = 64;
@@ -386,7 +384,6 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("VERTEX_FLOATS", VERTEX_FLOATS),
     ("BINDING_MIP_DESTINATION", BINDING_MIP_DESTINATION),
     ("SPEC_MIP_ENCODE_SRGB", SPEC_MIP_ENCODE_SRGB),
-    ("SPEC_PREFILTER_QUADRATURE", SPEC_PREFILTER_QUADRATURE),
     ("SPEC_PREFILTER_CHARLIE", SPEC_PREFILTER_CHARLIE),
     ("SHEEN_PREFILTER_SIZE", SHEEN_PREFILTER_SIZE),
     ("SHEEN_SOURCE_SIZE", SHEEN_SOURCE_SIZE),

@@ -6,17 +6,27 @@
 
 #include "common.glsl"
 
-// Direction through texel `texel` of face `face` (0..5 = +X −X +Y −Y +Z −Z) of a size² face.
+// Face f's axes (0..5 = +X −X +Y −Y +Z −Z) as the columns of a matrix: the direction through
+// face coordinates (sc, tc) ∈ [−1, 1]² is axes · (sc, tc, 1) before normalisation, per the
+// spec's table. Every product is by 0 or ±1, so this is exact.
+mat3 cube_face_axes(uint face) {
+    if (face == 0u) return mat3(vec3(0.0, 0.0, -1.0), vec3(0.0, -1.0, 0.0), vec3(1.0, 0.0, 0.0));
+    if (face == 1u) return mat3(vec3(0.0, 0.0, 1.0), vec3(0.0, -1.0, 0.0), vec3(-1.0, 0.0, 0.0));
+    if (face == 2u) return mat3(vec3(1.0, 0.0, 0.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 1.0, 0.0));
+    if (face == 3u) return mat3(vec3(1.0, 0.0, 0.0), vec3(0.0, 0.0, -1.0), vec3(0.0, -1.0, 0.0));
+    if (face == 4u) return mat3(vec3(1.0, 0.0, 0.0), vec3(0.0, -1.0, 0.0), vec3(0.0, 0.0, 1.0));
+    return mat3(vec3(-1.0, 0.0, 0.0), vec3(0.0, -1.0, 0.0), vec3(0.0, 0.0, -1.0));
+}
+
+// Face coordinate (sc or tc) of texel centre i along one edge of a size² face.
+float cube_face_coordinate(int i, uint size) {
+    return (float(i) + 0.5) / float(size) * 2.0 - 1.0;
+}
+
+// Direction through texel `texel` of face `face` of a size² face.
 vec3 cube_direction(uint face, ivec2 texel, uint size) {
-    vec2 st = (vec2(texel) + 0.5) / float(size) * 2.0 - 1.0;  // sc, tc of the spec's table
-    vec3 d;
-    if (face == 0u) d = vec3(1.0, -st.y, -st.x);
-    else if (face == 1u) d = vec3(-1.0, -st.y, st.x);
-    else if (face == 2u) d = vec3(st.x, 1.0, st.y);
-    else if (face == 3u) d = vec3(st.x, -1.0, -st.y);
-    else if (face == 4u) d = vec3(st.x, -st.y, 1.0);
-    else d = vec3(-st.x, -st.y, -1.0);
-    return normalize(d);
+    vec2 st = vec2(cube_face_coordinate(texel.x, size), cube_face_coordinate(texel.y, size));
+    return normalize(cube_face_axes(face) * vec3(st, 1.0));
 }
 
 // Exact solid angle of texel `texel` of a size² face: with A(x, y) = atan(xy, √(x² + y² + 1))

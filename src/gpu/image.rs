@@ -231,7 +231,7 @@ impl Drop for Image {
 }
 
 /// A view of some mip levels of an `Image`, possibly in another (compatible) format; for cube
-/// images a 2D-array view of all six faces (for storage writes and texel fetches).
+/// and array images a 2D-array view of all layers (for storage writes and texel fetches).
 pub struct ImageView {
     pub(crate) raw: vk::ImageView,
     device: Arc<Device>,
@@ -251,7 +251,11 @@ impl ImageView {
         let mut view_usage = vk::ImageViewUsageCreateInfo::default().usage(usage);
         let info = vk::ImageViewCreateInfo::default()
             .image(image.raw)
-            .view_type(if image.desc.cube { vk::ImageViewType::TYPE_2D_ARRAY } else { vk::ImageViewType::TYPE_2D })
+            .view_type(if image.desc.cube || image.desc.array {
+                vk::ImageViewType::TYPE_2D_ARRAY
+            } else {
+                vk::ImageViewType::TYPE_2D
+            })
             .format(format)
             .subresource_range(full_range(image.desc.aspect(), mip_count).base_mip_level(base_mip))
             .push_next(&mut view_usage);

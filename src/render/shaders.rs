@@ -22,11 +22,15 @@ pub const EQUIRECT_TO_CUBE_COMP: ShaderSource =
 pub const CUBE_DOWNSAMPLE_COMP: ShaderSource =
     ShaderSource { name: "ibl/cube_downsample.comp", spirv: spirv::IBL__CUBE_DOWNSAMPLE_COMP };
 
+pub const QUADRATURE_TABLE_COMP: ShaderSource =
+    ShaderSource { name: "ibl/quadrature_table.comp", spirv: spirv::IBL__QUADRATURE_TABLE_COMP };
 pub const IRRADIANCE_COMP: ShaderSource =
     ShaderSource { name: "ibl/irradiance.comp", spirv: spirv::IBL__IRRADIANCE_COMP };
 
 pub const SHEEN_LUT_COMP: ShaderSource = ShaderSource { name: "ibl/sheen_lut.comp", spirv: spirv::IBL__SHEEN_LUT_COMP };
 pub const PREFILTER_COMP: ShaderSource = ShaderSource { name: "ibl/prefilter.comp", spirv: spirv::IBL__PREFILTER_COMP };
+pub const PREFILTER_QUADRATURE_COMP: ShaderSource =
+    ShaderSource { name: "ibl/prefilter_quadrature.comp", spirv: spirv::IBL__PREFILTER_QUADRATURE_COMP };
 
 pub const DEFORM_COMP: ShaderSource = ShaderSource { name: "deform.comp", spirv: spirv::DEFORM_COMP };
 
@@ -53,8 +57,10 @@ pub const ALL: &[ShaderSource] = &[
     BRDF_LUT_COMP,
     EQUIRECT_TO_CUBE_COMP,
     CUBE_DOWNSAMPLE_COMP,
+    QUADRATURE_TABLE_COMP,
     IRRADIANCE_COMP,
     PREFILTER_COMP,
+    PREFILTER_QUADRATURE_COMP,
     SKYBOX_VERT,
     SKYBOX_FRAG,
     DEFORM_COMP,

@@ -1,6 +1,6 @@
 //! The diffuse irradiance cube (`shaders/ibl/irradiance.comp`): IRRADIANCE_SIZE² faces of
 //! E(n)/π, baked from the environment cube by quadrature over every texel of one of its mip
-//! levels.
+//! levels (its quadrature table).
 
 use std::sync::Arc;
 
@@ -8,6 +8,7 @@ use ash::vk;
 
 use super::bake_pass::{bake_pool, BakeConstants, BakeIo, BakePass, BakeSource};
 use super::cubemap::CUBE_FORMAT;
+use super::quadrature_table::QuadratureTable;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::command::submit_and_wait;
 use crate::gpu::image::ImageView;
@@ -35,9 +36,10 @@ pub fn bake_irradiance(device: &Arc<Device>, environment: &Image, final_access: 
     )?;
     let target =
         ImageView::new(device, &irradiance, CUBE_FORMAT, (0, 1), vk::ImageUsageFlags::STORAGE, "irradiance storage")?;
+    let table = QuadratureTable::new(device, si::IRRADIANCE_SOURCE_SIZE)?;
     let pass = BakePass::new(device, shaders::IRRADIANCE_COMP, &[])?;
     let sampler = cube_sampler(device)?;
-    let pool = bake_pool(device, 1)?;
+    let pool = bake_pool(device, 2)?;
     let constants = BakeConstants {
         source_texel_solid_angle: texel_solid_angle(environment.extent().width),
         roughness: 1.0,
@@ -45,9 +47,10 @@ pub fn bake_irradiance(device: &Arc<Device>, environment: &Image, final_access: 
         _pad: 0,
     };
     submit_and_wait(device, "irradiance bake", |cmd| {
+        table.record(device, cmd, &pool, environment, &sampler)?;
         image_barriers(device, cmd, &[ImageBarrier::new(&irradiance, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
         let groups = [size.div_ceil(si::COMPUTE_TILE), size.div_ceil(si::COMPUTE_TILE), 6];
-        let io = BakeIo { source: BakeSource::Image(environment), sampler: &sampler, destination: &target };
+        let io = BakeIo { source: BakeSource::Image(&table.image), sampler: &sampler, destination: &target };
         pass.record(cmd, &pool, io, constants, groups)?;
         image_barriers(device, cmd, &[ImageBarrier::new(&irradiance, Access::COMPUTE_WRITE, final_access)]);
         Ok(())

@@ -8,3 +8,4 @@ pub mod cache;
 pub mod cubemap;
 pub mod irradiance;
 pub mod prefilter;
+mod quadrature_table;

@@ -1,7 +1,7 @@
 //! The GGX-prefiltered specular cube (`shaders/ibl/prefilter.comp`): PREFILTER_SIZE² faces,
 //! one mip per roughness step, roughness = level / (levels − 1). Smooth levels are importance
-//! sampled; levels from PREFILTER_QUADRATURE_ROUGHNESS up by quadrature (the shader's two
-//! specializations).
+//! sampled (`prefilter.comp`); levels from PREFILTER_QUADRATURE_ROUGHNESS up by quadrature
+//! over the environment's quadrature table (`prefilter_quadrature.comp`).
 
 use std::sync::Arc;
 
@@ -10,6 +10,7 @@ use ash::vk;
 use super::bake_pass::{bake_pool, BakeConstants, BakeIo, BakePass, BakeSource};
 use super::cubemap::CUBE_FORMAT;
 use super::irradiance::{cube_sampler, texel_solid_angle};
+use super::quadrature_table::QuadratureTable;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::command::submit_and_wait;
 use crate::gpu::image::ImageView;
@@ -56,11 +57,14 @@ fn bake(device: &Arc<Device>, environment: &Image, final_access: Access, lobe: L
         )?);
     }
     let charlie = (si::SPEC_PREFILTER_CHARLIE, (lobe == Lobe::Charlie) as u32);
-    let sampled = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 0), charlie])?;
-    let quadrature = BakePass::new(device, shaders::PREFILTER_COMP, &[(si::SPEC_PREFILTER_QUADRATURE, 1), charlie])?;
+    let sampled = if lobe == Lobe::Charlie { None } else { Some(BakePass::new(device, shaders::PREFILTER_COMP, &[])?) };
+    let quadrature = BakePass::new(device, shaders::PREFILTER_QUADRATURE_COMP, &[charlie])?;
+    let source_size = if lobe == Lobe::Charlie { si::SHEEN_SOURCE_SIZE } else { si::IRRADIANCE_SOURCE_SIZE };
+    let table = QuadratureTable::new(device, source_size)?;
     let sampler = cube_sampler(device)?;
-    let pool = bake_pool(device, levels)?;
+    let pool = bake_pool(device, levels + 1)?;
     submit_and_wait(device, "prefilter bake", |cmd| {
+        table.record(device, cmd, &pool, environment, &sampler)?;
         image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
         for level in 0..levels {
             let edge = (size >> level).max(1);
@@ -74,15 +78,18 @@ fn bake(device: &Arc<Device>, environment: &Image, final_access: Access, lobe: L
                 samples: (si::PREFILTER_SAMPLES << (2 * level.saturating_sub(1))).min(1024),
                 _pad: 0,
             };
-            let io = BakeIo {
-                source: BakeSource::Image(environment),
-                sampler: &sampler,
-                destination: &views[level as usize],
-            };
             let groups = [edge.div_ceil(si::COMPUTE_TILE), edge.div_ceil(si::COMPUTE_TILE), 6];
-            let by_quadrature = lobe == Lobe::Charlie || roughness >= si::PREFILTER_QUADRATURE_ROUGHNESS;
-            let pass = if by_quadrature { &quadrature } else { &sampled };
-            pass.record(cmd, &pool, io, constants, groups)?;
+            let destination = &views[level as usize];
+            match &sampled {
+                Some(sampled) if roughness < si::PREFILTER_QUADRATURE_ROUGHNESS => {
+                    let io = BakeIo { source: BakeSource::Image(environment), sampler: &sampler, destination };
+                    sampled.record(cmd, &pool, io, constants, groups)?;
+                }
+                _ => {
+                    let io = BakeIo { source: BakeSource::Image(&table.image), sampler: &sampler, destination };
+                    quadrature.record(cmd, &pool, io, constants, groups)?;
+                }
+            }
         }
         image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::COMPUTE_WRITE, final_access)]);
         Ok(())

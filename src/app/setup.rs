@@ -61,29 +61,36 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
 pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: StartOptions<'_>) -> Result<Session> {
     let load_start = Instant::now();
     let environment_image = load_environment(&options.env)?;
-    let (scene, scene_name, scene_info) = match start.scene {
-        Some((scene, name)) => (scene, name.clone(), format!("{name} (generated)\n")),
-        None => load_scene(scene_path)?,
+    let load = |generated: Option<(Scene, String)>| {
+        let loaded = match generated {
+            Some((scene, name)) => Ok((scene, name.clone(), format!("{name} (generated)\n"))),
+            None => load_scene(scene_path),
+        };
+        crate::app::stats::log_rss("load");
+        loaded.map(|loaded| (loaded, ms_since(load_start)))
     };
-    let load_ms = ms_since(load_start);
-    crate::app::stats::log_rss("load");
-
+    let (loaded, gpu) = if start.device.display.is_none() {
+        // Headless, the device, the renderer and the IBL set come up on a second thread while
+        // this one loads the scene: each leaves a core idle for part of its time (the device's
+        // creation is serial, as are the scene's parsing and tangents). A window system's
+        // display handle is not for other threads, so the viewer starts in order.
+        let (validation, preferred_name) = (start.device.validation, start.device.preferred_name.clone());
+        std::thread::scope(|scope| {
+            let gpu = scope.spawn(|| {
+                let desc = DeviceDesc { validation, preferred_name, display: None };
+                start_gpu(&desc, options, environment_image.as_ref())
+            });
+            let loaded = load(start.scene);
+            (loaded, gpu.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)))
+        })
+    } else {
+        (load(start.scene), start_gpu(&start.device, options, environment_image.as_ref()))
+    };
+    let ((scene, scene_name, scene_info), load_ms) = loaded?;
     // Everything that needs the CPU scene is decided before the upload consumes it.
     let (camera, lights, background) = view_of(&scene, options, environment_image.is_some())?;
-
-    let device = Device::new(&start.device)?;
-    crate::app::stats::log_rss("device");
-    let pipeline_cache = super::pipeline_cache::PipelineCacheFile::open(&device, cache_dir(options).as_deref());
-    let renderer = Renderer::new(&device)?;
+    let Gpu { device, renderer, bake_ms, pipeline_cache } = gpu?;
     let mut renderer = renderer;
-    let bake_start = Instant::now();
-    if let Some(image) = &environment_image {
-        let (environment, cached) = glint::Environment::load_or_bake(&device, image, cache_dir(options).as_deref())?;
-        log::info!("IBL set {}", if cached { "read from the cache" } else { "baked" });
-        renderer.set_environment(Some(std::sync::Arc::new(environment)));
-    }
-    let bake_ms = ms_since(bake_start);
-    crate::app::stats::log_rss("bake");
     if let Some(inspect) = start.inspect {
         inspect(&scene);
     }
@@ -105,6 +112,13 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     if settings.skybox.is_some() && environment_image.is_none() && !start.skybox_by_default {
         log::warn!("--skybox needs an environment (--env); using the background instead");
     }
+    // The first frame's pipelines, compiled before its targets exist, and the compiler's
+    // freed scratch memory (~27 MiB for DamagedHelmet on lavapipe) returned to the OS: glibc
+    // would keep it, and it would count in the peak of every later allocation.
+    let (width, height) = options.size;
+    let view = glint::FrameView { camera: &camera, lights: &lights, settings: &settings };
+    renderer.prepare(&gpu_scene, &view, ash::vk::Extent2D { width, height })?;
+    crate::release_freed_memory();
     Ok(Session {
         animation,
         device,
@@ -121,6 +135,32 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         upload_ms,
         _pipeline_cache: pipeline_cache,
     })
+}
+
+/// What `start_gpu` brings up.
+struct Gpu {
+    device: Arc<Device>,
+    renderer: Renderer,
+    bake_ms: f64,
+    pipeline_cache: Option<super::pipeline_cache::PipelineCacheFile>,
+}
+
+/// Creates the device and the renderer, and gives the renderer its IBL set (read from the bake
+/// cache, or baked and stored there).
+fn start_gpu(desc: &DeviceDesc, options: &FrameOptions, environment: Option<&EnvironmentImage>) -> Result<Gpu> {
+    let device = Device::new(desc)?;
+    crate::app::stats::log_rss("device");
+    let pipeline_cache = super::pipeline_cache::PipelineCacheFile::open(&device, cache_dir(options).as_deref());
+    let mut renderer = Renderer::new(&device)?;
+    let bake_start = Instant::now();
+    if let Some(image) = environment {
+        let (environment, cached) = glint::Environment::load_or_bake(&device, image, cache_dir(options).as_deref())?;
+        log::info!("IBL set {}", if cached { "read from the cache" } else { "baked" });
+        renderer.set_environment(Some(std::sync::Arc::new(environment)));
+    }
+    let bake_ms = ms_since(bake_start);
+    crate::app::stats::log_rss("bake");
+    Ok(Gpu { device, renderer, bake_ms, pipeline_cache })
 }
 
 /// What a scene's frame shows, from the options: the camera, the lights (the scene's unless

@@ -20,6 +20,7 @@ pub(crate) mod material_table;
 pub(crate) mod material_variant;
 pub(crate) mod mipmaps;
 pub(crate) mod passes;
+mod prepare;
 mod readback;
 pub(crate) mod retired;
 mod scene_assets;
@@ -40,7 +41,6 @@ use crate::gpu::descriptors::DescriptorSetLayout;
 use crate::gpu::format::sample_count_flags;
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, Sampler, SamplerDesc, FRAMES_IN_FLIGHT};
-use crate::scene::frustum::Frustum;
 use crate::scene::{Camera, Light, Scene};
 use crate::settings::Tonemap;
 use crate::shader_interface as si;
@@ -51,7 +51,6 @@ pub use gpu_scene::GpuScene;
 use gpu_types::GpuInstance;
 pub use handles::{ColorSpace, InstanceHandle, LightHandle, MaterialHandle, MeshHandle, TextureHandle};
 use passes::ambient_occlusion::{AmbientOcclusionPass, AoSettings};
-use passes::draw_plan::DrawPlan;
 use passes::pbr_forward::{clear_value, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
@@ -336,21 +335,18 @@ impl Renderer {
         let shadow_plan = frame_data::shadow_plan(lights, camera, settings, aspect, scene);
         let uniforms = frame_data::uniforms(camera, lights, settings, &self.environment, aspect, &shadow_plan);
         let view_proj = camera.projection(aspect) * camera.view();
-        let skybox = self.environment.enabled && settings.skybox.is_some();
+        let extras = self.frame_extras(lights, settings, &shadow_plan);
         let gpu_lights = frame_data::lights(lights, &shadow_plan);
         self.shadows.prepare(&shadow_plan, settings.shadow_size, &mut self.retired_shadow_maps[slot_index])?;
         let slot = &mut self.slots[slot_index];
         let [(uniform_offset, uniform_size), (light_offset, light_size), (shadow_offset, shadow_size)] =
             frame_data::push_records(&mut slot.ring, &self.device.info, &uniforms, &gpu_lights, &shadow_plan)?;
-        let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
-        let plan = DrawPlan::new(scene, camera.view(), frustum.as_ref(), settings.instancing);
+        let plan = prepare::visible_draws(scene, camera.view(), view_proj, settings);
         let targets = self.targets.as_mut().expect("frame targets were created above");
         if plan.transmissive_from.is_some() {
             targets.ensure_scene_color(&self.device)?;
         }
-        // The occlusion dims only the environment light (and shows in its debug view).
-        let ssao = settings.ssao
-            && (self.environment.enabled || settings.debug_view == crate::settings::DebugView::AmbientOcclusion);
+        let ssao = extras.ssao;
         if ssao {
             targets.ensure_ambient_occlusion(&self.device)?;
         }
@@ -424,14 +420,7 @@ impl Renderer {
             &plan,
             settings.brdf,
             clear,
-            passes::pbr_forward::Extras {
-                skybox,
-                ibl: self.environment.enabled,
-                shadows: !shadow_plan.views.is_empty(),
-                ground: shadow_plan.ground.is_some(),
-                ssao,
-                light_kinds: frame_data::light_kinds(lights),
-            },
+            extras,
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;
         self.last_frame = FrameStats {

@@ -64,6 +64,65 @@ pub struct Extras {
     pub light_kinds: u32,
 }
 
+/// The pipelines one frame draws with: a variant per material kind in the plan, and the
+/// skybox's and ground's where the frame has them.
+struct FrameKeys {
+    /// What every draw shares: the frame's sample count, BRDF and lighting.
+    frame: PipelineKey,
+    materials: Vec<PipelineKey>,
+    skybox: Option<PipelineKey>,
+    ground: Option<PipelineKey>,
+}
+
+impl FrameKeys {
+    fn new(
+        samples: vk::SampleCountFlags,
+        scene: &GpuScene,
+        plan: &DrawPlan,
+        brdf: BrdfVariant,
+        extras: Extras,
+    ) -> Self {
+        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds } = extras;
+        let frame = PipelineKey {
+            samples,
+            brdf,
+            blend: false,
+            skybox: false,
+            ground: false,
+            ibl,
+            shadows,
+            ssao,
+            material: MaterialVariant::default(),
+            alpha_test: false,
+            light_kinds,
+        };
+        let mut keys = Self { frame, materials: Vec::new(), skybox: None, ground: None };
+        for batch in &plan.batches {
+            let variant = keys.of(&scene.draws[plan.order[batch.first as usize]]);
+            if !keys.materials.contains(&variant) {
+                keys.materials.push(variant);
+            }
+        }
+        keys.skybox = skybox.then_some(PipelineKey { skybox: true, light_kinds: 0, ..frame });
+        keys.ground = ground.then_some(PipelineKey { ground: true, light_kinds: 0, ..frame });
+        keys
+    }
+
+    /// The pipeline `draw` is shaded with.
+    fn of(&self, draw: &Draw) -> PipelineKey {
+        PipelineKey {
+            blend: draw.blend,
+            material: if draw.alpha_masked { draw.variant.alpha_tested() } else { draw.variant },
+            alpha_test: draw.alpha_masked,
+            ..self.frame
+        }
+    }
+
+    fn all(&self) -> Vec<PipelineKey> {
+        self.materials.iter().copied().chain(self.skybox).chain(self.ground).collect()
+    }
+}
+
 pub struct PbrForwardPass {
     layout: PipelineLayout,
     pipelines: HashMap<PipelineKey, Pipeline>,
@@ -106,6 +165,19 @@ impl PbrForwardPass {
         Ok(())
     }
 
+    /// Creates the pipelines a frame that draws `plan` with `extras` at `samples` will use, so
+    /// that its recording does not stop to compile them.
+    pub fn prepare(
+        &mut self,
+        samples: vk::SampleCountFlags,
+        scene: &GpuScene,
+        plan: &DrawPlan,
+        brdf: BrdfVariant,
+        extras: Extras,
+    ) -> Result<()> {
+        self.ensure(&FrameKeys::new(samples, scene, plan, brdf, extras).all())
+    }
+
     /// Records the pass as `plan` says (the frame set's instance buffer holds the records of
     /// `plan.order`, in that order). Leaves `targets.hdr` ready for sampling in the fragment shader.
     #[allow(clippy::too_many_arguments)]
@@ -122,43 +194,14 @@ impl PbrForwardPass {
         extras: Extras,
         scene_color: Option<&Image>,
     ) -> Result<()> {
-        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds } = extras;
-        let key = PipelineKey {
-            samples: targets.samples,
-            brdf,
-            blend: false,
-            skybox: false,
-            ground: false,
-            ibl,
-            shadows,
-            ssao,
-            material: MaterialVariant::default(),
-            alpha_test: false,
-            light_kinds,
-        };
-        // Every material variant this frame draws, created before recording.
-        let material_variant = |draw: &Draw| PipelineKey {
-            blend: draw.blend,
-            material: if draw.alpha_masked { draw.variant.alpha_tested() } else { draw.variant },
-            alpha_test: draw.alpha_masked,
-            ..key
-        };
-        let mut keys: Vec<PipelineKey> = Vec::new();
-        for batch in &plan.batches {
-            let variant = material_variant(&scene.draws[plan.order[batch.first as usize]]);
-            if !keys.contains(&variant) {
-                keys.push(variant);
-            }
-        }
-        let skybox_key = skybox.then_some(PipelineKey { skybox: true, light_kinds: 0, ..key });
-        let ground_key = ground.then_some(PipelineKey { ground: true, light_kinds: 0, ..key });
-        let all: Vec<PipelineKey> = keys.iter().copied().chain(skybox_key).chain(ground_key).collect();
-        self.ensure(&all)?;
-        let variants: Vec<(PipelineKey, vk::Pipeline)> = keys.iter().map(|&k| (k, self.pipelines[&k].raw())).collect();
-        let skybox_pipeline = skybox_key.map(|k| self.pipelines[&k].raw());
-        let ground_pipeline = ground_key.map(|k| self.pipelines[&k].raw());
+        let keys = FrameKeys::new(targets.samples, scene, plan, brdf, extras);
+        self.ensure(&keys.all())?;
+        let variants: Vec<(PipelineKey, vk::Pipeline)> =
+            keys.materials.iter().map(|&k| (k, self.pipelines[&k].raw())).collect();
+        let skybox_pipeline = keys.skybox.map(|k| self.pipelines[&k].raw());
+        let ground_pipeline = keys.ground.map(|k| self.pipelines[&k].raw());
         let shaded = |draw: &Draw| {
-            let variant = variants.iter().find(|(v, _)| *v == material_variant(draw));
+            let variant = variants.iter().find(|(v, _)| *v == keys.of(draw));
             variant.map(|(_, p)| *p).expect("created above")
         };
         let device = &self.device;

@@ -1,0 +1,55 @@
+//! What a frame decides before recording (the draws in view, what it draws besides them), and
+//! `Renderer::prepare`, which creates that frame's pipelines ahead of it.
+
+use ash::vk;
+use glam::Mat4;
+
+use super::frame_data;
+use super::gpu_scene::GpuScene;
+use super::passes::draw_plan::DrawPlan;
+use super::passes::pbr_forward::Extras;
+use super::shadows::ShadowPlan;
+use super::{FrameSettings, FrameView, Renderer};
+use crate::gpu::Result;
+use crate::scene::frustum::Frustum;
+use crate::scene::Light;
+use crate::settings::DebugView;
+
+impl Renderer {
+    /// Creates the shading pipelines that a frame of `scene`, seen as `view` on a target of
+    /// `extent`, draws with (one per kind of material in view, and the skybox's and ground's
+    /// where it has them), so that the frame does not stop to compile them. Optional: a frame
+    /// creates whatever pipelines it lacks.
+    ///
+    /// Compiling is the largest transient allocation of a start: an application that calls this
+    /// before its first frame can hand the compiler's freed scratch memory back to the OS
+    /// (`malloc_trim` with glibc) before the frame's targets are allocated.
+    pub fn prepare(&mut self, scene: &GpuScene, view: &FrameView<'_>, extent: vk::Extent2D) -> Result<()> {
+        let FrameView { camera, lights, settings } = *view;
+        let samples = self.check(lights, settings)?;
+        let aspect = extent.width as f32 / extent.height as f32;
+        let shadow_plan = frame_data::shadow_plan(lights, camera, settings, aspect, scene);
+        let extras = self.frame_extras(lights, settings, &shadow_plan);
+        let plan = visible_draws(scene, camera.view(), camera.projection(aspect) * camera.view(), settings);
+        self.forward.prepare(samples, scene, &plan, settings.brdf, extras)
+    }
+
+    /// What a frame draws besides the scene's draws.
+    pub(super) fn frame_extras(&self, lights: &[Light], settings: &FrameSettings, shadow_plan: &ShadowPlan) -> Extras {
+        Extras {
+            skybox: self.environment.enabled && settings.skybox.is_some(),
+            ibl: self.environment.enabled,
+            shadows: !shadow_plan.views.is_empty(),
+            ground: shadow_plan.ground.is_some(),
+            // The occlusion dims only the environment light (and shows in its debug view).
+            ssao: settings.ssao && (self.environment.enabled || settings.debug_view == DebugView::AmbientOcclusion),
+            light_kinds: frame_data::light_kinds(lights),
+        }
+    }
+}
+
+/// The draws a frame records, culled to the view frustum where the settings ask.
+pub(super) fn visible_draws(scene: &GpuScene, view: Mat4, view_proj: Mat4, settings: &FrameSettings) -> DrawPlan {
+    let frustum = settings.frustum_culling.then(|| Frustum::from_view_proj(view_proj));
+    DrawPlan::new(scene, view, frustum.as_ref(), settings.instancing)
+}

@@ -70,6 +70,8 @@ pub struct Device {
     pub(crate) vendor_device: [u32; 2],
     /// Nanoseconds spent in pipeline creation so far (`pipeline_creation_ms`).
     pub(crate) pipeline_creation_ns: AtomicU64,
+    /// Pipelines created so far (`pipelines_created`).
+    pub(crate) pipelines_created: AtomicU64,
     // Last: dropped after the logical device is destroyed in Drop.
     pub(crate) instance: Instance,
 }
@@ -223,6 +225,7 @@ impl Device {
             pipeline_cache_uuid: properties.pipeline_cache_uuid,
             vendor_device: [properties.vendor_id, properties.device_id],
             pipeline_creation_ns: AtomicU64::new(0),
+            pipelines_created: AtomicU64::new(0),
             instance,
         });
         device.set_name(device.timeline, "submission timeline");

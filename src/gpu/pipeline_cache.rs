@@ -17,9 +17,15 @@ impl Device {
         self.pipeline_creation_ns.load(Ordering::Relaxed) as f64 / 1e6
     }
 
-    /// Counts one pipeline's creation time (and logs it at debug level).
+    /// How many pipelines this device has created (`pipeline_creation_ms` is their time).
+    pub fn pipelines_created(&self) -> u64 {
+        self.pipelines_created.load(Ordering::Relaxed)
+    }
+
+    /// Counts one pipeline and its creation time (and logs it at debug level).
     pub(crate) fn record_pipeline_creation(&self, name: &str, elapsed: Duration) {
         self.pipeline_creation_ns.fetch_add(elapsed.as_nanos() as u64, Ordering::Relaxed);
+        self.pipelines_created.fetch_add(1, Ordering::Relaxed);
         log::debug!("pipeline '{name}' created in {:.1} ms", elapsed.as_secs_f64() * 1e3);
     }
 

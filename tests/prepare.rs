@@ -1,0 +1,64 @@
+//! `Renderer::prepare` creates a frame's forward pipelines ahead of it (AlphaBlendModeTest:
+//! opaque, masked and blended materials, so several variants): the frame then creates only
+//! what its other passes need, a renderer that did not prepare creates both in its first frame,
+//! and the two draw the same pixels.
+
+mod common;
+
+use glint::{Camera, FrameSettings, FrameView, Light, OffscreenTarget, Renderer};
+
+const SIZE: u32 = 96;
+
+/// Pipelines created by the device while `f` runs.
+fn created(device: &glint::gpu::Device, f: impl FnOnce()) -> u64 {
+    let before = device.pipelines_created();
+    f();
+    device.pipelines_created() - before
+}
+
+#[test]
+fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
+    let Some(device) = common::gpu() else { return };
+    let path = common::assets().join("models/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
+    let cpu = glint::scene::gltf::load(&path).expect("AlphaBlendModeTest").scene;
+    let camera = Camera::framing(&cpu.bounds(), 0.0, 90.0, 45f32.to_radians(), 1.0);
+    let lights = vec![Light::directional(glam::Vec3::new(-0.3, -0.6, -1.0), glam::Vec3::ONE, 3.0)];
+    let settings = FrameSettings { msaa: 1, ..Default::default() };
+    let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
+    let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
+
+    let mut prepared = Renderer::new(&device).expect("renderer");
+    let scene = prepared.upload(&cpu).expect("upload");
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let by_prepare = created(&device, || prepared.prepare(&scene, &view, extent).expect("prepare"));
+    let again = created(&device, || prepared.prepare(&scene, &view, extent).expect("prepare again"));
+    let by_prepared_frame = created(&device, || {
+        prepared.render(&scene, &camera, &lights, &settings, &target.target()).expect("render");
+    });
+    let image = target.read_back(&device).expect("read back");
+
+    let mut unprepared = Renderer::new(&device).expect("renderer");
+    let scene_b = unprepared.upload(&cpu).expect("upload");
+    let target_b = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let by_unprepared_frame = created(&device, || {
+        unprepared.render(&scene_b, &camera, &lights, &settings, &target_b.target()).expect("render");
+    });
+    let image_b = target_b.read_back(&device).expect("read back");
+
+    println!(
+        "pipelines: prepare {by_prepare} (again {again}), then its frame {by_prepared_frame}; \
+         a first frame without prepare {by_unprepared_frame}"
+    );
+    assert!(by_prepare >= 3, "prepare created {by_prepare} pipelines for opaque, masked and blended materials");
+    assert_eq!(again, 0, "a second prepare of the same frame created pipelines");
+    assert_eq!(
+        by_prepared_frame + by_prepare,
+        by_unprepared_frame,
+        "prepare did not cover the frame's forward pipelines"
+    );
+    assert!(image == image_b, "the prepared renderer drew other pixels");
+    let covered = image.chunks_exact(4).filter(|p| p[3] > 0).count();
+    assert!(covered > (SIZE * SIZE / 10) as usize, "the frame is nearly empty ({covered} covered pixels)");
+    drop((target, target_b, scene, scene_b, prepared, unprepared));
+    common::assert_validation_clean(&device);
+}

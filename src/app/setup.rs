@@ -61,13 +61,23 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
 pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: StartOptions<'_>) -> Result<Session> {
     let load_start = Instant::now();
     let environment_image = load_environment(&options.env)?;
+    // Set when the scene fails to load, so that no bake is started for a run that will only
+    // report that (a missing or malformed file fails before the device is up).
+    let scene_failed = std::sync::atomic::AtomicBool::new(false);
+    // The scene and what its frame shows (everything that needs the CPU scene is decided
+    // before the upload consumes it).
     let load = |generated: Option<(Scene, String)>| {
         let loaded = match generated {
             Some((scene, name)) => Ok((scene, name.clone(), format!("{name} (generated)\n"))),
             None => load_scene(scene_path),
         };
+        let loaded = loaded.and_then(|loaded| {
+            let view = view_of(&loaded.0, options, environment_image.is_some())?;
+            Ok((loaded, view, ms_since(load_start)))
+        });
+        scene_failed.store(loaded.is_err(), std::sync::atomic::Ordering::Relaxed);
         crate::app::stats::log_rss("load");
-        loaded.map(|loaded| (loaded, ms_since(load_start)))
+        loaded
     };
     let (loaded, gpu) = if start.device.display.is_none() {
         // Headless, the device, the renderer and the IBL set come up on a second thread while
@@ -78,17 +88,16 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         std::thread::scope(|scope| {
             let gpu = scope.spawn(|| {
                 let desc = DeviceDesc { validation, preferred_name, display: None };
-                start_gpu(&desc, options, environment_image.as_ref())
+                start_gpu(&desc, options, environment_image.as_ref(), &scene_failed)
             });
             let loaded = load(start.scene);
             (loaded, gpu.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)))
         })
     } else {
-        (load(start.scene), start_gpu(&start.device, options, environment_image.as_ref()))
+        let loaded = load(start.scene)?;
+        (Ok(loaded), start_gpu(&start.device, options, environment_image.as_ref(), &scene_failed))
     };
-    let ((scene, scene_name, scene_info), load_ms) = loaded?;
-    // Everything that needs the CPU scene is decided before the upload consumes it.
-    let (camera, lights, background) = view_of(&scene, options, environment_image.is_some())?;
+    let ((scene, scene_name, scene_info), (camera, lights, background), load_ms) = loaded?;
     let Gpu { device, renderer, bake_ms, pipeline_cache } = gpu?;
     let mut renderer = renderer;
     if let Some(inspect) = start.inspect {
@@ -146,14 +155,19 @@ struct Gpu {
 }
 
 /// Creates the device and the renderer, and gives the renderer its IBL set (read from the bake
-/// cache, or baked and stored there).
-fn start_gpu(desc: &DeviceDesc, options: &FrameOptions, environment: Option<&EnvironmentImage>) -> Result<Gpu> {
+/// cache, or baked and stored there) unless the scene has failed to load by then.
+fn start_gpu(
+    desc: &DeviceDesc,
+    options: &FrameOptions,
+    environment: Option<&EnvironmentImage>,
+    scene_failed: &std::sync::atomic::AtomicBool,
+) -> Result<Gpu> {
     let device = Device::new(desc)?;
     crate::app::stats::log_rss("device");
     let pipeline_cache = super::pipeline_cache::PipelineCacheFile::open(&device, cache_dir(options).as_deref());
     let mut renderer = Renderer::new(&device)?;
     let bake_start = Instant::now();
-    if let Some(image) = environment {
+    if let Some(image) = environment.filter(|_| !scene_failed.load(std::sync::atomic::Ordering::Relaxed)) {
         let (environment, cached) = glint::Environment::load_or_bake(&device, image, cache_dir(options).as_deref())?;
         log::info!("IBL set {}", if cached { "read from the cache" } else { "baked" });
         renderer.set_environment(Some(std::sync::Arc::new(environment)));

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::bake_pass::{bake_pool, BakeConstants, BakeIo, BakePass, BakeSource};
+use super::bake_pass::{bake_pool, BakeConstants, BakePass};
 use super::cubemap::CUBE_FORMAT;
 use super::quadrature_table::QuadratureTable;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
@@ -50,8 +50,7 @@ pub fn bake_irradiance(device: &Arc<Device>, environment: &Image, final_access: 
         table.record(device, cmd, &pool, environment, &sampler)?;
         image_barriers(device, cmd, &[ImageBarrier::new(&irradiance, Access::UNDEFINED, Access::COMPUTE_WRITE)]);
         let groups = [size.div_ceil(si::COMPUTE_TILE), size.div_ceil(si::COMPUTE_TILE), 6];
-        let io = BakeIo { source: BakeSource::Image(&table.image), sampler: &sampler, destination: &target };
-        pass.record(cmd, &pool, io, constants, groups)?;
+        pass.record(cmd, &pool, table.io(&target), constants, groups)?;
         image_barriers(device, cmd, &[ImageBarrier::new(&irradiance, Access::COMPUTE_WRITE, final_access)]);
         Ok(())
     })?;

@@ -85,10 +85,7 @@ fn bake(device: &Arc<Device>, environment: &Image, final_access: Access, lobe: L
                     let io = BakeIo { source: BakeSource::Image(environment), sampler: &sampler, destination };
                     sampled.record(cmd, &pool, io, constants, groups)?;
                 }
-                _ => {
-                    let io = BakeIo { source: BakeSource::Image(&table.image), sampler: &sampler, destination };
-                    quadrature.record(cmd, &pool, io, constants, groups)?;
-                }
+                _ => quadrature.record(cmd, &pool, table.io(destination), constants, groups)?,
             }
         }
         image_barriers(device, cmd, &[ImageBarrier::new(&prefiltered, Access::COMPUTE_WRITE, final_access)]);

@@ -9,7 +9,7 @@ use super::bake_pass::{BakeConstants, BakeIo, BakePass, BakeSource};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::DescriptorPool;
 use crate::gpu::image::ImageView;
-use crate::gpu::{Device, Image, ImageDesc, Result, Sampler};
+use crate::gpu::{Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::shaders;
 use crate::shader_interface as si;
 
@@ -18,10 +18,12 @@ const LAYERS: u32 = 6;
 const FORMAT: vk::Format = vk::Format::R32G32B32A32_SFLOAT;
 
 pub struct QuadratureTable {
-    /// Read with texel fetches (a 2D-array view of the six faces).
-    pub image: Image,
+    // The view goes before its image (fields drop in order).
     storage: ImageView,
     pass: BakePass,
+    /// Nearest, clamped: the table is read with texel fetches, and RGBA32F need not filter.
+    sampler: Sampler,
+    image: Image,
 }
 
 impl QuadratureTable {
@@ -35,7 +37,13 @@ impl QuadratureTable {
         )?;
         let storage = ImageView::new(device, &image, FORMAT, (0, 1), vk::ImageUsageFlags::STORAGE, "quadrature table")?;
         let pass = BakePass::new(device, shaders::QUADRATURE_TABLE_COMP, &[])?;
-        Ok(Self { image, storage, pass })
+        let sampler = Sampler::new(device, SamplerDesc::nearest_clamp(), "quadrature table sampler")?;
+        Ok(Self { storage, pass, sampler, image })
+    }
+
+    /// A dispatch that reads the table (as a 2D array of the six faces) and writes `destination`.
+    pub fn io<'a>(&'a self, destination: &'a ImageView) -> BakeIo<'a> {
+        BakeIo { source: BakeSource::Image(&self.image), sampler: &self.sampler, destination }
     }
 
     /// Records filling the table from `environment` (a cube with mips, readable in compute)

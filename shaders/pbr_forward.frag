@@ -41,6 +41,8 @@ layout(constant_id = SPEC_ALPHA_TEST) const bool ALPHA_TEST = true;
 layout(constant_id = SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS) const bool OCCLUSION_IN_METALLIC_ROUGHNESS = false;
 // LIGHT_KIND_* bits: the kinds whose loops the pipeline contains.
 layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_KIND_DIRECTIONAL | LIGHT_KIND_POINT | LIGHT_KIND_SPOT;
+// Whether the frame shows a debug view (frame.debug_view); without, no switch runs per pixel.
+layout(constant_id = SPEC_DEBUG_VIEWS) const bool DEBUG_VIEWS = true;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -340,36 +342,40 @@ void main() {
             ibl.specular = ibl.specular * (1.0 - w) + coat_ibl * w;
             ibl.lambert *= 1.0 - w;
         }
-        switch (frame.debug_view) {
-            case DEBUG_VIEW_BASE_COLOR: radiance = s.base_color; break;
-            case DEBUG_VIEW_NORMAL: radiance = s.normal * 0.5 + 0.5; break;
-            case DEBUG_VIEW_METALLIC: radiance = vec3(s.metallic); break;
-            case DEBUG_VIEW_ROUGHNESS: radiance = vec3(s.roughness); break;
-            case DEBUG_VIEW_OCCLUSION: radiance = vec3(occlusion); break;
-            case DEBUG_VIEW_EMISSIVE: radiance = emitted; break;
-            case DEBUG_VIEW_DIFFUSE: radiance = ibl.lambert; break;
-            case DEBUG_VIEW_SPECULAR: radiance = ibl.specular; break;
-            case DEBUG_VIEW_LIGHTS: radiance = punctual; break;
-            case DEBUG_VIEW_IBL: radiance = ibl.diffuse + ibl.specular; break;
-            case DEBUG_VIEW_CLEARCOAT: radiance = coat_term; break;
-            case DEBUG_VIEW_SHEEN: radiance = sheen_term; break;
-            // Glass shows what it lets through; everything else is drawn as usual, so that the
-            // scene colour behind the glass is the real one.
-            case DEBUG_VIEW_TRANSMISSION:
-                radiance = transmissive ? transmission_term : emitted + punctual + ibl.diffuse + ibl.specular;
-                break;
-            case DEBUG_VIEW_SHADOWS:
-                radiance = (sums.shadowed_lights > 0.0 ? sums.visibility_sum / sums.shadowed_lights : 1.0) * cascade_tint(in_world_position);
-                break;
-            case DEBUG_VIEW_AMBIENT_OCCLUSION: radiance = vec3(screen_visibility); break;
-            case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;
-            default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
+        if (DEBUG_VIEWS) {
+            switch (frame.debug_view) {
+                case DEBUG_VIEW_BASE_COLOR: radiance = s.base_color; break;
+                case DEBUG_VIEW_NORMAL: radiance = s.normal * 0.5 + 0.5; break;
+                case DEBUG_VIEW_METALLIC: radiance = vec3(s.metallic); break;
+                case DEBUG_VIEW_ROUGHNESS: radiance = vec3(s.roughness); break;
+                case DEBUG_VIEW_OCCLUSION: radiance = vec3(occlusion); break;
+                case DEBUG_VIEW_EMISSIVE: radiance = emitted; break;
+                case DEBUG_VIEW_DIFFUSE: radiance = ibl.lambert; break;
+                case DEBUG_VIEW_SPECULAR: radiance = ibl.specular; break;
+                case DEBUG_VIEW_LIGHTS: radiance = punctual; break;
+                case DEBUG_VIEW_IBL: radiance = ibl.diffuse + ibl.specular; break;
+                case DEBUG_VIEW_CLEARCOAT: radiance = coat_term; break;
+                case DEBUG_VIEW_SHEEN: radiance = sheen_term; break;
+                // Glass shows what it lets through; everything else is drawn as usual, so that the
+                // scene colour behind the glass is the real one.
+                case DEBUG_VIEW_TRANSMISSION:
+                    radiance = transmissive ? transmission_term : emitted + punctual + ibl.diffuse + ibl.specular;
+                    break;
+                case DEBUG_VIEW_SHADOWS:
+                    radiance = (sums.shadowed_lights > 0.0 ? sums.visibility_sum / sums.shadowed_lights : 1.0) * cascade_tint(in_world_position);
+                    break;
+                case DEBUG_VIEW_AMBIENT_OCCLUSION: radiance = vec3(screen_visibility); break;
+                case DEBUG_VIEW_IRIDESCENCE: radiance = iridescent ? mix(ir.f_dielectric, ir.f_metal, s.metallic) * ir.strength : vec3(0.0); break;
+                default: radiance = emitted + punctual + ibl.diffuse + ibl.specular; break;
+            }
+        } else {
+            radiance = emitted + punctual + ibl.diffuse + ibl.specular;
         }
     }
     // Material data views are shown as values, not scaled by exposure.
-    bool data_view = (frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA)
+    bool data_view = DEBUG_VIEWS && ((frame.debug_view >= DEBUG_VIEW_FIRST_DATA && frame.debug_view <= DEBUG_VIEW_LAST_DATA)
         || frame.debug_view == DEBUG_VIEW_IRIDESCENCE || frame.debug_view == DEBUG_VIEW_SHADOWS
-        || frame.debug_view == DEBUG_VIEW_AMBIENT_OCCLUSION;
+        || frame.debug_view == DEBUG_VIEW_AMBIENT_OCCLUSION);
     float exposure = data_view ? 1.0 : frame.exposure;
     out_radiance = vec4(radiance * exposure * alpha, alpha);
 }

@@ -83,6 +83,11 @@ pub const SPEC_UV_CHANNEL_B_SLOTS: u32 = 10;
 /// pbr_forward.frag: the occlusion and metallic-roughness slots read one texture alike (a packed
 /// ORM map), so the occlusion is the metallic-roughness sample's red channel.
 pub const SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS: u32 = 11;
+/// pbr_forward.frag: whether the frame shows a debug view. Only such pipelines contain the switch
+/// on `FrameUniforms::debug_view`, which llvmpipe runs every case of (~5 ms per 720p full-screen
+/// surface). The view itself stays a uniform: a switch on a specialization constant made
+/// lavapipe overrun a stack buffer while compiling a transmissive variant.
+pub const SPEC_DEBUG_VIEWS: u32 = 12;
 pub const LIGHT_KIND_DIRECTIONAL: u32 = 1 << LIGHT_DIRECTIONAL;
 pub const LIGHT_KIND_POINT: u32 = 1 << LIGHT_POINT;
 pub const LIGHT_KIND_SPOT: u32 = 1 << LIGHT_SPOT;
@@ -320,6 +325,7 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("SPEC_UV_CHANNEL_A_SLOTS", SPEC_UV_CHANNEL_A_SLOTS),
     ("SPEC_UV_CHANNEL_B_SLOTS", SPEC_UV_CHANNEL_B_SLOTS),
     ("SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS", SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS),
+    ("SPEC_DEBUG_VIEWS", SPEC_DEBUG_VIEWS),
     ("LIGHT_KIND_DIRECTIONAL", LIGHT_KIND_DIRECTIONAL),
     ("LIGHT_KIND_POINT", LIGHT_KIND_POINT),
     ("LIGHT_KIND_SPOT", LIGHT_KIND_SPOT),

@@ -44,6 +44,7 @@ impl Renderer {
             // The occlusion dims only the environment light (and shows in its debug view).
             ssao: settings.ssao && (self.environment.enabled || settings.debug_view == DebugView::AmbientOcclusion),
             light_kinds: frame_data::light_kinds(lights),
+            debug_views: settings.debug_view != DebugView::None,
         }
     }
 }

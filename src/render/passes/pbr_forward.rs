@@ -62,6 +62,8 @@ pub struct Extras {
     pub ssao: bool,
     /// `LIGHT_KIND_*` bits of the frame's lights.
     pub light_kinds: u32,
+    /// Whether the frame shows a debug view.
+    pub debug_views: bool,
 }
 
 /// The pipelines one frame draws with: a variant per material kind in the plan, and the
@@ -82,7 +84,7 @@ impl FrameKeys {
         brdf: BrdfVariant,
         extras: Extras,
     ) -> Self {
-        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds } = extras;
+        let Extras { skybox, ibl, shadows, ground, ssao, light_kinds, debug_views } = extras;
         let frame = PipelineKey {
             samples,
             brdf,
@@ -95,6 +97,7 @@ impl FrameKeys {
             material: MaterialVariant::default(),
             alpha_test: false,
             light_kinds,
+            debug_views,
         };
         let mut keys = Self { frame, materials: Vec::new(), skybox: None, ground: None };
         for batch in &plan.batches {
@@ -103,8 +106,9 @@ impl FrameKeys {
                 keys.materials.push(variant);
             }
         }
-        keys.skybox = skybox.then_some(PipelineKey { skybox: true, light_kinds: 0, ..frame });
-        keys.ground = ground.then_some(PipelineKey { ground: true, light_kinds: 0, ..frame });
+        let scene_only = PipelineKey { light_kinds: 0, debug_views: false, ..frame };
+        keys.skybox = skybox.then_some(PipelineKey { skybox: true, ..scene_only });
+        keys.ground = ground.then_some(PipelineKey { ground: true, ..scene_only });
         keys
     }
 

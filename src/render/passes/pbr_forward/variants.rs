@@ -34,6 +34,8 @@ pub(super) struct PipelineKey {
     pub alpha_test: bool,
     /// The light kinds it loops over (`SPEC_LIGHT_KINDS`).
     pub light_kinds: u32,
+    /// Whether it contains the debug views' switch (`SPEC_DEBUG_VIEWS`).
+    pub debug_views: bool,
 }
 
 fn vertex_layout() -> VertexLayout {
@@ -85,11 +87,12 @@ fn create(device: &Arc<Device>, layout: &PipelineLayout, key: PipelineKey) -> Re
             (si::SPEC_UV_CHANNEL_B_SLOTS, key.material.uv_channels[1]),
             (si::SPEC_OCCLUSION_IN_METALLIC_ROUGHNESS, key.material.occlusion_in_metallic_roughness as u32),
             (si::SPEC_LIGHT_KINDS, key.light_kinds),
+            (si::SPEC_DEBUG_VIEWS, key.debug_views as u32),
         ],
         depth_only: None,
     };
     let name = format!(
-        "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x}{} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}",
+        "pbr_forward {:?} x{}{}{} features {:#x} textures {:#x}{} plain uv {:#x} uv channels {:#x} {:#x} lights {:#x}{}",
         key.brdf,
         key.samples.as_raw(),
         if key.blend { " blend" } else { "" },
@@ -100,7 +103,8 @@ fn create(device: &Arc<Device>, layout: &PipelineLayout, key: PipelineKey) -> Re
         key.material.plain_uv,
         key.material.uv_channels[0],
         key.material.uv_channels[1],
-        key.light_kinds
+        key.light_kinds,
+        if key.debug_views { " debug views" } else { "" }
     );
     Pipeline::graphics(device, &desc, layout, &name)
 }

@@ -16,10 +16,15 @@
 
 #include "gtao.glsl"
 
-// x: the slices' visibility integral, y: the same integral with nothing occluding (see the end),
-// z: log2 of the view depth, w: 1 (0 for the background): what the denoiser weighs by, read
-// with the visibility in one fetch instead of a second fetch of the depth and its unprojection.
-layout(location = 0) out vec4 visibility_out;
+// x: the slices' visibility integral and the same integral with nothing occluding (see the end),
+// as two halves; y: the bits of the view depth (0 for the background), which the denoiser weighs
+// by, read with the visibility in one fetch instead of a second fetch of the depth and its
+// unprojection.
+layout(location = 0) out uvec2 visibility_out;
+
+uvec2 raw_visibility(float visibility, float open, float view_z) {
+    return uvec2(packHalf2x16(vec2(visibility, open)), floatBitsToUint(view_z));
+}
 
 const float HALF_PI = 0.5 * PI;
 
@@ -45,10 +50,10 @@ void main() {
     vec2 fsize = vec2(size);
     float depth = depth_at(pixel);
     if (depth <= 0.0) {
-        visibility_out = vec4(0.0);  // background: weighs nothing in the denoiser
+        visibility_out = uvec2(0u);  // background: weighs nothing in the denoiser
         return;
     }
-    float log_depth = log2(max(view_depth(depth), 1e-30));  // an orthographic near plane at 0
+    float view_z = surface_view_depth(depth);
     vec3 p = view_position(pixel, depth, fsize);
     vec3 V = orthographic() ? vec3(0.0, 0.0, 1.0) : normalize(-p);
     // Right and down in the image: their cross product points towards the camera.
@@ -62,7 +67,7 @@ void main() {
     float radius = ao.params.x;
     float radius_pixels = radius * ao.params.y / (orthographic() ? 1.0 : -p.z);
     if (radius_pixels < 1.0) {
-        visibility_out = vec4(1.0, 1.0, log_depth, 1.0);  // nothing nearby is a pixel away
+        visibility_out = raw_visibility(1.0, 1.0, view_z);  // nothing nearby is a pixel away
         return;
     }
     radius_pixels = min(radius_pixels, 0.25 * fsize.y);
@@ -132,5 +137,5 @@ void main() {
     // Over all slice angles the open integral is exactly 1, but over a few it is not (the more
     // tilted the surface, the more it varies): the denoiser divides the sums of both over its
     // window, so that an unoccluded surface comes out exactly 1 seen at any angle.
-    visibility_out = vec4(vec2(visibility, open) / float(SSAO_SLICES), log_depth, 1.0);
+    visibility_out = raw_visibility(visibility / float(SSAO_SLICES), open / float(SSAO_SLICES), view_z);
 }

@@ -10,7 +10,7 @@
 
 #include "gtao.glsl"
 
-layout(set = 0, binding = BINDING_AO_INPUT) uniform sampler2D raw_visibility;
+layout(set = 0, binding = BINDING_AO_INPUT) uniform usampler2D raw_visibility;
 layout(location = 0) out float visibility_out;
 
 void main() {
@@ -21,9 +21,8 @@ void main() {
         visibility_out = 1.0;  // background
         return;
     }
-    // As gtao.frag stores it, rounded to half precision like the stored values, so that a
-    // texel at this very depth weighs fully.
-    float here = unpackHalf2x16(packHalf2x16(vec2(log2(max(view_depth(depth), 1e-30)), 0.0))).x;
+    // As gtao.frag stores it, so that a texel at this very depth weighs fully.
+    float inverse_here = 1.0 / surface_view_depth(depth);
     // The box whose centre is nearest this pixel's centre, in GTAO texels (at full resolution
     // two texels before the pixel's own and one after, in each axis).
     float scale = float(ao_scale());
@@ -32,15 +31,23 @@ void main() {
     vec2 sum = vec2(0.0);
     vec2 nearest = vec2(1.0);
     float nearest_gap = 1e30;
-    for (int y = 0; y < 4; ++y) {
-        for (int x = 0; x < 4; ++x) {
-            vec4 there = texelFetch(raw_visibility, clamp(base + ivec2(x, y), ivec2(0), raw_size - 1), 0);
-            // The texel's view depth over this pixel's, from their log2 (w: 0 on the background).
-            float gap = abs(exp2(there.z - here) - 1.0);
-            sum += there.w * saturate(1.0 - gap / 0.1) * there.xy;
-            if (there.w > 0.0 && gap < nearest_gap) {
-                nearest_gap = gap;
-                nearest = there.xy;
+    // The box as four 2×2 footprints, each gathered once per channel (clamped at the edges like
+    // the sampler): on llvmpipe a gather costs about what one texel fetch does.
+    vec2 texel = 1.0 / vec2(raw_size);
+    for (int y = 0; y < 4; y += 2) {
+        for (int x = 0; x < 4; x += 2) {
+            vec2 centre = vec2(base + ivec2(x + 1, y + 1)) * texel;
+            uvec4 packed = textureGather(raw_visibility, centre, 0);
+            vec4 there_z = uintBitsToFloat(textureGather(raw_visibility, centre, 1));
+            for (int i = 0; i < 4; ++i) {
+                vec2 integrals = unpackHalf2x16(packed[i]);
+                // The texel's view depth over this pixel's (the background, at 0, weighs nothing).
+                float gap = abs(there_z[i] * inverse_here - 1.0);
+                sum += saturate(1.0 - gap / 0.1) * integrals;
+                if (there_z[i] > 0.0 && gap < nearest_gap) {
+                    nearest_gap = gap;
+                    nearest = integrals;
+                }
             }
         }
     }

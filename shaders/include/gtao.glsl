@@ -43,6 +43,12 @@ float view_depth(float depth) {
     return -(m[2].z * depth + m[3].z) / (m[2].w * depth + m[3].w);
 }
 
+// The view depth of a surface, above 0 (an orthographic near plane is at 0), where 0 marks the
+// background in what gtao.frag writes.
+float surface_view_depth(float depth) {
+    return max(view_depth(depth), 1e-30);
+}
+
 float depth_at(ivec2 pixel) {
     return texelFetch(depth_map, pixel, 0).r;
 }

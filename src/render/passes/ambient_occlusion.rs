@@ -21,8 +21,10 @@ use crate::scene::Camera;
 use crate::shader_interface as si;
 
 /// GTAO's output per texel (one per pixel, or per 2×2 pixels at half resolution): its
-/// visibility integral, the open one, the log2 view depth and a surface flag.
-const RAW_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
+/// visibility integral and the open one as two halves, and the view depth as a float's bits (0
+/// on the background). The denoiser reads 16 of them per pixel: the depth kept linear lets it
+/// compare two depths with a multiply instead of an exp2 of their log2 difference.
+const RAW_FORMAT: vk::Format = vk::Format::R32G32_UINT;
 /// The denoised visibility.
 const VISIBILITY_FORMAT: vk::Format = vk::Format::R32_SFLOAT;
 /// Where, as a fraction of the radius, occluders begin to fade out (none count at the radius).

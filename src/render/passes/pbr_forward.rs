@@ -66,6 +66,8 @@ pub struct Extras {
     pub debug_views: bool,
 }
 
+const TRANSMISSIVE_FEATURES: u32 = si::MATERIAL_FEATURE_TRANSMISSION | si::MATERIAL_FEATURE_DIFFUSE_TRANSMISSION;
+
 /// The pipelines one frame draws with: a variant per material kind in the plan, and the
 /// skybox's and ground's where the frame has them.
 struct FrameKeys {
@@ -114,10 +116,14 @@ impl FrameKeys {
 
     /// The pipeline `draw` is shaded with.
     fn of(&self, draw: &Draw) -> PipelineKey {
+        // Transmissive variants keep the debug views' switch: without it lavapipe (Mesa 22.3)
+        // overruns a stack buffer while compiling them (a crash, not an error).
+        let transmissive = draw.variant.features & TRANSMISSIVE_FEATURES != 0;
         PipelineKey {
             blend: draw.blend,
             material: if draw.alpha_masked { draw.variant.alpha_tested() } else { draw.variant },
             alpha_test: draw.alpha_masked,
+            debug_views: self.frame.debug_views || transmissive,
             ..self.frame
         }
     }

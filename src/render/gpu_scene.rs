@@ -15,7 +15,8 @@ use super::material_table::MaterialTable;
 use super::material_variant::MaterialVariant;
 use super::retired::Retired;
 use super::texture_channels;
-use super::textures::{upload_image, GpuTexture, SceneImages, TextureStore};
+use super::texture_upload::{upload_images, ImageJob};
+use super::textures::{GpuTexture, SceneImages, TextureStore};
 use super::uploader::SceneUploader;
 use crate::gpu::descriptors::GrowingDescriptorPool;
 use crate::gpu::upload::Uploader;
@@ -174,7 +175,7 @@ impl GpuScene {
     /// space its materials use), materials, meshes, instances and lights, in that order, so
     /// that mesh `i` of the scene gets `MeshHandle` index `i`, and likewise materials and
     /// instances. Vertex and index data go in one transfer.
-    pub(crate) fn upload(uploader: &SceneUploader, scene: &Scene, mut images: SceneImages<'_>) -> Result<Self> {
+    pub(crate) fn upload(uploader: &SceneUploader, scene: &Scene, images: SceneImages<'_>) -> Result<Self> {
         let device = uploader.device.clone();
         let mut gpu = Self::empty(uploader)?;
 
@@ -194,27 +195,31 @@ impl GpuScene {
         }
         wanted.sort_unstable();
         wanted.dedup();
-        let mut by_texture: HashMap<(usize, bool), usize> = HashMap::new();
-        let mut uploaded: Option<((usize, bool), Arc<crate::gpu::Image>, u8)> = None;
-        for (k, &(image_index, srgb, texture)) in wanted.iter().enumerate() {
-            let Some(source) = images.get(image_index) else { continue };
-            let (image, held) = match &uploaded {
-                Some((key, image, held)) if *key == (image_index, srgb) => (image.clone(), *held),
-                _ => {
-                    let read = channels[&(image_index, srgb)];
-                    let (image, held, warning) = upload_image(&device, source, srgb, read, &|| uploader.mipgen())?;
-                    gpu.warnings.extend(warning);
-                    let image = Arc::new(image);
-                    uploaded = Some(((image_index, srgb), image.clone(), held));
-                    (image, held)
-                }
-            };
-            let sampler = gpu.textures.sampler(&device, scene.textures[texture].sampler)?;
-            let texture_record = GpuTexture { image, sampler, srgb, channels: held };
-            by_texture.insert((texture, srgb), gpu.textures.push(texture_record));
-            if wanted.get(k + 1).is_none_or(|next| next.0 != image_index) {
-                images.release(image_index);
+        // One job per image, with the colour spaces it is read in; uploaded side by side.
+        let mut jobs: Vec<ImageJob> = Vec::new();
+        for &(image, srgb, _) in &wanted {
+            if jobs.last().is_none_or(|job| job.image != image) {
+                jobs.push(ImageJob { image, copies: Vec::new() });
             }
+            let job = jobs.last_mut().expect("pushed above");
+            if job.copies.last().is_none_or(|&(s, _)| s != srgb) {
+                job.copies.push((srgb, channels[&(image, srgb)]));
+            }
+        }
+        let uploaded = upload_images(&device, images, &jobs, &|| uploader.mipgen())?;
+        let mut by_texture: HashMap<(usize, bool), usize> = HashMap::new();
+        let mut made: HashMap<(usize, bool), (Arc<crate::gpu::Image>, u8)> = HashMap::new();
+        for (job, copies) in jobs.iter().zip(uploaded) {
+            for (&(srgb, _), (image, held, warning)) in job.copies.iter().zip(copies.into_iter().flatten()) {
+                gpu.warnings.extend(warning);
+                made.insert((job.image, srgb), (Arc::new(image), held));
+            }
+        }
+        for &(image_index, srgb, texture) in &wanted {
+            let Some((image, held)) = made.get(&(image_index, srgb)) else { continue };
+            let sampler = gpu.textures.sampler(&device, scene.textures[texture].sampler)?;
+            let texture_record = GpuTexture { image: image.clone(), sampler, srgb, channels: *held };
+            by_texture.insert((texture, srgb), gpu.textures.push(texture_record));
         }
 
         let default_material = [Material::default()];

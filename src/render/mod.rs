@@ -30,6 +30,7 @@ pub mod shaders;
 pub(crate) mod shadows;
 pub mod target;
 pub(crate) mod texture_channels;
+mod texture_upload;
 pub(crate) mod textures;
 pub mod uploader;
 

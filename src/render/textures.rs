@@ -17,27 +17,10 @@ use crate::scene::Image as SceneImage;
 
 /// Where the uploader reads decoded images from. `Consumed` frees each image's texels as soon
 /// as its last GPU copy exists, so decoded and GPU copies of every texture are never all
-/// resident at once (DamagedHelmet: −75 MiB peak RSS).
+/// resident at once (DamagedHelmet: −75 MiB peak RSS; `texture_upload`).
 pub enum SceneImages<'a> {
     Borrowed(&'a [SceneImage]),
     Consumed(&'a mut [SceneImage]),
-}
-
-impl SceneImages<'_> {
-    pub(crate) fn get(&self, index: usize) -> Option<&SceneImage> {
-        match self {
-            SceneImages::Borrowed(images) => images.get(index),
-            SceneImages::Consumed(images) => images.get(index),
-        }
-    }
-
-    pub(crate) fn release(&mut self, index: usize) {
-        if let SceneImages::Consumed(images) = self {
-            if let Some(image) = images.get_mut(index) {
-                image.data = ImageData::Rgba8(Vec::new());
-            }
-        }
-    }
 }
 
 /// The set-1 binding of a material texture slot (`si::BINDING_*_TEXTURE`).

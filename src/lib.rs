@@ -67,7 +67,8 @@ pub mod testing;
 
 pub use render::{
     ColorSpace, Environment, FrameHooks, FrameSettings, FrameStats, FrameView, GpuScene, InstanceHandle, LightHandle,
-    MaterialFactors, MaterialHandle, MeshHandle, OffscreenTarget, RenderTarget, Renderer, SharedDepth, TextureHandle,
+    MaterialFactors, MaterialHandle, MeshHandle, OffscreenTarget, PipelinePlan, RenderTarget, Renderer, SharedDepth,
+    TextureHandle,
 };
 pub use scene::{Camera, Light, Material, Scene};
 pub use settings::{BrdfVariant, DebugView, SsaoResolution, Tonemap};

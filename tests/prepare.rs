@@ -1,7 +1,9 @@
 //! `Renderer::prepare` creates a frame's forward pipelines ahead of it (AlphaBlendModeTest:
 //! opaque, masked and blended materials, so several variants): the frame then creates only
 //! what its other passes need, a renderer that did not prepare creates both in its first frame,
-//! and the two draw the same pixels.
+//! and the two draw the same pixels. `Renderer::plan_pipelines`, from the scene before its
+//! upload, plans the same pipelines, and creating them while another thread uploads the scene
+//! leaves the frame nothing else to create.
 
 mod common;
 
@@ -60,5 +62,56 @@ fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
     let covered = image.chunks_exact(4).filter(|p| p[3] > 0).count();
     assert!(covered > (SIZE * SIZE / 10) as usize, "the frame is nearly empty ({covered} covered pixels)");
     drop((target, target_b, scene, scene_b, prepared, unprepared));
+    common::assert_validation_clean(&device);
+}
+
+#[test]
+fn a_plan_from_the_scene_before_its_upload_covers_the_frame() {
+    let Some(device) = common::gpu() else { return };
+    let path = common::assets().join("models/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
+    let cpu = glint::scene::gltf::load(&path).expect("AlphaBlendModeTest").scene;
+    let camera = Camera::framing(&cpu.bounds(), 0.0, 90.0, 45f32.to_radians(), 1.0);
+    let lights = vec![Light::directional(glam::Vec3::new(-0.3, -0.6, -1.0), glam::Vec3::ONE, 3.0)];
+    let settings = FrameSettings { msaa: 1, ..Default::default() };
+    let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
+    let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
+
+    // The reference: prepared from the uploaded scene.
+    let mut reference = Renderer::new(&device).expect("renderer");
+    let scene_ref = reference.upload(&cpu).expect("upload");
+    let by_prepare = created(&device, || reference.prepare(&scene_ref, &view, extent).expect("prepare"));
+
+    let mut planned = Renderer::new(&device).expect("renderer");
+    let plan = planned.plan_pipelines(&cpu, &view, extent).expect("plan");
+    let uploader = planned.uploader();
+    let mut scene = None;
+    let by_plan = created(&device, || {
+        std::thread::scope(|s| {
+            let upload = s.spawn(|| uploader.upload(&cpu).expect("upload"));
+            planned.prepare_planned(&plan).expect("prepare the plan");
+            scene = Some(upload.join().expect("upload thread"));
+        })
+    });
+    let scene = scene.expect("uploaded");
+    let again = created(&device, || planned.prepare(&scene, &view, extent).expect("prepare after the plan"));
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let by_frame = created(&device, || {
+        planned.render(&scene, &camera, &lights, &settings, &target.target()).expect("render");
+    });
+    let target_ref = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let by_reference_frame = created(&device, || {
+        reference.render(&scene_ref, &camera, &lights, &settings, &target_ref.target()).expect("render");
+    });
+
+    println!(
+        "pipelines: prepare {by_prepare}, then its frame {by_reference_frame}; plan and upload \
+         {by_plan} (the upload's mip generator among them), prepare after it {again}, its frame {by_frame}"
+    );
+    assert!(by_plan >= by_prepare, "the plan and upload created {by_plan} pipelines, prepare alone {by_prepare}");
+    assert_eq!(by_frame, by_reference_frame, "the planned frame created other pipelines than a prepared one");
+    assert_eq!(again, 0, "prepare after the plan created pipelines the plan missed");
+    let image = target.read_back(&device).expect("read back");
+    assert!(image == target_ref.read_back(&device).expect("read back"), "the planned renderer drew other pixels");
+    drop((target, target_ref, scene, scene_ref, planned, reference));
     common::assert_validation_clean(&device);
 }

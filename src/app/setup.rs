@@ -106,27 +106,35 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     let animation = select_animation(&scene, options)?;
     let mut scene = scene;
     scene.select_variant(select_variant(&scene, options)?);
-    let upload_start = Instant::now();
-    let mut gpu_scene = renderer.upload_consuming(scene)?;
-    if let (Some(index), Some(time)) = (animation, options.time) {
-        gpu_scene.pose(Some((index, time)));
-    }
-    let upload_ms = ms_since(upload_start);
-    crate::app::stats::log_rss("upload");
-    for warning in &gpu_scene.warnings {
-        log::warn!("{scene_name}: {warning}");
-    }
-
     let settings = settings_for(options, background, &renderer, (start.skybox_by_default, start.ground_by_default));
     if settings.skybox.is_some() && environment_image.is_none() && !start.skybox_by_default {
         log::warn!("--skybox needs an environment (--env); using the background instead");
     }
-    // The first frame's pipelines, compiled before its targets exist, and the compiler's
-    // freed scratch memory (~27 MiB for DamagedHelmet on lavapipe) returned to the OS: glibc
-    // would keep it, and it would count in the peak of every later allocation.
+    // The first frame's pipelines are compiled while a second thread uploads the scene (each
+    // leaves a core idle for part of its time), before the frame's targets exist; then the
+    // compiler's freed scratch memory (~27 MiB for DamagedHelmet on lavapipe) goes back to the
+    // OS: glibc would keep it, and it would count in the peak of every later allocation.
     let (width, height) = options.size;
     let view = glint::FrameView { camera: &camera, lights: &lights, settings: &settings };
-    renderer.prepare(&gpu_scene, &view, ash::vk::Extent2D { width, height })?;
+    let plan = renderer.plan_pipelines(&scene, &view, ash::vk::Extent2D { width, height })?;
+    let uploader = renderer.uploader();
+    let (uploaded, prepared) = std::thread::scope(|scope| {
+        let upload = scope.spawn(move || {
+            let upload_start = Instant::now();
+            uploader.upload_consuming(scene).map(|gpu_scene| (gpu_scene, ms_since(upload_start)))
+        });
+        let prepared = renderer.prepare_planned(&plan);
+        (upload.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)), prepared)
+    });
+    let (mut gpu_scene, upload_ms) = uploaded?;
+    prepared?;
+    if let (Some(index), Some(time)) = (animation, options.time) {
+        gpu_scene.pose(Some((index, time)));
+    }
+    crate::app::stats::log_rss("upload");
+    for warning in &gpu_scene.warnings {
+        log::warn!("{scene_name}: {warning}");
+    }
     crate::release_freed_memory();
     Ok(Session {
         animation,

@@ -6,6 +6,7 @@ use super::gpu_scene::GpuScene;
 use super::gpu_types::{shader_light_kind, FrameUniforms, GpuLight};
 use super::shadows::{ShadowPlan, CASCADE_BLEND};
 use super::FrameSettings;
+use crate::scene::bounds::Aabb;
 use crate::scene::{Camera, Light};
 use crate::shader_interface as si;
 
@@ -66,13 +67,23 @@ pub(crate) fn shadow_plan(
     aspect: f32,
     scene: &GpuScene,
 ) -> ShadowPlan {
+    shadow_plan_of(lights, camera, settings, aspect, || scene.bounds())
+}
+
+/// `shadow_plan` for a scene of `bounds` (asked only where the frame has shadows).
+pub(crate) fn shadow_plan_of(
+    lights: &[Light],
+    camera: &Camera,
+    settings: &FrameSettings,
+    aspect: f32,
+    bounds: impl FnOnce() -> Aabb,
+) -> ShadowPlan {
     let ground = settings.ground.is_some();
     let light_shadows = settings.shadows && !lights.is_empty();
     if !light_shadows && !ground {
         return ShadowPlan { first_layer: vec![si::SHADOW_NONE; lights.len()], ..Default::default() };
     }
-    let bounds = scene.bounds();
-    ShadowPlan::new(lights, settings.shadows, camera, aspect, &bounds, settings.shadow_size, ground)
+    ShadowPlan::new(lights, settings.shadows, camera, aspect, &bounds(), settings.shadow_size, ground)
 }
 
 /// The distance within which geometry occludes: as chosen, or a tenth of the scene's bounding

@@ -3,7 +3,7 @@
 //! runtime branch and pays for every texture read.
 
 use super::gpu_types::GpuMaterial;
-use crate::scene::{Material, TextureRef, TextureSlot, UvTransform};
+use crate::scene::{AlphaMode, Material, TextureRef, TextureSlot, UvTransform};
 
 /// A material's pipeline-variant bits. Texture-slot masks have bit i for slot i (`TextureSlot`
 /// order, the shaders' `TEX_*`).
@@ -48,6 +48,27 @@ impl MaterialVariant {
             plain_uv: self.plain_uv & BASE_COLOR_SLOT_BIT,
             uv_channels: self.uv_channels.map(|bits| bits & BASE_COLOR_SLOT_BIT),
             ..self
+        }
+    }
+}
+
+/// What of a draw selects its forward pipeline besides the frame's settings: its material's
+/// variant and alpha mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct MaterialShading {
+    pub variant: MaterialVariant,
+    /// alphaMode BLEND.
+    pub blend: bool,
+    /// alphaMode MASK.
+    pub alpha_masked: bool,
+}
+
+impl MaterialShading {
+    pub fn of(m: &Material) -> Self {
+        Self {
+            variant: MaterialVariant::of(m),
+            blend: m.alpha_mode == AlphaMode::Blend,
+            alpha_masked: matches!(m.alpha_mode, AlphaMode::Mask(_)),
         }
     }
 }

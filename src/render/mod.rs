@@ -55,6 +55,7 @@ use passes::ambient_occlusion::{AmbientOcclusionPass, AoSettings};
 use passes::pbr_forward::{clear_value, PbrForwardPass};
 use passes::tonemap::TonemapPass;
 use passes::FrameCtx;
+pub use prepare::PipelinePlan;
 pub use scene_edit::MaterialFactors;
 use shadows::ShadowPass;
 pub use target::{FrameHooks, OffscreenTarget, RenderTarget, SharedDepth};

@@ -6,14 +6,15 @@ use glam::Mat4;
 
 use super::frame_data;
 use super::gpu_scene::GpuScene;
+use super::material_variant::MaterialShading;
 use super::passes::draw_plan::DrawPlan;
 use super::passes::pbr_forward::Extras;
 use super::shadows::ShadowPlan;
 use super::{FrameSettings, FrameView, Renderer};
 use crate::gpu::Result;
 use crate::scene::frustum::Frustum;
-use crate::scene::Light;
-use crate::settings::DebugView;
+use crate::scene::{Light, Scene};
+use crate::settings::{BrdfVariant, DebugView};
 
 impl Renderer {
     /// Creates the shading pipelines that a frame of `scene`, seen as `view` on a target of
@@ -34,6 +35,34 @@ impl Renderer {
         self.forward.prepare(samples, scene, &plan, settings.brdf, extras)
     }
 
+    /// What `prepare` decides, for `scene` before it is uploaded: the pipelines a frame of it
+    /// seen as `view` on a target of `extent` draws with, for every material an instance uses
+    /// (culling is not known yet). Cheap; `prepare_planned` then creates them, which a caller can
+    /// do while another thread uploads the scene (`SceneUploader`).
+    pub fn plan_pipelines(&self, scene: &Scene, view: &FrameView<'_>, extent: vk::Extent2D) -> Result<PipelinePlan> {
+        let FrameView { camera, lights, settings } = *view;
+        let samples = self.check(lights, settings)?;
+        let aspect = extent.width as f32 / extent.height as f32;
+        let shadow_plan = frame_data::shadow_plan_of(lights, camera, settings, aspect, || scene.bounds());
+        let extras = self.frame_extras(lights, settings, &shadow_plan);
+        let mut shadings: Vec<MaterialShading> = Vec::new();
+        for instance in &scene.instances {
+            let shading = scene
+                .materials
+                .get(instance.material)
+                .map_or_else(|| MaterialShading::of(&crate::scene::Material::default()), MaterialShading::of);
+            if !shadings.contains(&shading) {
+                shadings.push(shading);
+            }
+        }
+        Ok(PipelinePlan { samples, brdf: settings.brdf, extras, shadings })
+    }
+
+    /// Creates the pipelines of `plan` (see `plan_pipelines`) that this renderer lacks.
+    pub fn prepare_planned(&mut self, plan: &PipelinePlan) -> Result<()> {
+        self.forward.prepare_shadings(plan.samples, &plan.shadings, plan.brdf, plan.extras)
+    }
+
     /// What a frame draws besides the scene's draws.
     pub(super) fn frame_extras(&self, lights: &[Light], settings: &FrameSettings, shadow_plan: &ShadowPlan) -> Extras {
         Extras {
@@ -47,6 +76,14 @@ impl Renderer {
             debug_views: settings.debug_view != DebugView::None,
         }
     }
+}
+
+/// The pipelines a frame of a scene not uploaded yet will draw with (`Renderer::plan_pipelines`).
+pub struct PipelinePlan {
+    samples: vk::SampleCountFlags,
+    brdf: BrdfVariant,
+    extras: Extras,
+    shadings: Vec<MaterialShading>,
 }
 
 /// The draws a frame records, culled to the view frustum where the settings ask.

@@ -7,14 +7,14 @@ use ash::vk;
 use super::gpu_scene::{GpuMesh, GpuScene, MaterialSlot};
 use super::gpu_types::{GpuMaterial, Vertex};
 use super::handles::{ColorSpace, MaterialHandle, MeshHandle, TextureHandle};
-use super::material_variant::MaterialVariant;
+use super::material_variant::MaterialShading;
 use super::texture_channels;
 use super::textures::{slot_binding, slot_fallback, upload_image, GpuTexture};
 use crate::gpu::descriptors::{write_descriptors, DescriptorWrite};
 use crate::gpu::upload::Uploader;
 use crate::gpu::{Error, Result};
 use crate::scene::texture::SamplerInfo;
-use crate::scene::{AlphaMode, Image as SceneImage, Material, Mesh};
+use crate::scene::{Image as SceneImage, Material, Mesh};
 
 impl GpuScene {
     /// Uploads a static mesh (positions, normals, tangents, UVs, colours, indices); waits for
@@ -157,13 +157,13 @@ impl GpuScene {
         write_descriptors(self.device(), set, &writes);
         let row = self.material_table.push(GpuMaterial::from(material), &mut self.retired.borrow_mut())?;
         debug_assert_eq!(row, index, "material slots and table rows stay in step");
-        let variant = MaterialVariant::of(material);
+        let MaterialShading { variant, blend, alpha_masked } = MaterialShading::of(material);
         self.features_used |= variant.features;
         self.materials.push(Some(MaterialSlot {
             set,
             double_sided: material.double_sided,
-            blend: material.alpha_mode == AlphaMode::Blend,
-            alpha_masked: matches!(material.alpha_mode, AlphaMode::Mask(_)),
+            blend,
+            alpha_masked,
             variant,
             textures: used,
         }));

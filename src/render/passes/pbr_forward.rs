@@ -16,7 +16,7 @@ use crate::gpu::pipeline::{Pipeline, PipelineLayout};
 use crate::gpu::{Device, Image, Result};
 use crate::render::frame_targets::{FrameTargets, DEPTH_FORMAT};
 use crate::render::gpu_scene::{Draw, GpuScene};
-use crate::render::material_variant::MaterialVariant;
+use crate::render::material_variant::{MaterialShading, MaterialVariant};
 use crate::render::target::SharedDepth;
 use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
@@ -68,6 +68,11 @@ pub struct Extras {
 
 const TRANSMISSIVE_FEATURES: u32 = si::MATERIAL_FEATURE_TRANSMISSION | si::MATERIAL_FEATURE_DIFFUSE_TRANSMISSION;
 
+/// What `draw` is shaded with, as its material slot recorded it.
+fn shading_of(draw: &Draw) -> MaterialShading {
+    MaterialShading { variant: draw.variant, blend: draw.blend, alpha_masked: draw.alpha_masked }
+}
+
 /// The pipelines one frame draws with: a variant per material kind in the plan, and the
 /// skybox's and ground's where the frame has them.
 struct FrameKeys {
@@ -79,10 +84,21 @@ struct FrameKeys {
 }
 
 impl FrameKeys {
+    /// The keys of `plan`'s batches.
     fn new(
         samples: vk::SampleCountFlags,
         scene: &GpuScene,
         plan: &DrawPlan,
+        brdf: BrdfVariant,
+        extras: Extras,
+    ) -> Self {
+        let drawn = plan.batches.iter().map(|batch| shading_of(&scene.draws[plan.order[batch.first as usize]]));
+        Self::of_shadings(samples, drawn, brdf, extras)
+    }
+
+    fn of_shadings(
+        samples: vk::SampleCountFlags,
+        shadings: impl Iterator<Item = MaterialShading>,
         brdf: BrdfVariant,
         extras: Extras,
     ) -> Self {
@@ -102,10 +118,10 @@ impl FrameKeys {
             debug_views,
         };
         let mut keys = Self { frame, materials: Vec::new(), skybox: None, ground: None };
-        for batch in &plan.batches {
-            let variant = keys.of(&scene.draws[plan.order[batch.first as usize]]);
-            if !keys.materials.contains(&variant) {
-                keys.materials.push(variant);
+        for shading in shadings {
+            let key = keys.shaded(shading);
+            if !keys.materials.contains(&key) {
+                keys.materials.push(key);
             }
         }
         let scene_only = PipelineKey { light_kinds: 0, debug_views: false, ..frame };
@@ -116,13 +132,18 @@ impl FrameKeys {
 
     /// The pipeline `draw` is shaded with.
     fn of(&self, draw: &Draw) -> PipelineKey {
+        self.shaded(shading_of(draw))
+    }
+
+    fn shaded(&self, shading: MaterialShading) -> PipelineKey {
+        let MaterialShading { variant, blend, alpha_masked } = shading;
         // Transmissive variants keep the debug views' switch: without it lavapipe (Mesa 22.3)
         // overruns a stack buffer while compiling them (a crash, not an error).
-        let transmissive = draw.variant.features & TRANSMISSIVE_FEATURES != 0;
+        let transmissive = variant.features & TRANSMISSIVE_FEATURES != 0;
         PipelineKey {
-            blend: draw.blend,
-            material: if draw.alpha_masked { draw.variant.alpha_tested() } else { draw.variant },
-            alpha_test: draw.alpha_masked,
+            blend,
+            material: if alpha_masked { variant.alpha_tested() } else { variant },
+            alpha_test: alpha_masked,
             debug_views: self.frame.debug_views || transmissive,
             ..self.frame
         }
@@ -186,6 +207,17 @@ impl PbrForwardPass {
         extras: Extras,
     ) -> Result<()> {
         self.ensure(&FrameKeys::new(samples, scene, plan, brdf, extras).all())
+    }
+
+    /// Like `prepare`, for draws of `shadings` (from a scene not uploaded yet).
+    pub fn prepare_shadings(
+        &mut self,
+        samples: vk::SampleCountFlags,
+        shadings: &[MaterialShading],
+        brdf: BrdfVariant,
+        extras: Extras,
+    ) -> Result<()> {
+        self.ensure(&FrameKeys::of_shadings(samples, shadings.iter().copied(), brdf, extras).all())
     }
 
     /// Records the pass as `plan` says (the frame set's instance buffer holds the records of

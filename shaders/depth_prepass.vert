@@ -4,6 +4,7 @@
 // shadow.frag's alpha test needs.
 
 #include "bindings.glsl"
+#include "instance.glsl"
 
 layout(location = LOCATION_POSITION) in vec3 in_position;
 layout(location = LOCATION_UV0) in vec2 in_uv0;
@@ -16,11 +17,10 @@ layout(location = 5) out float out_alpha;
 layout(location = 6) flat out uint out_material_index;
 
 void main() {
-    GpuInstance draw = instances[gl_InstanceIndex];
-    vec4 world = draw.model * vec4(in_position, 1.0);
+    vec4 world = instance_model * vec4(in_position, 1.0);
     out_uv0 = in_uv0;
     out_uv1 = in_uv1;
     out_alpha = in_color.a;
-    out_material_index = draw.material_index;
+    out_material_index = instance_material_index;
     gl_Position = frame.view_proj * world;
 }

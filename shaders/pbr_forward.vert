@@ -4,6 +4,7 @@
 
 #include "bindings.glsl"
 #include "uv_channels.glsl"
+#include "instance.glsl"
 
 layout(location = LOCATION_POSITION) in vec3 in_position;
 layout(location = LOCATION_NORMAL) in vec3 in_normal;
@@ -21,12 +22,11 @@ layout(location = 5) out vec4 out_color;
 layout(location = 7) out vec4 out_uv_channels;
 
 void main() {
-    GpuInstance draw = instances[gl_InstanceIndex];
-    vec4 world = draw.model * vec4(in_position, 1.0);
+    vec4 world = instance_model * vec4(in_position, 1.0);
     out_world_position = world.xyz;
-    out_world_normal = draw.normal_matrix * in_normal;
+    out_world_normal = instance_normal_matrix * in_normal;
     // Tangents transform with the model matrix (they lie in the surface); w keeps handedness.
-    out_world_tangent = vec4(mat3(draw.model) * in_tangent.xyz, in_tangent.w);
+    out_world_tangent = vec4(mat3(instance_model) * in_tangent.xyz, in_tangent.w);
     out_uv0 = in_uv0;
     out_uv1 = in_uv1;
     out_color = in_color;

@@ -3,6 +3,7 @@
 // matrix a push constant), and what the alpha test needs.
 
 #include "bindings.glsl"
+#include "instance.glsl"
 
 layout(push_constant) uniform ShadowLayer {
     mat4 light_view_proj;
@@ -19,10 +20,9 @@ layout(location = 5) out float out_alpha;
 layout(location = 6) flat out uint out_material_index;
 
 void main() {
-    GpuInstance draw = instances[gl_InstanceIndex];
     out_uv0 = in_uv0;
     out_uv1 = in_uv1;
     out_alpha = in_color.a;
-    out_material_index = draw.material_index;
-    gl_Position = light_view_proj * (draw.model * vec4(in_position, 1.0));
+    out_material_index = instance_material_index;
+    gl_Position = light_view_proj * (instance_model * vec4(in_position, 1.0));
 }

@@ -128,8 +128,6 @@ pub const BINDING_SHADOWS: u32 = 11;
 /// Screen-space ambient occlusion in set 0: the frame's visibility per pixel (R32_SFLOAT), read
 /// by opaque draws at their own pixel.
 pub const BINDING_AMBIENT_OCCLUSION: u32 = 12;
-/// The forward pass's per-instance records (`GpuInstance`), a storage buffer in the frame's ring.
-pub const BINDING_INSTANCES: u32 = 5;
 /// `FrameUniforms::ibl_flags` bits.
 pub const IBL_ENABLED: u32 = 1;
 pub const IBL_MULTISCATTER: u32 = 2;
@@ -284,6 +282,11 @@ pub const LOCATION_TANGENT: u32 = 2;
 pub const LOCATION_UV0: u32 = 3;
 pub const LOCATION_UV1: u32 = 4;
 pub const LOCATION_COLOR: u32 = 5;
+/// The draw's instance record (`GpuInstance`) as per-instance attributes (vertex binding 1):
+/// the model matrix's four columns, the normal matrix's three, the material index.
+pub const LOCATION_INSTANCE_MODEL: u32 = 8;
+pub const LOCATION_INSTANCE_NORMAL_MATRIX: u32 = 12;
+pub const LOCATION_INSTANCE_MATERIAL: u32 = 15;
 
 /// Smallest perceptual roughness the shading uses: below it α² underflows in fp32 and GGX's D
 /// becomes a NaN-producing 0/0 at N·H = 1 (Filament's MIN_PERCEPTUAL_ROUGHNESS).
@@ -350,7 +353,6 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("BINDING_SHEEN_PREFILTERED", BINDING_SHEEN_PREFILTERED),
     ("BINDING_SHEEN_LUT", BINDING_SHEEN_LUT),
     ("BINDING_SCENE_COLOR", BINDING_SCENE_COLOR),
-    ("BINDING_INSTANCES", BINDING_INSTANCES),
     ("IBL_ENABLED", IBL_ENABLED),
     ("IBL_MULTISCATTER", IBL_MULTISCATTER),
     ("SET_MATERIAL", SET_MATERIAL),
@@ -426,6 +428,9 @@ pub const GLSL_UINT_CONSTANTS: &[(&str, u32)] = &[
     ("LOCATION_UV0", LOCATION_UV0),
     ("LOCATION_UV1", LOCATION_UV1),
     ("LOCATION_COLOR", LOCATION_COLOR),
+    ("LOCATION_INSTANCE_MODEL", LOCATION_INSTANCE_MODEL),
+    ("LOCATION_INSTANCE_NORMAL_MATRIX", LOCATION_INSTANCE_NORMAL_MATRIX),
+    ("LOCATION_INSTANCE_MATERIAL", LOCATION_INSTANCE_MATERIAL),
 ];
 
 pub const GLSL_FLOAT_CONSTANTS: &[(&str, f32)] =

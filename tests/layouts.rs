@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::mem::offset_of;
 
-use glint::render::gpu_types::{FrameUniforms, GpuInstance, GpuLight, GpuMaterial};
+use glint::render::gpu_types::{FrameUniforms, GpuLight, GpuMaterial};
 use glint::render::shaders;
 
 const OP_NAME: u32 = 5;
@@ -144,15 +144,6 @@ fn rust_mirrors_match_spirv_offsets() {
             ("diffuse_transmission", offset_of!(GpuMaterial, diffuse_transmission)),
             ("uv_transforms", offset_of!(GpuMaterial, uv_transforms)),
             ("_pad2", offset_of!(GpuMaterial, _pad2)),
-        ],
-    );
-    check(
-        &structs,
-        "GpuInstance",
-        &[
-            ("model", offset_of!(GpuInstance, model)),
-            ("normal_matrix", offset_of!(GpuInstance, normal_matrix)),
-            ("material_index", offset_of!(GpuInstance, material_index)),
         ],
     );
 }

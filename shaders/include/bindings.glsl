@@ -50,8 +50,4 @@ layout(set = SET_MATERIAL, binding = BINDING_THICKNESS_TEXTURE) uniform sampler2
 layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_TRANSMISSION_TEXTURE) uniform sampler2D diffuse_transmission_texture;
 layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_TRANSMISSION_COLOR_TEXTURE) uniform sampler2D diffuse_transmission_color_texture;
 
-layout(set = SET_FRAME, binding = BINDING_INSTANCES, std430) readonly buffer InstanceBlock {
-    GpuInstance instances[];
-};
-
 #endif

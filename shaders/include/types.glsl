@@ -50,15 +50,6 @@ struct GpuShadow {
     vec4 params;
 };
 
-// One drawn instance of the forward pass (std430, mirrored by gpu_types::GpuInstance): the
-// vertex stage reads instances[gl_InstanceIndex], so an instanced draw's firstInstance selects
-// its run of records.
-struct GpuInstance {
-    mat4 model;
-    mat3 normal_matrix;     // inverse-transpose of model's upper 3x3
-    uint material_index;
-};
-
 // Metallic-roughness material (std140 and std430 alike). Texture i's UV transform is the 3×2 matrix
 // (uv_transforms[2i].xyz, uv_transforms[2i+1].xyz) applied as vec3(uv, 1) · rows.
 struct GpuMaterial {

@@ -127,6 +127,7 @@ impl FrameRing {
                 RING_BYTES,
                 vk::BufferUsageFlags::UNIFORM_BUFFER
                     | vk::BufferUsageFlags::STORAGE_BUFFER
+                    | vk::BufferUsageFlags::VERTEX_BUFFER
                     | vk::BufferUsageFlags::TRANSFER_SRC,
             ),
             name,

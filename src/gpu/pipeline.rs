@@ -51,6 +51,9 @@ pub struct VertexLayout {
     pub stride: u32,
     /// (location, format, byte offset)
     pub attributes: Vec<(u32, vk::Format, u32)>,
+    /// Binding 1, advanced per instance: its stride (0: no such binding) and attributes.
+    pub instance_stride: u32,
+    pub instance_attributes: Vec<(u32, vk::Format, u32)>,
 }
 
 #[derive(Clone, Debug)]
@@ -122,23 +125,32 @@ impl Pipeline {
         ];
 
         let (bindings, attributes) = match &desc.vertex_layout {
-            Some(layout) => (
-                vec![vk::VertexInputBindingDescription {
+            Some(layout) => {
+                let mut bindings = vec![vk::VertexInputBindingDescription {
                     binding: 0,
                     stride: layout.stride,
                     input_rate: vk::VertexInputRate::VERTEX,
-                }],
-                layout
-                    .attributes
-                    .iter()
-                    .map(|&(location, format, offset)| vk::VertexInputAttributeDescription {
+                }];
+                if layout.instance_stride > 0 {
+                    bindings.push(vk::VertexInputBindingDescription {
+                        binding: 1,
+                        stride: layout.instance_stride,
+                        input_rate: vk::VertexInputRate::INSTANCE,
+                    });
+                }
+                let per_vertex = layout.attributes.iter().map(|&a| (0, a));
+                let per_instance = layout.instance_attributes.iter().map(|&a| (1, a));
+                let attributes = per_vertex
+                    .chain(per_instance)
+                    .map(|(binding, (location, format, offset))| vk::VertexInputAttributeDescription {
                         location,
-                        binding: 0,
+                        binding,
                         format,
                         offset,
                     })
-                    .collect(),
-            ),
+                    .collect();
+                (bindings, attributes)
+            }
             None => (vec![], vec![]),
         };
         let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()

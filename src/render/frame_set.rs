@@ -24,7 +24,6 @@ pub(crate) fn layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
             (si::BINDING_IRRADIANCE, sampled, fragment),
             (si::BINDING_PREFILTERED, sampled, fragment),
             (si::BINDING_BRDF_LUT, sampled, fragment),
-            (si::BINDING_INSTANCES, storage, vk::ShaderStageFlags::VERTEX),
             // The whole table, for the depth pre-pass's alpha test.
             (si::BINDING_MATERIALS, storage, fragment),
             // The drawn material's row (its dynamic offset is bound per draw).
@@ -49,7 +48,6 @@ pub(crate) struct FrameSetData<'a> {
     pub ring: &'a Buffer,
     pub uniforms: (u64, u64),
     pub lights: (u64, u64),
-    pub instances: (u64, u64),
     pub materials: &'a Buffer,
     pub environment: &'a Environment,
     pub brdf: BrdfVariant,
@@ -69,7 +67,6 @@ pub(crate) struct FrameSetData<'a> {
 
 pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData<'_>) {
     let env = data.environment;
-    let ring = |binding, (offset, range)| DescriptorWrite::StorageBuffer { binding, buffer: data.ring, offset, range };
     let uniforms =
         |binding, (offset, range)| DescriptorWrite::UniformBuffer { binding, buffer: data.ring, offset, range };
     write_descriptors(
@@ -83,7 +80,6 @@ pub(crate) fn write(device: &Device, set: vk::DescriptorSet, data: &FrameSetData
                 range: data.uniforms.1,
             },
             uniforms(si::BINDING_LIGHTS, data.lights),
-            ring(si::BINDING_INSTANCES, data.instances),
             DescriptorWrite::StorageBuffer {
                 binding: si::BINDING_MATERIALS,
                 buffer: data.materials,

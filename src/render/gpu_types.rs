@@ -231,8 +231,9 @@ impl From<&Material> for GpuMaterial {
     }
 }
 
-/// `GpuInstance`: one drawn instance of the forward pass (std430: a mat3 is three 16-byte
-/// columns; the struct is padded to its 16-byte alignment).
+/// One drawn instance: what the geometry passes' vertex stages read per instance (vertex binding
+/// 1, `instance_attributes`; shaders/include/instance.glsl), so an instanced draw's
+/// firstInstance selects its run of records. The normal matrix's columns are 16 bytes apart.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct GpuInstance {
@@ -254,6 +255,19 @@ impl GpuInstance {
             _pad: [0; 3],
         }
     }
+}
+
+/// The vertex attributes of a `GpuInstance` record: (location, format, byte offset).
+pub(crate) fn instance_attributes() -> Vec<(u32, ash::vk::Format, u32)> {
+    use ash::vk::Format;
+    use std::mem::offset_of;
+    let model = offset_of!(GpuInstance, model) as u32;
+    let normal = offset_of!(GpuInstance, normal_matrix) as u32;
+    let columns = (0..4).map(|i| (si::LOCATION_INSTANCE_MODEL + i, Format::R32G32B32A32_SFLOAT, model + 16 * i));
+    let normal_columns =
+        (0..3).map(|i| (si::LOCATION_INSTANCE_NORMAL_MATRIX + i, Format::R32G32B32_SFLOAT, normal + 16 * i));
+    let material = (si::LOCATION_INSTANCE_MATERIAL, Format::R32_UINT, offset_of!(GpuInstance, material_index) as u32);
+    columns.chain(normal_columns).chain(std::iter::once(material)).collect()
 }
 
 /// Interleaved vertex (locations LOCATION_POSITION … LOCATION_COLOR).

@@ -356,7 +356,7 @@ impl Renderer {
         let ao_targets = targets.ambient_occlusion.as_ref().filter(|_| ssao);
         // The visible instances' records, written straight into the mapped ring.
         let record_size = std::mem::size_of::<GpuInstance>();
-        let (instance_offset, instance_size, destination) = slot.ring.reserve(plan.order.len().max(1) * record_size)?;
+        let (instance_offset, _, destination) = slot.ring.reserve(plan.order.len().max(1) * record_size)?;
         for (chunk, &i) in destination.chunks_exact_mut(record_size).zip(&plan.order) {
             let draw = &scene.draws[i];
             chunk.copy_from_slice(bytemuck::bytes_of(&GpuInstance::new(draw.transform, draw.material as u32)));
@@ -369,7 +369,6 @@ impl Renderer {
                 ring: &slot.ring.buffer,
                 uniforms: (uniform_offset, uniform_size),
                 lights: (light_offset, light_size),
-                instances: (instance_offset, instance_size),
                 materials: scene.material_table.buffer(),
                 environment: &self.environment,
                 brdf: settings.brdf,
@@ -400,7 +399,12 @@ impl Renderer {
         let key = shadows::content_key(layers, settings.shadow_size, scene, dirty, frame);
         let shadows_rendered = self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key)?;
         let targets = self.targets.as_ref().expect("frame targets were created above");
-        let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: target.extent };
+        let ctx = FrameCtx {
+            cmd,
+            descriptors: &slot.descriptors,
+            extent: target.extent,
+            instances: Some((slot.ring.buffer.raw(), instance_offset)),
+        };
         let mut ssao_computed = false;
         if let Some(ao) = targets.ambient_occlusion.as_ref().filter(|_| ssao) {
             let radius = frame_data::ssao_radius(settings, scene);

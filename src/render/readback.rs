@@ -50,7 +50,7 @@ impl Renderer {
 
         let (slot_index, cmd) = self.begin_slot()?;
         let slot = &mut self.slots[slot_index];
-        let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: output.image.extent() };
+        let ctx = FrameCtx { cmd, descriptors: &slot.descriptors, extent: output.image.extent(), instances: None };
         self.tonemap.record(&ctx, &source, &output.target(), op)?;
         self.submit_slot(slot_index, &[], &[])?;
         self.finish()?;

@@ -14,6 +14,9 @@ pub struct FrameCtx<'a> {
     pub cmd: vk::CommandBuffer,
     pub descriptors: &'a crate::gpu::descriptors::DescriptorPool,
     pub extent: vk::Extent2D,
+    /// Where the frame's instance records are (`GpuInstance`, read as vertex binding 1 by the
+    /// geometry passes), for passes that draw the scene.
+    pub instances: Option<(vk::Buffer, vk::DeviceSize)>,
 }
 
 /// Full-target viewport with negative height, so clip-space +Y is up (VK_KHR_maintenance1,

@@ -289,9 +289,12 @@ impl PbrForwardPass {
         // The ground goes after the opaque draws: transmissive objects see it, blended ones cover it.
         let opaque_end = plan.first_unopaque(scene).min(first_half);
         let attachments = Attachments { targets, shared_depth, clear, continued: split.is_some() };
+        let instances = ctx.instances.expect("a scene pass has the frame's instance records");
         // SAFETY: cmd is recording; every image, buffer and set referenced is alive until the
         // frame's submission completes (owners defer destruction past it).
         unsafe {
+            // The instance records stay bound through both halves (vertex binding 1).
+            device.raw.cmd_bind_vertex_buffers(cmd, 1, &[instances.0], &[instances.1]);
             attachments.begin(device, cmd, ctx.extent, false);
             if let Some(pipeline) = skybox_pipeline {
                 self.bind(cmd, pipeline, frame_set);

@@ -141,6 +141,8 @@ pub(crate) fn vertex_layout() -> VertexLayout {
             (si::LOCATION_UV1, vk::Format::R32G32_SFLOAT, offset_of!(Vertex, uv1) as u32),
             (si::LOCATION_COLOR, vk::Format::R32G32B32A32_SFLOAT, offset_of!(Vertex, color) as u32),
         ],
+        instance_stride: std::mem::size_of::<crate::render::gpu_types::GpuInstance>() as u32,
+        instance_attributes: crate::render::gpu_types::instance_attributes(),
     }
 }
 
@@ -149,10 +151,7 @@ impl ShadowPass {
         let storage = vk::DescriptorType::STORAGE_BUFFER;
         let set_layout = DescriptorSetLayout::new(
             device,
-            &[
-                (si::BINDING_INSTANCES, storage, vk::ShaderStageFlags::VERTEX),
-                (si::BINDING_MATERIALS, storage, vk::ShaderStageFlags::FRAGMENT),
-            ],
+            &[(si::BINDING_MATERIALS, storage, vk::ShaderStageFlags::FRAGMENT)],
             "shadow set layout",
         )?;
         let layout = PipelineLayout::new(
@@ -282,7 +281,7 @@ impl ShadowPass {
         // Every draw casts except transmissive ones (light passes through them).
         let casters: Vec<usize> = (0..scene.draws.len()).filter(|&i| !scene.draws[i].transmissive()).collect();
         let record_size = std::mem::size_of::<GpuInstance>();
-        let (offset, range, destination) = slot.ring.reserve(casters.len().max(1) * record_size)?;
+        let (offset, _, destination) = slot.ring.reserve(casters.len().max(1) * record_size)?;
         for (chunk, &i) in destination.chunks_exact_mut(record_size).zip(&casters) {
             let draw = &scene.draws[i];
             chunk.copy_from_slice(bytemuck::bytes_of(&GpuInstance::new(draw.transform, draw.material as u32)));
@@ -291,20 +290,12 @@ impl ShadowPass {
         write_descriptors(
             &self.device,
             set,
-            &[
-                DescriptorWrite::StorageBuffer {
-                    binding: si::BINDING_INSTANCES,
-                    buffer: &slot.ring.buffer,
-                    offset,
-                    range,
-                },
-                DescriptorWrite::StorageBuffer {
-                    binding: si::BINDING_MATERIALS,
-                    buffer: scene.material_table.buffer(),
-                    offset: 0,
-                    range: vk::WHOLE_SIZE,
-                },
-            ],
+            &[DescriptorWrite::StorageBuffer {
+                binding: si::BINDING_MATERIALS,
+                buffer: scene.material_table.buffer(),
+                offset: 0,
+                range: vk::WHOLE_SIZE,
+            }],
         );
         let opaque = self.pipeline(false)?;
         let alpha_tested = self.pipeline(true)?;
@@ -335,6 +326,8 @@ impl ShadowPass {
                 device.raw.cmd_begin_rendering(cmd, &rendering);
                 device.raw.cmd_set_viewport(cmd, 0, &[viewport]);
                 device.raw.cmd_set_scissor(cmd, 0, &[area]);
+                // The casters' instance records, read per instance (`record` is the first).
+                device.raw.cmd_bind_vertex_buffers(cmd, 1, &[slot.ring.buffer.raw()], &[offset]);
                 let mut bound = vk::Pipeline::null();
                 let (mut bound_material, mut bound_vertices) = (usize::MAX, vk::Buffer::null());
                 for (record, &i) in casters.iter().enumerate() {

@@ -52,6 +52,7 @@ impl PbrForwardPass {
         let opaque = self.prepass_pipeline(false)?;
         let masked = self.prepass_pipeline(true)?;
         let (device, cmd) = (&self.device, ctx.cmd);
+        let instances = ctx.instances.expect("a scene pass has the frame's instance records");
         image_barriers(device, cmd, &[ImageBarrier::new(depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT)]);
         let attachment = vk::RenderingAttachmentInfo::default()
             .image_view(depth.view())
@@ -71,6 +72,7 @@ impl PbrForwardPass {
             device.raw.cmd_begin_rendering(cmd, &rendering);
             device.raw.cmd_set_viewport(cmd, 0, &[flipped_viewport(ctx.extent)]);
             device.raw.cmd_set_scissor(cmd, 0, &[full_scissor(ctx.extent)]);
+            device.raw.cmd_bind_vertex_buffers(cmd, 1, &[instances.0], &[instances.1]);
             self.draw_batches(cmd, scene, plan, &plan.batches[..opaque_end], pick, frame_set);
             device.raw.cmd_end_rendering(cmd);
         }

@@ -10,7 +10,7 @@ use ash::vk;
 use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
 use crate::gpu::{Device, Result};
 use crate::render::frame_targets::{DEPTH_FORMAT, HDR_FORMAT};
-use crate::render::gpu_types::Vertex;
+use crate::render::gpu_types::{instance_attributes, GpuInstance, Vertex};
 use crate::render::material_variant::MaterialVariant;
 use crate::render::shaders;
 use crate::settings::BrdfVariant;
@@ -51,6 +51,8 @@ fn vertex_layout() -> VertexLayout {
             (si::LOCATION_UV1, vk::Format::R32G32_SFLOAT, offset_of!(Vertex, uv1) as u32),
             (si::LOCATION_COLOR, vk::Format::R32G32B32A32_SFLOAT, offset_of!(Vertex, color) as u32),
         ],
+        instance_stride: std::mem::size_of::<GpuInstance>() as u32,
+        instance_attributes: instance_attributes(),
     }
 }
 

@@ -11,6 +11,7 @@ mod images;
 mod material_extensions;
 mod materials;
 mod mesh;
+mod meshes;
 mod nodes;
 pub mod spec_gloss;
 mod untargeted_channels;
@@ -138,7 +139,21 @@ fn build(container: &container::Container) -> Result<Import, String> {
         }
     }
 
-    let decoded = images::decode_all(container, &mut warnings);
+    // The meshes (tangents the longest part) are built while the images decode: all they need
+    // of the materials is which UV set a normal map reads, known before its image is. The
+    // decoders keep both cores busy only until the last images, and a core idles at the end.
+    let variant_names = variant_names(document);
+    let (decoded, image_warnings, built) = std::thread::scope(|scope| {
+        let decoding = scope.spawn(|| {
+            let mut image_warnings = Vec::new();
+            let decoded = images::decode_all(container, &mut image_warnings);
+            (decoded, image_warnings)
+        });
+        let built = meshes::import(document, &container.buffers, &variant_names);
+        let (decoded, image_warnings) = decoding.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (decoded, image_warnings, built)
+    });
+    warnings.extend(image_warnings);
     let image_ok: Vec<bool> = decoded.iter().map(Option::is_some).collect();
     let mut scene = Scene::default();
     let texture_map = materials::textures(document, &image_ok, &mut scene.textures, &mut warnings);
@@ -160,40 +175,15 @@ fn build(container: &container::Container) -> Result<Import, String> {
         }
         scene.materials.push(material);
     }
-    let default_material = scene.materials.len();
     scene.materials.push(Material::default());
 
-    scene.variants.names = variant_names(document);
-    let mut mesh_primitives = Vec::new();
-    for gltf_mesh in document.meshes() {
-        let mut primitives = Vec::new();
-        for (p, primitive) in gltf_mesh.primitives().enumerate() {
-            report.primitives += 1;
-            let material = primitive.material().index().unwrap_or(default_material);
-            let mappings =
-                variant_mappings(&primitive, &scene.variants.names, document.materials().count(), &mut warnings);
-            // Tangents are generated for any normal map (the coat's included) of any material the
-            // primitive may be drawn with, its variants' too, and for anisotropy, whose direction
-            // lives in the tangent frame (through the normal map's UV set, else its own).
-            let normal_uv = std::iter::once(material).chain(mappings.iter().map(|&(_, m)| m)).find_map(|m| {
-                let used = &scene.materials[m];
-                let anisotropy = used.anisotropy.map(|a| a.texture.map_or(0, |t| t.tex_coord));
-                used.normal_texture
-                    .or(used.clearcoat.and_then(|c| c.normal_texture))
-                    .map(|t| t.tex_coord)
-                    .or(anisotropy)
-            });
-            let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
-            if let Some(mesh) =
-                mesh::primitive(&primitive, &container.buffers, normal_uv, &mut warnings).map_err(context)?
-            {
-                scene.meshes.push(mesh);
-                primitives.push((scene.meshes.len() - 1, material));
-                scene.variants.by_mesh.push(super::variants::MeshVariants { default: material, mappings });
-            }
-        }
-        mesh_primitives.push(primitives);
-    }
+    scene.variants.names = variant_names;
+    let built = built?;
+    warnings.extend(built.warnings);
+    report.primitives = built.primitives;
+    scene.meshes = built.meshes;
+    scene.variants.by_mesh = built.variants;
+    let mesh_primitives = built.by_gltf_mesh;
 
     let gltf_scene = document.default_scene().or_else(|| document.scenes().next());
     let mut cameras = Vec::new();
@@ -240,7 +230,7 @@ fn variant_names(document: &gltf::Document) -> Vec<String> {
 
 /// A primitive's (variant, material) mappings; entries naming a missing variant or material
 /// are dropped with a warning.
-fn variant_mappings(
+pub(super) fn variant_mappings(
     primitive: &gltf::Primitive<'_>,
     names: &[String],
     materials: usize,

@@ -3,7 +3,8 @@
 // split-sum assumption n = v = r (Karis 2013), each texel is Σ L(l)·(n·l) / Σ (n·l) over
 // GGX-importance-sampled half vectors, each sample read from the mip level matching its pdf
 // (pdf(l) = D(h)·(n·h) / (4 v·h) = D/4 here) — Colbert & Křivánek's mip-filtered sampling, so a
-// sun-like source spreads smoothly instead of producing fireflies.
+// sun-like source spreads smoothly instead of producing fireflies. The sampler takes the
+// nearest level (render/ibl/prefilter.rs: a sample's level is the same for every texel).
 //
 // Levels from PREFILTER_QUADRATURE_ROUGHNESS up are integrated by prefilter_quadrature.comp.
 

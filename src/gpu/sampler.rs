@@ -40,6 +40,11 @@ impl SamplerDesc {
         Self { mag_filter: vk::Filter::LINEAR, min_filter: vk::Filter::LINEAR, ..Self::nearest_clamp() }
     }
 
+    /// Bilinear within the mip level nearest the LOD, clamped.
+    pub fn nearest_level_clamp() -> Self {
+        Self { mipmap_mode: Some(vk::SamplerMipmapMode::NEAREST), ..Self::linear_clamp() }
+    }
+
     /// Trilinear across mip levels, clamped.
     pub fn trilinear_clamp() -> Self {
         Self { mipmap_mode: Some(vk::SamplerMipmapMode::LINEAR), ..Self::linear_clamp() }

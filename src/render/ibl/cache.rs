@@ -14,7 +14,7 @@ use crate::scene::ktx2::{fnv1a, Ktx2Image, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FOR
 use crate::shader_interface as si;
 
 /// Bumped whenever a bake shader or its parameters change meaning.
-const BAKE_VERSION: u32 = 3;
+const BAKE_VERSION: u32 = 4;
 const CHECKSUM_KEY: &str = "glint.checksum";
 
 /// The cache key of an environment's baked set.

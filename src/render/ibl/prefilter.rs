@@ -14,7 +14,7 @@ use super::quadrature_table::QuadratureTable;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::command::submit_and_wait;
 use crate::gpu::image::ImageView;
-use crate::gpu::{Device, Image, ImageDesc, Result};
+use crate::gpu::{Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::shaders;
 use crate::shader_interface as si;
 
@@ -62,6 +62,11 @@ fn bake(device: &Arc<Device>, environment: &Image, final_access: Access, lobe: L
     let source_size = if lobe == Lobe::Charlie { si::SHEEN_SOURCE_SIZE } else { si::IRRADIANCE_SOURCE_SIZE };
     let table = QuadratureTable::new(device, source_size)?;
     let sampler = cube_sampler(device)?;
+    // The sampled levels read the source level nearest each sample's footprint: a sample's
+    // level depends on its pdf alone, the same for every texel, so blending two levels
+    // (trilinear) only blurred every texel alike at twice the texel reads. Against the f64
+    // quadrature the error stayed where it was (lightroom, roughness 0.125: RMS 4.9 → 4.3 %).
+    let nearest_level = Sampler::new(device, SamplerDesc::nearest_level_clamp(), "environment cube, nearest level")?;
     let pool = bake_pool(device, levels + 1)?;
     submit_and_wait(device, "prefilter bake", |cmd| {
         table.record(device, cmd, &pool, environment, &sampler)?;
@@ -82,7 +87,7 @@ fn bake(device: &Arc<Device>, environment: &Image, final_access: Access, lobe: L
             let destination = &views[level as usize];
             match &sampled {
                 Some(sampled) if roughness < si::PREFILTER_QUADRATURE_ROUGHNESS => {
-                    let io = BakeIo { source: BakeSource::Image(environment), sampler: &sampler, destination };
+                    let io = BakeIo { source: BakeSource::Image(environment), sampler: &nearest_level, destination };
                     sampled.record(cmd, &pool, io, constants, groups)?;
                 }
                 _ => quadrature.record(cmd, &pool, table.io(destination), constants, groups)?,

@@ -18,14 +18,26 @@ fn created(device: &glint::gpu::Device, f: impl FnOnce()) -> u64 {
     device.pipelines_created() - before
 }
 
-#[test]
-fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
-    let Some(device) = common::gpu() else { return };
+/// AlphaBlendModeTest framed, under one directional light, at one sample per pixel.
+struct Frame {
+    cpu: glint::Scene,
+    camera: Camera,
+    lights: Vec<Light>,
+    settings: FrameSettings,
+}
+
+fn frame() -> Frame {
     let path = common::assets().join("models/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
     let cpu = glint::scene::gltf::load(&path).expect("AlphaBlendModeTest").scene;
     let camera = Camera::framing(&cpu.bounds(), 0.0, 90.0, 45f32.to_radians(), 1.0);
     let lights = vec![Light::directional(glam::Vec3::new(-0.3, -0.6, -1.0), glam::Vec3::ONE, 3.0)];
-    let settings = FrameSettings { msaa: 1, ..Default::default() };
+    Frame { cpu, camera, lights, settings: FrameSettings { msaa: 1, ..Default::default() } }
+}
+
+#[test]
+fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
+    let Some(device) = common::gpu() else { return };
+    let Frame { cpu, camera, lights, settings } = frame();
     let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
     let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
 
@@ -68,11 +80,7 @@ fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
 #[test]
 fn a_plan_from_the_scene_before_its_upload_covers_the_frame() {
     let Some(device) = common::gpu() else { return };
-    let path = common::assets().join("models/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
-    let cpu = glint::scene::gltf::load(&path).expect("AlphaBlendModeTest").scene;
-    let camera = Camera::framing(&cpu.bounds(), 0.0, 90.0, 45f32.to_radians(), 1.0);
-    let lights = vec![Light::directional(glam::Vec3::new(-0.3, -0.6, -1.0), glam::Vec3::ONE, 3.0)];
-    let settings = FrameSettings { msaa: 1, ..Default::default() };
+    let Frame { cpu, camera, lights, settings } = frame();
     let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
     let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
 

@@ -523,3 +523,39 @@ fn normal_and_occlusion_textures_keep_their_texture_transforms() {
     let plain = by_name("NormalSampleMat").normal_texture.expect("a texture");
     assert_eq!((plain.tex_coord, plain.transform), (0, glint::scene::UvTransform::default()));
 }
+
+#[test]
+fn a_normal_map_whose_image_fails_to_decode_generates_no_tangents() {
+    // The meshes are built while the images decode, for the materials as if every image
+    // decoded; a primitive whose normal map then has no image is built again without tangents.
+    let with_image = |image_uri: &str| {
+        String::from_utf8(tiny_with_material(""))
+            .unwrap()
+            .replace(
+                r#""materials": [{"name": "varnish", "extensions": {}}],"#,
+                &format!(
+                    r#""materials": [{{"name": "varnish", "normalTexture": {{"index": 0}}}}],
+  "textures": [{{"source": 0}}],
+  "images": [{{"uri": "{image_uri}"}}],"#
+                ),
+            )
+            .into_bytes()
+    };
+    let png = {
+        let mut bytes = Vec::new();
+        let flat = image::RgbaImage::from_pixel(2, 2, image::Rgba([128, 128, 255, 255]));
+        flat.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png).expect("encode");
+        use base64::Engine as _;
+        format!("data:image/png;base64,{}", base64::engine::general_purpose::STANDARD.encode(&bytes))
+    };
+    let good = load_slice(&with_image(&png), None, Path::new("good.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    assert!(good.scene.materials[0].normal_texture.is_some(), "the decoded normal map is read");
+    assert_eq!(good.scene.meshes[0].tangents.len(), good.scene.meshes[0].positions.len(), "tangents were generated");
+
+    let broken = with_image("data:image/png;base64,AAAAAAAA");
+    let import = load_slice(&broken, None, Path::new("broken.gltf")).unwrap_or_else(|e| panic!("{e}"));
+    assert!(import.report.warnings.iter().any(|w| w.contains("image")), "{:?}", import.report.warnings);
+    assert!(import.scene.materials[0].normal_texture.is_none(), "a normal map without an image is read");
+    assert!(import.scene.meshes[0].tangents.is_empty(), "tangents were generated for a normal map without an image");
+    assert_eq!(import.scene.meshes[0].positions.len(), 3, "the mesh was unindexed for tangents");
+}

@@ -1,11 +1,11 @@
 #ifndef INSTANCE_GLSL
 #define INSTANCE_GLSL
 
-// The draw's instance record (GpuInstance in types.glsl and render/gpu_types.rs) as per-instance
-// vertex attributes: vertex binding 1 reads the records where the frame wrote them, indexed by
-// gl_InstanceIndex (firstInstance + i). llvmpipe loads a storage buffer one lane at a time with
-// a bounds check per lane and component; its vertex fetch gathers attributes in one pass, which
-// took DamagedHelmet's geometry cost per pass from ~16 to ~7 ms.
+// The draw's instance record (render/gpu_types.rs GpuInstance, instance_attributes) as
+// per-instance vertex attributes: vertex binding 1 reads the records where the frame wrote them,
+// indexed by gl_InstanceIndex (firstInstance + i). llvmpipe loads a storage buffer one lane at a
+// time with a bounds check per lane and component; its vertex fetch gathers attributes in one
+// pass (DamagedHelmet at 64×36, where the geometry is all a frame costs: 16 → 8 ms).
 
 #include "common.glsl"
 

@@ -27,8 +27,8 @@ pub struct Stats {
     /// Pixels the scene covers (`bench`): the frame drawn once more with no background.
     pub covered_pixels: Option<u64>,
     /// Pipeline creation up to the stats line, summed over the pipelines (part of
-    /// `first_frame_ms`; pipelines created side by side on several cores add up to more than
-    /// the wall time they took).
+    /// `first_frame_ms`, the first frame's forward pipelines while the scene uploads; pipelines
+    /// created side by side on several cores add up to more than the wall time they took).
     pub pipelines_ms: f64,
     /// `render`: reading the image back from the device, and encoding and writing the file.
     pub readback_ms: Option<f64>,

@@ -7,7 +7,7 @@
 //! runs.
 
 use std::borrow::Cow;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use super::mipmaps::MipGenerator;
@@ -15,6 +15,10 @@ use super::textures::{upload_image, SceneImages};
 use crate::gpu::{Device, Image, Result};
 use crate::scene::texture::ImageData;
 use crate::scene::Image as SceneImage;
+
+/// At most this many images upload at once: each holds a staging copy (and a packed one) of its
+/// texels, and the device's one queue runs their copies and mips one after another anyway.
+const MAX_WORKERS: usize = 4;
 
 /// The GPU copies one scene image needs: (sRGB, channels read) for each.
 pub(crate) struct ImageJob {
@@ -52,9 +56,13 @@ pub(crate) fn upload_images(
             .collect(),
     };
     let next = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
     let work = || -> Result<Vec<(usize, Vec<Uploaded>)>> {
         let mut done = Vec::new();
         loop {
+            if failed.load(Ordering::Relaxed) {
+                return Ok(done); // another worker's error ends the upload
+            }
             let index = next.fetch_add(1, Ordering::Relaxed);
             let Some(job) = jobs.get(index) else { return Ok(done) };
             let source = sources[index].lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take();
@@ -63,12 +71,14 @@ pub(crate) fn upload_images(
                 .copies
                 .iter()
                 .map(|&(srgb, channels)| upload_image(device, &source, srgb, channels, mipgen))
-                .collect::<Result<Vec<_>>>()?;
+                .collect::<Result<Vec<_>>>()
+                .inspect_err(|_| failed.store(true, Ordering::Relaxed))?;
             drop(source);
             done.push((index, copies));
         }
     };
-    let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(jobs.len());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let workers = cores.min(MAX_WORKERS).min(jobs.len());
     let finished = if workers <= 1 {
         vec![work()]
     } else {

@@ -71,10 +71,12 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// World-space bounds of every instance.
+    /// World-space bounds of every instance (an instance naming no mesh adds nothing, as its
+    /// upload skips it).
     pub fn bounds(&self) -> Aabb {
-        self.instances.iter().fold(Aabb::EMPTY, |b, instance| {
-            b.union(&self.meshes[instance.mesh].bounds().transformed(&instance.transform))
+        self.instances.iter().fold(Aabb::EMPTY, |b, instance| match self.meshes.get(instance.mesh) {
+            Some(mesh) => b.union(&mesh.bounds().transformed(&instance.transform)),
+            None => b,
         })
     }
 

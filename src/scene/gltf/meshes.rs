@@ -13,9 +13,51 @@ pub(super) struct Meshes {
     pub variants: Vec<MeshVariants>,
     /// Per glTF mesh: (mesh index, material index) of each primitive kept.
     pub by_gltf_mesh: Vec<Vec<(usize, usize)>>,
+    /// Per mesh: its (glTF mesh, primitive) indices and the UV set its tangents follow.
+    pub sources: Vec<(usize, usize, Option<u32>)>,
     /// Primitives in the file, kept or not.
     pub primitives: usize,
     pub warnings: Vec<String>,
+}
+
+/// The UV set a primitive's tangents follow, if it needs them: tangents are generated for any
+/// normal map (the coat's included) of any material the primitive may be drawn with (`material`
+/// and its variants' `mappings`), and for anisotropy, whose direction lives in the tangent
+/// frame (through the normal map's UV set, else its own).
+pub(super) fn tangent_uv_set(materials: &[Material], material: usize, mappings: &[(usize, usize)]) -> Option<u32> {
+    std::iter::once(material).chain(mappings.iter().map(|&(_, m)| m)).find_map(|m| {
+        let used = materials.get(m)?;
+        let anisotropy = used.anisotropy.map(|a| a.texture.map_or(0, |t| t.tex_coord));
+        used.normal_texture.or(used.clearcoat.and_then(|c| c.normal_texture)).map(|t| t.tex_coord).or(anisotropy)
+    })
+}
+
+/// Builds again, with the tangents `materials` ask for, the meshes built for others (where a
+/// normal map's image failed to decode, its material reads no normal map after all).
+pub(super) fn follow_materials(
+    built: &mut Meshes,
+    document: &gltf::Document,
+    buffers: &[Vec<u8>],
+    materials: &[Material],
+    warnings: &mut Vec<String>,
+) -> Result<(), String> {
+    for (k, &(mesh_index, p, built_for)) in built.sources.iter().enumerate() {
+        let wanted = tangent_uv_set(materials, built.variants[k].default, &built.variants[k].mappings);
+        if wanted == built_for {
+            continue;
+        }
+        let primitive = document.meshes().nth(mesh_index).and_then(|m| m.primitives().nth(p));
+        let context = |e: String| format!("mesh {mesh_index} primitive {p}: {e}");
+        if let Some(mesh) = primitive
+            .map(|primitive| mesh::primitive(&primitive, buffers, wanted, warnings))
+            .transpose()
+            .map_err(context)?
+            .flatten()
+        {
+            built.meshes[k] = mesh;
+        }
+    }
+    Ok(())
 }
 
 /// Builds every primitive; an error names the mesh and primitive that stopped the import.
@@ -39,6 +81,7 @@ pub(super) fn import(
         meshes: Vec::new(),
         variants: Vec::new(),
         by_gltf_mesh: Vec::new(),
+        sources: Vec::new(),
         primitives: 0,
         warnings: Vec::new(),
     };
@@ -49,22 +92,13 @@ pub(super) fn import(
             let material = primitive.material().index().unwrap_or(default_material);
             let mappings =
                 variant_mappings(&primitive, variant_names, document.materials().count(), &mut built.warnings);
-            // Tangents are generated for any normal map (the coat's included) of any material the
-            // primitive may be drawn with, its variants' too, and for anisotropy, whose direction
-            // lives in the tangent frame (through the normal map's UV set, else its own).
-            let normal_uv = std::iter::once(material).chain(mappings.iter().map(|&(_, m)| m)).find_map(|m| {
-                let used = &materials[m];
-                let anisotropy = used.anisotropy.map(|a| a.texture.map_or(0, |t| t.tex_coord));
-                used.normal_texture
-                    .or(used.clearcoat.and_then(|c| c.normal_texture))
-                    .map(|t| t.tex_coord)
-                    .or(anisotropy)
-            });
+            let normal_uv = tangent_uv_set(&materials, material, &mappings);
             let context = |e: String| format!("mesh {} primitive {p}: {e}", gltf_mesh.index());
             if let Some(mesh) = mesh::primitive(&primitive, buffers, normal_uv, &mut built.warnings).map_err(context)? {
                 built.meshes.push(mesh);
                 primitives.push((built.meshes.len() - 1, material));
                 built.variants.push(MeshVariants { default: material, mappings });
+                built.sources.push((gltf_mesh.index(), p, normal_uv));
             }
         }
         built.by_gltf_mesh.push(primitives);

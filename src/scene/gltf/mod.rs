@@ -178,8 +178,9 @@ fn build(container: &container::Container) -> Result<Import, String> {
     scene.materials.push(Material::default());
 
     scene.variants.names = variant_names;
-    let built = built?;
-    warnings.extend(built.warnings);
+    let mut built = built?;
+    warnings.append(&mut built.warnings);
+    meshes::follow_materials(&mut built, document, &container.buffers, &scene.materials, &mut warnings)?;
     report.primitives = built.primitives;
     scene.meshes = built.meshes;
     scene.variants.by_mesh = built.variants;

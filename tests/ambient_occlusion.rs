@@ -141,7 +141,7 @@ fn save_side_by_side(file: &str, gpu: &[f64], oracle: &[Option<OccludedPixel>], 
 
 #[test]
 fn gtao_matches_ray_cast_visibility_at_a_wall_and_around_a_box() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let objects = floor_wall_and_box();
     let scene = gpu_scene(&objects);
@@ -197,7 +197,7 @@ fn gtao_matches_ray_cast_visibility_at_a_wall_and_around_a_box() {
 
 #[test]
 fn an_open_plane_stays_unoccluded_from_grazing_to_steep_views() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let objects =
         vec![Object { shape: Shape::Tile { center: DVec3::ZERO, half: 4.0, checker: None }, material: grey("floor") }];
@@ -230,7 +230,7 @@ fn an_open_plane_stays_unoccluded_from_grazing_to_steep_views() {
 
 #[test]
 fn occlusion_dims_the_environment_light_by_its_visibility_and_leaves_lights_alone() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let objects = floor_wall_and_box();
     let scene = gpu_scene(&objects);
@@ -271,7 +271,7 @@ fn occlusion_dims_the_environment_light_by_its_visibility_and_leaves_lights_alon
 
 #[test]
 fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let environment = renderer.bake_environment(&EnvironmentImage::uniform(64, 32, Vec3::ONE)).expect("bake");
     renderer.set_environment(Some(std::sync::Arc::new(environment)));
@@ -294,7 +294,7 @@ fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
 
 #[test]
 fn scenes_whose_draws_look_alike_do_not_share_shadow_maps_or_occlusion() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let environment = EnvironmentImage::uniform(64, 32, Vec3::ONE);
     // One cuboid each, mesh 0 with material 0 at the identity: only the vertices differ.
     let scene_of = |max_y: f64| {

@@ -171,9 +171,7 @@ fn rgb(path: &Path) -> Vec<u8> {
 #[test]
 fn render_time_poses_the_node_exactly() {
     let assets = common::assets();
-    if common::gpu().is_none() {
-        return;
-    }
+    common::gpu();
     let source_dir = std::fs::canonicalize(assets.join("models/AnimatedCube/glTF")).unwrap();
     let dir = common::artefact_dir("animation-pose");
     // AnimatedCube: LINEAR rotation keys q0 = (0, 0, 0, 1) at t = 0 and q1 = (0, 1, 0, −4.4e-8)
@@ -348,9 +346,7 @@ fn imported_morph_weight_channels_match_appendix_c() {
 
 #[test]
 fn render_time_plays_morph_weights_like_a_copy_with_the_weights_written_in() {
-    if common::gpu().is_none() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("animation-morph");
     let (bytes, samplers) = common::fixtures::morph_box_gltf(None);
     let animated = dir.join("morph-box.gltf");

@@ -36,7 +36,7 @@ fn oracle_resolution_is_fine_enough() {
 
 #[test]
 fn lut_matches_oracle_over_the_whole_table() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let n = BRDF_LUT_SIZE as usize;
     for variant in [BrdfVariant::Khronos, BrdfVariant::Seed] {
         let start = std::time::Instant::now();

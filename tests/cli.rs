@@ -14,11 +14,6 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// Whether a GPU is there for runs that render (same skip rule as common::gpu).
-fn have_gpu() -> bool {
-    common::gpu().is_some()
-}
-
 #[track_caller]
 fn assert_one_sentence_error(args: &[&str], expect_in_message: &str) {
     let out = glint(args);
@@ -112,9 +107,7 @@ fn help_documents_every_option() {
 
 #[test]
 fn demo_renders_are_bit_identical() {
-    if !have_gpu() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("cli-determinism");
     let (a, b) = (dir.join("a.png"), dir.join("b.png"));
     for path in [&a, &b] {
@@ -131,9 +124,7 @@ fn demo_renders_are_bit_identical() {
 
 #[test]
 fn exr_holds_linear_radiance_times_exposure() {
-    if !have_gpu() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("cli-exr");
     let path = dir.join("demo.exr");
     let out = glint(&[
@@ -166,9 +157,7 @@ fn exr_holds_linear_radiance_times_exposure() {
 
 #[test]
 fn transparent_background_gives_coverage_alpha() {
-    if !have_gpu() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("cli-alpha");
     let path = dir.join("alpha.png");
     let out = glint(&["render", "-o", path.to_str().unwrap(), "--size", "320x180", "--background", "transparent"]);
@@ -182,9 +171,7 @@ fn transparent_background_gives_coverage_alpha() {
 
 #[test]
 fn stats_prints_one_json_line() {
-    if !have_gpu() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("cli-stats");
     let path = dir.join("s.png");
     let out = glint(&["render", "-o", path.to_str().unwrap(), "--size", "160x90", "--frames", "3", "--stats"]);
@@ -261,9 +248,7 @@ fn info_counts_and_lists_material_extensions() {
 #[test]
 fn bake_writes_readable_ktx2_files() {
     assert_one_sentence_error(&["bake", "no-such-panorama.hdr"], "no-such-panorama.hdr");
-    if !have_gpu() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("cli-bake");
     let out = glint(&["bake", "sky", "-o", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
@@ -283,9 +268,7 @@ fn bake_writes_readable_ktx2_files() {
 
 #[test]
 fn negative_coordinates_as_separate_arguments_render_like_the_equals_form() {
-    if !have_gpu() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("cli-negative");
     let (spaced, joined) = (dir.join("spaced.png"), dir.join("joined.png"));
     let common_args = ["--size", "96x64", "--env", "none", "--msaa", "1"];

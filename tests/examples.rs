@@ -14,9 +14,7 @@ use glint::{FrameView, OffscreenTarget, Renderer};
 
 #[test]
 fn headless_example_writes_the_model() {
-    if common::gpu().is_none() {
-        return;
-    }
+    common::gpu();
     let dir = common::artefact_dir("example-headless");
     let out = dir.join("box.png");
     let model = common::assets().join("models/BoxTextured/glTF-Binary/BoxTextured.glb");
@@ -33,7 +31,7 @@ fn headless_example_writes_the_model() {
 
 #[test]
 fn embed_example_draws_the_engines_pass_over_glints_frame() {
-    let Some(own) = common::gpu() else { return };
+    let own = common::gpu();
     let (camera, lights, settings) = embed::demo_view();
     let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
     // Reference: Glint on its own device, submitting itself.
@@ -62,7 +60,7 @@ mod dynamic;
 
 #[test]
 fn dynamic_example_frames_equal_a_scene_uploaded_with_the_final_transforms() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let report = dynamic::run(&device, 3000, 12).expect("the example runs");
     println!(
         "3000 objects: update {:.3} ms, frame {:.1} ms; {} draw calls, {} drawn, {} culled",

@@ -44,8 +44,8 @@ fn render_demo(device: &std::sync::Arc<Device>) -> Vec<u8> {
 
 #[test]
 fn glint_renders_on_the_callers_device_and_leaves_it_alive() {
-    // Glint's own device first: the reference image (and the skip rule when there is no GPU).
-    let Some(own) = common::gpu() else { return };
+    // Glint's own device first: the reference image.
+    let own = common::gpu();
     let expected = render_demo(&own);
     drop(own);
     let lit = expected.chunks_exact(4).filter(|p| p[3] == 255 && p[..3].iter().any(|&c| c > 20)).count();

@@ -31,7 +31,7 @@ fn model_files(assets: &Path) -> Vec<PathBuf> {
 #[test]
 fn every_sample_model_renders_validation_clean() {
     let assets = common::assets();
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 96, 96).expect("target");
     let files = model_files(&assets);
@@ -243,7 +243,7 @@ fn lights_keep_khr_units() {
 fn mirrored_node_stays_visible() {
     // A single-sided triangle facing the camera, under a node with scale (−1, 1, 1): the
     // negative determinant reverses the winding (glTF 2.0 §3.7.4), so it must still be drawn.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let text = String::from_utf8(tiny_gltf()).unwrap().replace(
         r#"{"mesh": 0, "rotation": [0, 0, 0.7071068, 0.7071068], "scale": [2, 2, 2]}"#,
         r#"{"mesh": 0, "scale": [-1, 1, 1]}"#,

@@ -220,7 +220,7 @@ fn check(renderer: &mut Renderer, case: &Case, golden: &Path) -> Verdict {
 
 #[test]
 fn sample_models_match_goldens() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     // The environment `glint render` lights with by default, through the same bake cache.
     let cache = common::artefact_dir("golden-cache-home").join("glint");
@@ -255,7 +255,7 @@ fn assert_render_matches_passes_a_match_and_panics_over_the_threshold() {
     if std::env::var("GLINT_BLESS").as_deref() == Ok("1") {
         return;
     }
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let box_case = CASES.iter().find(|c| c.name == "box_textured_glb").expect("case");
     let import = glint::scene::gltf::load(&common::assets().join("models").join(box_case.file)).expect("load");

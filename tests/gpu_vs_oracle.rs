@@ -24,7 +24,7 @@ fn materials() -> Vec<(&'static str, Material)> {
 
 #[test]
 fn forward_pass_matches_analytic_sphere() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
     let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
@@ -79,7 +79,7 @@ fn many_lights_match_the_oracle() {
     // 256 coloured point, spot and directional lights around the sphere, the kinds interleaved:
     // the light buffer (sorted by kind for the shader's loop per kind), the loops and the range
     // window at scale.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
     let camera = Camera::look_at(Vec3::new(0.0, 0.5, 3.2), Vec3::ZERO, 45f32.to_radians());

@@ -13,7 +13,7 @@ fn the_ground_contact_shadow_lies_straight_under_the_objects_and_is_transparent_
     // A sphere floating over the floor level a cube stands on: the ground (at the bounds'
     // bottom, y = 0) must be dark (alpha = strength) where a vertical ray up meets an object,
     // clear (alpha ≈ 0) elsewhere, and the background fully transparent.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let objects = vec![
         Object {
@@ -82,7 +82,7 @@ fn the_ground_contact_shadow_lies_straight_under_the_objects_and_is_transparent_
 
 #[test]
 fn shadow_maps_render_again_only_when_what_they_show_changes() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 64, 64).expect("target");
     let mut scene = renderer.upload(&gpu_scene(&ground_and_ball())).expect("upload");
@@ -114,7 +114,7 @@ fn shadow_maps_render_again_only_when_what_they_show_changes() {
 fn the_ground_shadow_follows_the_pose() {
     // The Fox walking: its ground shadow after moving from one pose to another is the shadow a
     // fresh renderer draws for that pose directly, and differs from the first pose's.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let fox = glint::scene::gltf::load(&common::assets().join("models/Fox/glTF-Binary/Fox.glb")).expect("Fox").scene;
     let walk = fox.animations.iter().position(|a| a.name == "Walk").expect("a Walk clip");
     let camera = Camera::look_at(Vec3::new(60.0, 80.0, 220.0), Vec3::new(0.0, 30.0, 0.0), 40f32.to_radians());

@@ -36,7 +36,7 @@ fn texels(bytes: &[u8]) -> Vec<[f32; 3]> {
 
 #[test]
 fn environment_cube_matches_the_panorama() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let env = EnvironmentImage::studio(512);
     let size = 64;
     let cube = bake_environment_cube(&device, &env, size, Access::FRAGMENT_SAMPLED).expect("bake");
@@ -105,7 +105,7 @@ fn environment_cube_matches_the_panorama() {
 fn irradiance_of_a_bright_upper_hemisphere_is_analytic() {
     // L = 1 above the horizon, 0 below: E(n)/π = (1 + n_y)/2 for a unit normal — 1 facing up,
     // 0 facing down, 0.5 at the horizon (the cosine lobe is cut in half).
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     use glint::render::ibl::irradiance::bake_irradiance;
     let env = EnvironmentImage::from_fn(512, 256, |d| if d.y > 0.0 { Vec3::ONE } else { Vec3::ZERO });
     let cube = bake_environment_cube(&device, &env, 128, Access::COMPUTE_SAMPLED).expect("cube");
@@ -147,7 +147,7 @@ fn irradiance_of_a_bright_upper_hemisphere_is_analytic() {
 
 #[test]
 fn prefiltered_cube_preserves_a_uniform_environment_and_mirrors_at_roughness_zero() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     use glint::render::ibl::prefilter::bake_prefiltered;
     // Uniform radiance 0.75: every roughness level must return it (weights normalise).
     let uniform = EnvironmentImage::uniform(256, 128, Vec3::splat(0.75));
@@ -214,7 +214,7 @@ fn cube_texel(d: Vec3, size: u32) -> (u32, u32, u32) {
 fn prefiltered_levels_match_a_brute_force_ggx_convolution() {
     // CPU reference: for n = v = r, the prefilter is ∫ L(l)·D(h)·(n·l) dω / ∫ D(h)·(n·l) dω,
     // summed over every texel of the panorama with its solid angle (no sampling at all).
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     use glint::reference::brdf::D_GGX;
     use glint::render::ibl::prefilter::bake_prefiltered;
     let env = EnvironmentImage::studio(256);
@@ -298,7 +298,7 @@ fn weighted_mean(
 /// these 6–10 % wrong.
 #[test]
 fn irradiance_and_rough_prefilter_levels_match_f64_quadratures_of_the_panorama() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let indoor = EnvironmentImage::load(&common::assets().join("environments/lightroom_14b.hdr")).expect("panorama");
     check_irradiance_and_rough_prefilter(&device, "lightroom_14b", &indoor);
     check_irradiance_and_rough_prefilter(&device, "studio", &EnvironmentImage::studio(1024));

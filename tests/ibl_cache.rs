@@ -11,7 +11,7 @@ use glint::Environment;
 
 #[test]
 fn second_run_reads_the_cache_and_corruption_forces_a_rebake() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("ibl-cache");
     let _ = std::fs::remove_dir_all(&dir);
     let image = EnvironmentImage::studio(256);

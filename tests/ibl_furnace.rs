@@ -15,7 +15,7 @@ const SIZE: u32 = 128;
 
 #[test]
 fn white_furnace() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let environment = renderer.bake_environment(&EnvironmentImage::uniform(256, 128, Vec3::ONE)).expect("bake");
     renderer.set_environment(Some(Arc::new(environment)));
@@ -85,7 +85,7 @@ fn skybox_shows_the_environment_where_design_md_puts_it() {
     // An environment coloured by direction: red towards +X, blue towards +Z, green up, grey
     // elsewhere. Looking along an axis, the skybox's centre pixel must show that axis's colour;
     // --env-rotation 90 (+Z towards +X) must bring the blue +Z side to +X.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let env = EnvironmentImage::from_fn(256, 128, |d| {
         if d.x > 0.8 {

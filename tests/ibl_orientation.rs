@@ -93,7 +93,7 @@ fn reflections(camera: &Camera) -> Vec<Option<DVec3>> {
 
 #[test]
 fn mirror_sphere_reflects_the_labelled_map_where_design_md_puts_it() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let assets = common::assets();
     let path = assets.join("environments/OrientationLatLong/OrientationLatLong.exr");
     let env = EnvironmentImage::load(&path).expect("the orientation map loads");

@@ -24,7 +24,7 @@ fn render(renderer: &mut Renderer, scene: &GpuScene, camera: &Camera, lights: &[
 
 #[test]
 fn handle_edits_render_like_the_edited_scene() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let file = common::assets().join("models/OrientationTest/glTF/OrientationTest.gltf");
     let scene = glint::scene::gltf::load(&file).unwrap_or_else(|e| panic!("{e}")).scene;
     assert!(scene.instances.len() > 10, "{} instances", scene.instances.len());
@@ -98,7 +98,7 @@ fn handle_edits_render_like_the_edited_scene() {
 
 #[test]
 fn a_textured_scene_built_from_handles_renders_like_its_upload() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let file = common::assets().join("models/Avocado/glTF/Avocado.gltf");
     let mut scene = glint::scene::gltf::load(&file).unwrap_or_else(|e| panic!("{e}")).scene;
     scene.rig = Default::default(); // instances where the file's nodes put them, unposed
@@ -175,7 +175,7 @@ fn a_textured_scene_built_from_handles_renders_like_its_upload() {
 
 #[test]
 fn meshes_and_materials_come_and_go_between_frames() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let mut live = renderer.create_scene().expect("empty scene");
     let camera = Camera {

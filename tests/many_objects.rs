@@ -10,7 +10,7 @@ use glint::{Camera, FrameSettings, Light, OffscreenTarget, Renderer};
 
 #[test]
 fn objects_outside_the_view_cost_no_draw_and_change_no_pixel() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     // 101 spheres of radius 0.4 one metre apart along X, and one behind the camera.
     let mut scene = glint::scene::demo::single_sphere(Material::default(), Vec::new(), 32);
     scene.instances = (-50..=50)
@@ -64,7 +64,7 @@ fn objects_outside_the_view_cost_no_draw_and_change_no_pixel() {
 
 #[test]
 fn a_thousand_objects_drawn_instanced_equal_a_thousand_draws() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     // A 10 × 10 × 10 block of low-poly spheres: one mesh, two materials in runs of 50 (so 20
     // runs), a mirrored (negative-scale) row that must break runs, and a light.
     let mut scene = glint::scene::demo::single_sphere(Material::default(), Vec::new(), 8);

@@ -189,7 +189,7 @@ fn clearcoat_and_sheen_debug_views_show_their_lobe_alone() {
     // Over a base that reflects nothing (black, specular factor 0) the whole oracle image is
     // the coat's or the sheen's light, so the debug view must match it; the other view of the
     // same sphere must be black.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
     let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());
@@ -238,7 +238,7 @@ fn clearcoat_and_sheen_debug_views_show_their_lobe_alone() {
 fn anisotropy_at_strength_zero_draws_the_isotropic_image_bit_for_bit() {
     // The anisotropic pipeline variant with strength 0 against the core one, under punctual
     // lights and an environment: the same bits (both the stored HDR values and their count).
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let env = glint::scene::environment::EnvironmentImage::from_fn(128, 64, |d| {
         Vec3::new(0.2 + d.x.max(0.0), 0.3 + d.y.max(0.0), 0.25 + 0.5 * d.z.abs())
@@ -269,7 +269,7 @@ fn coat_and_sheen_stay_within_the_white_furnace_and_a_film_of_no_thickness_is_no
     // In a uniform environment of radiance 1 a white sphere under a white coat and a white
     // sheen reflects 1 within the core furnace's tolerance (tests/ibl_furnace.rs: 0.98–1.005);
     // an iridescent film of thickness 0 draws the plain Fresnel's image.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let uniform = glint::scene::environment::EnvironmentImage::uniform(256, 128, Vec3::ONE);
     renderer.set_environment(Some(std::sync::Arc::new(renderer.bake_environment(&uniform).expect("bake"))));
@@ -315,7 +315,7 @@ fn anisotropy_follows_the_mesh_tangent_frame_and_its_bitangent_sign() {
     // The sphere with authored tangents along the parallels and w = −1 (B = −N × T): the
     // direction turned by 1 rad towards that B, against the oracle with the same frame; the
     // oracle with w = +1 (the direction turned the other way) must not match.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
     let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());

@@ -36,7 +36,7 @@ fn frame() -> Frame {
 
 #[test]
 fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let Frame { cpu, camera, lights, settings } = frame();
     let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
     let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
@@ -79,7 +79,7 @@ fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
 
 #[test]
 fn a_plan_from_the_scene_before_its_upload_covers_the_frame() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let Frame { cpu, camera, lights, settings } = frame();
     let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
     let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };

@@ -13,7 +13,7 @@ use glint::{FrameView, OffscreenTarget, Renderer};
 
 #[test]
 fn glint_records_into_the_callers_command_buffer_and_the_caller_draws_after_it() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let (camera, lights, settings) = embed::demo_view();
     let view = FrameView { camera: &camera, lights: &lights, settings: &settings };

@@ -8,7 +8,7 @@ use glint::{FrameSettings, Light, OffscreenTarget, Renderer};
 
 #[test]
 fn too_many_lights_and_unsupported_sample_counts_are_matchable() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let scene = glint::scene::demo::demo_scene();
     let gpu_scene = renderer.upload(&scene).expect("upload");

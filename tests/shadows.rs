@@ -14,7 +14,7 @@ use glint::{Camera, FrameSettings, Light, Material, Renderer};
 
 #[test]
 fn a_sphere_over_a_plane_casts_the_shadow_rays_find_for_every_light_type() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let camera = Camera::look_at(Vec3::new(2.6, 3.2, 4.2), Vec3::new(0.0, 0.3, 0.0), 45f32.to_radians());
     let objects = ground_and_ball();
@@ -51,7 +51,7 @@ fn a_sphere_over_a_plane_casts_the_shadow_rays_find_for_every_light_type() {
 
 #[test]
 fn no_acne_from_grazing_to_steep_light_and_a_cube_shadow_touches_its_base() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let camera = Camera::look_at(Vec3::new(0.5, 2.8, 4.0), Vec3::new(0.0, 0.0, 0.5), 50f32.to_radians());
     let plane = vec![Object {
@@ -122,7 +122,7 @@ fn no_acne_from_grazing_to_steep_light_and_a_cube_shadow_touches_its_base() {
 
 #[test]
 fn a_masked_checker_casts_a_checker() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let camera = Camera::look_at(Vec3::new(0.3, 3.5, 3.0), Vec3::new(0.0, 0.0, 0.0), 45f32.to_radians());
     let objects = vec![
@@ -154,7 +154,7 @@ fn cascades_meet_without_a_seam_along_a_row_of_posts() {
     // point falls in (its texels grow with distance; the band is taken as 1 % of the distance
     // from the eye, ≥ 3 texels of any cascade here) the GPU agrees with shadow rays,
     // which a seam — a jump of the boundary at a split — would break.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let mut objects = vec![Object {
         shape: Shape::Tile { center: DVec3::new(0.0, 0.0, -25.0), half: 30.0, checker: None },
@@ -194,7 +194,7 @@ fn sub_texel_camera_steps_shift_the_cascades_by_whole_texels() {
     // shifted by a whole number of texels: the same depths texel for texel (to 1 % of the depth
     // step between neighbouring texels, which a sub-texel shift would change by its fraction),
     // so the shadow's edge cannot crawl while the camera moves.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let scene = gpu_scene(&ground_and_ball());
     let sun = Light::directional(Vec3::new(-0.45, -1.0, -0.3), Vec3::ONE, 3.0);

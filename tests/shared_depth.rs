@@ -16,7 +16,7 @@ use glint::scene::pick::Picker;
 use glint::{FrameSettings, FrameView, Renderer};
 
 fn check(msaa: u32, sample: (f32, f32)) {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let (camera, lights, _) = embed::demo_view();
     let settings = FrameSettings { msaa, ..Default::default() };

@@ -13,7 +13,7 @@ use glint::{Camera, FrameSettings, OffscreenTarget, Renderer};
 #[test]
 fn gpu_deformation_matches_the_f64_oracle() {
     let assets = common::assets();
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 32, 32).expect("target");
     let settings = FrameSettings { msaa: 1, ..Default::default() };

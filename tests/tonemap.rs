@@ -24,7 +24,7 @@ fn ramp() -> Vec<DVec3> {
 
 #[test]
 fn tone_mappers_match_published_formulas() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let inputs = ramp();
     let height = inputs.len() as u32 / WIDTH;
@@ -55,7 +55,7 @@ fn tone_mappers_match_published_formulas() {
 
 #[test]
 fn coverage_is_unpremultiplied_before_tone_mapping() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     // A half-covered pixel holds 0.5 × radiance; its colour must be that of full radiance.
     let radiance = [0.6f32, 0.3, 0.1];

@@ -112,7 +112,7 @@ fn furnace_render(
 
 #[test]
 fn clear_glass_vanishes_in_a_white_furnace_and_its_volume_attenuates_by_beer_lambert() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let environment = renderer.bake_environment(&EnvironmentImage::uniform(256, 128, Vec3::ONE)).expect("bake");
     renderer.set_environment(Some(Arc::new(environment)));
@@ -180,7 +180,7 @@ fn glass_shows_what_is_behind_it_weighted_by_one_minus_the_split_sum_albedo() {
     // the sphere's centre shows the wall × (1 − E). In a black environment E = F0·A + B of the
     // f64 DFG at N·V = 1; with no environment at all (no split-sum LUT) E is Schlick's F0. As
     // opaque white the same pixel is black.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let black = renderer.bake_environment(&EnvironmentImage::uniform(64, 32, Vec3::ZERO)).expect("bake");
     let black = Arc::new(black);
@@ -245,7 +245,7 @@ fn dispersion_splits_the_colours_of_what_is_refracted() {
     // it (emissive, so every channel is equal): without dispersion every pixel of the sphere
     // stays grey (R = B); with dispersion (1: Abbe number 20; 3: 6.7) red and blue refract
     // through different points and the edge's image fringes, the more the larger the spread.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 128, 128).expect("target");
     let camera = Camera::look_at(Vec3::new(0.0, 0.0, 4.0), Vec3::ZERO, 40f32.to_radians());
@@ -280,7 +280,7 @@ fn dispersion_splits_the_colours_of_what_is_refracted() {
 fn glass_keeps_what_is_behind_it_upright() {
     // Behind a thin glass sphere (no net refraction) a wall red above y = 0 and blue below: the
     // upper part of the sphere must show red and the lower part blue, in the image as behind.
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 128, 128).expect("target");
     let camera = Camera::look_at(Vec3::new(0.0, 0.0, 4.0), Vec3::ZERO, 40f32.to_radians());

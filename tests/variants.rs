@@ -86,9 +86,7 @@ fn render_mean(file: &Path, args: &[&str]) -> [f64; 3] {
 
 #[test]
 fn render_and_info_take_a_variant() {
-    if common::gpu().is_none() {
-        return;
-    }
+    common::gpu();
     let file = common::artefact_dir("variants").join("variants.gltf");
     std::fs::write(&file, variants_gltf()).unwrap();
     let dominant = |rgb: [f64; 3]| (0..3).max_by(|&a, &b| rgb[a].total_cmp(&rgb[b])).unwrap();
@@ -115,7 +113,7 @@ fn render_and_info_take_a_variant() {
 
 #[test]
 fn switching_a_variant_live_equals_uploading_it() {
-    let Some(device) = common::gpu() else { return };
+    let device = common::gpu();
     let scene = glint::scene::gltf::load_slice(&variants_gltf(), None, Path::new("variants.gltf")).expect("load").scene;
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, 64, 64).expect("target");

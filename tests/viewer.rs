@@ -21,7 +21,7 @@ struct Xvfb {
 }
 
 impl Xvfb {
-    fn start() -> Option<Self> {
+    fn start() -> Self {
         let spawned = Command::new("Xvfb")
             .args(["-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
             .stdout(Stdio::piped())
@@ -29,16 +29,12 @@ impl Xvfb {
             .spawn();
         let mut child = match spawned {
             Ok(child) => child,
-            Err(e) if std::env::var("CI").is_ok_and(|v| v == "true") => panic!("CI=true but Xvfb cannot start: {e}"),
-            Err(e) => {
-                eprintln!("SKIPPED: Xvfb is not available ({e}); tools/setup.sh installs it");
-                return None;
-            }
+            Err(e) => panic!("Xvfb cannot start ({e}); tools/setup.sh installs it"),
         };
         let mut line = String::new();
         BufReader::new(child.stdout.take().expect("piped stdout")).read_line(&mut line).expect("Xvfb display");
         let number: u32 = line.trim().parse().unwrap_or_else(|_| panic!("Xvfb printed '{line}', not a display"));
-        Some(Self { child, display: format!(":{number}") })
+        Self { child, display: format!(":{number}") }
     }
 }
 
@@ -92,12 +88,12 @@ fn model(assets: &Path, name: &str) -> PathBuf {
     assets.join("models").join(name).join("glTF-Binary").join(format!("{name}.glb"))
 }
 
-fn setup() -> Option<(Xvfb, PathBuf, PathBuf)> {
+fn setup() -> (Xvfb, PathBuf, PathBuf) {
     let assets = common::assets();
-    common::gpu()?;
-    let xvfb = Xvfb::start()?;
+    common::gpu();
+    let xvfb = Xvfb::start();
     let dir = common::artefact_dir(&format!("viewer-{}", std::process::id()));
-    Some((xvfb, assets, dir))
+    (xvfb, assets, dir)
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -106,7 +102,7 @@ fn text(bytes: &[u8]) -> String {
 
 #[test]
 fn screenshot_window_and_printed_command_match_glint_render() {
-    let Some((xvfb, assets, dir)) = setup() else { return };
+    let (xvfb, assets, dir) = setup();
     let helmet = model(&assets, "DamagedHelmet");
     let helmet = helmet.to_str().unwrap();
     let size = "320x240";
@@ -171,7 +167,7 @@ fn screenshot_window_and_printed_command_match_glint_render() {
 
 #[test]
 fn resize_storm_keeps_memory_flat_and_validation_clean() {
-    let Some((xvfb, _assets, _dir)) = setup() else { return };
+    let (xvfb, _assets, _dir) = setup();
     let out = run_ok(
         &xvfb.display,
         &[
@@ -216,7 +212,7 @@ fn resize_storm_keeps_memory_flat_and_validation_clean() {
 
 #[test]
 fn dropped_files_replace_the_scene_or_keep_it_with_an_error() {
-    let Some((xvfb, assets, dir)) = setup() else { return };
+    let (xvfb, assets, dir) = setup();
     let size = "160x120";
     let boxed = model(&assets, "BoxTextured");
     let boxed = boxed.to_str().unwrap();
@@ -251,7 +247,7 @@ fn dropped_files_replace_the_scene_or_keep_it_with_an_error() {
 
 #[test]
 fn playing_fox_for_300_frames_is_validation_clean() {
-    let Some((xvfb, assets, _dir)) = setup() else { return };
+    let (xvfb, assets, _dir) = setup();
     let fox = model(&assets, "Fox");
     let out = run_ok(
         &xvfb.display,
@@ -277,7 +273,7 @@ fn playing_fox_for_300_frames_is_validation_clean() {
 
 #[test]
 fn viewer_and_bench_play_imported_morph_weights_like_render() {
-    let Some((xvfb, _assets, dir)) = setup() else { return };
+    let (xvfb, _assets, dir) = setup();
     let (bytes, _) = common::fixtures::morph_box_gltf(None);
     let file = dir.join("morph-box.gltf");
     std::fs::write(&file, bytes).unwrap();

@@ -9,21 +9,12 @@ use std::sync::Arc;
 
 use glint::gpu::{Device, DeviceDesc};
 
-/// A device with the Khronos validation layer on, or `None` (test skipped) when no Vulkan
-/// device exists — except under `CI=true`, where a missing device fails the test.
-pub fn gpu() -> Option<Arc<Device>> {
+/// A device with the Khronos validation layer on. Without one the test fails, naming what to
+/// install: the README's test command runs tools/setup.sh, which installs lavapipe.
+pub fn gpu() -> Arc<Device> {
     std::env::set_var("XDG_RUNTIME_DIR", runtime_dir());
     let desc = DeviceDesc { validation: true, preferred_name: std::env::var("GLINT_DEVICE").ok(), display: None };
-    match Device::new(&desc) {
-        Ok(device) => Some(device),
-        Err(e) if std::env::var("CI").is_ok_and(|v| v == "true") => {
-            panic!("CI=true but no usable Vulkan device: {e}")
-        }
-        Err(e) => {
-            eprintln!("SKIPPED: no usable Vulkan device ({e})");
-            None
-        }
-    }
+    Device::new(&desc).unwrap_or_else(|e| panic!("no usable Vulkan device ({e}); tools/setup.sh installs lavapipe"))
 }
 
 /// Fails the test if the validation layer reported anything on this device.

@@ -70,7 +70,7 @@ pub fn assert_spheres_match_the_oracle(
 ) {
     use glint::reference::raycast::{render_sphere, Sphere};
     use glint::{BrdfVariant, Camera, FrameSettings, OffscreenTarget, Renderer, Tonemap};
-    let Some(device) = super::gpu() else { return };
+    let device = super::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
     let camera = Camera::look_at(Vec3::new(0.8, 1.1, 3.0), Vec3::ZERO, 45f32.to_radians());

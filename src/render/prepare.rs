@@ -12,6 +12,7 @@ use super::passes::pbr_forward::Extras;
 use super::shadows::ShadowPlan;
 use super::{FrameSettings, FrameView, Renderer};
 use crate::gpu::Result;
+use crate::scene::bounds::Aabb;
 use crate::scene::frustum::Frustum;
 use crate::scene::{Light, Scene};
 use crate::settings::{BrdfVariant, DebugView};
@@ -26,11 +27,9 @@ impl Renderer {
     /// before its first frame can hand the compiler's freed scratch memory back to the OS
     /// (`malloc_trim` with glibc) before the frame's targets are allocated.
     pub fn prepare(&mut self, scene: &GpuScene, view: &FrameView<'_>, extent: vk::Extent2D) -> Result<()> {
-        let FrameView { camera, lights, settings } = *view;
-        let samples = self.check(lights, settings)?;
+        let (samples, extras) = self.frame_shape(view, extent, || scene.bounds())?;
+        let FrameView { camera, settings, .. } = *view;
         let aspect = extent.width as f32 / extent.height as f32;
-        let shadow_plan = frame_data::shadow_plan(lights, camera, settings, aspect, scene);
-        let extras = self.frame_extras(lights, settings, &shadow_plan);
         let plan = visible_draws(scene, camera.view(), camera.projection(aspect) * camera.view(), settings);
         self.forward.prepare(samples, scene, &plan, settings.brdf, extras)
     }
@@ -40,11 +39,7 @@ impl Renderer {
     /// (culling is not known yet). Cheap; `prepare_planned` then creates them, which a caller can
     /// do while another thread uploads the scene (`SceneUploader`).
     pub fn plan_pipelines(&self, scene: &Scene, view: &FrameView<'_>, extent: vk::Extent2D) -> Result<PipelinePlan> {
-        let FrameView { camera, lights, settings } = *view;
-        let samples = self.check(lights, settings)?;
-        let aspect = extent.width as f32 / extent.height as f32;
-        let shadow_plan = frame_data::shadow_plan_of(lights, camera, settings, aspect, || scene.bounds());
-        let extras = self.frame_extras(lights, settings, &shadow_plan);
+        let (samples, extras) = self.frame_shape(view, extent, || scene.bounds())?;
         let mut shadings: Vec<MaterialShading> = Vec::new();
         for instance in &scene.instances {
             let shading = scene
@@ -55,7 +50,22 @@ impl Renderer {
                 shadings.push(shading);
             }
         }
-        Ok(PipelinePlan { samples, brdf: settings.brdf, extras, shadings })
+        Ok(PipelinePlan { samples, brdf: view.settings.brdf, extras, shadings })
+    }
+
+    /// What selects a frame's pipelines besides its draws: its sample count and its extras,
+    /// for a scene of `bounds` (asked only where the frame has shadows).
+    fn frame_shape(
+        &self,
+        view: &FrameView<'_>,
+        extent: vk::Extent2D,
+        bounds: impl FnOnce() -> Aabb,
+    ) -> Result<(vk::SampleCountFlags, Extras)> {
+        let FrameView { camera, lights, settings } = *view;
+        let samples = self.check(lights, settings)?;
+        let aspect = extent.width as f32 / extent.height as f32;
+        let shadow_plan = frame_data::shadow_plan_of(lights, camera, settings, aspect, bounds);
+        Ok((samples, self.frame_extras(lights, settings, &shadow_plan)))
     }
 
     /// Creates the pipelines of `plan` (see `plan_pipelines`) that this renderer lacks.

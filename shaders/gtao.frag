@@ -48,11 +48,10 @@ void main() {
     ivec2 cell = ivec2(gl_FragCoord.xy);  // the texel written
     ivec2 pixel = min(ao_scale() * cell, size - 1);  // the depth texel it stands for
     vec2 fsize = vec2(size);
+    // Drawn only where the depth shows a surface (a depth test against it, or at half
+    // resolution against gtao_depth.frag's copy); the background keeps the target's clear
+    // value, 0, which weighs nothing in the denoiser.
     float depth = depth_at(pixel);
-    if (depth <= 0.0) {
-        visibility_out = uvec2(0u);  // background: weighs nothing in the denoiser
-        return;
-    }
     float view_z = surface_view_depth(depth);
     vec3 p = view_position(pixel, depth, fsize);
     vec3 V = orthographic() ? vec3(0.0, 0.0, 1.0) : normalize(-p);

@@ -6,7 +6,8 @@
 // than a tenth of its view depth away) are weighted down, so that occlusion does not bleed
 // across silhouettes (at half resolution: a joint bilateral upsample). Where no texel of the
 // box lies at this pixel's depth (a feature thinner than a texel), the nearest in depth stands
-// in. Clamped to [0, 1].
+// in. Clamped to [0, 1]. Drawn only where the pre-pass drew a surface (a depth test against
+// it); the background keeps the target's clear value, 1.
 
 #include "gtao.glsl"
 
@@ -17,10 +18,6 @@ void main() {
     ivec2 raw_size = textureSize(raw_visibility, 0);
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = depth_at(pixel);
-    if (depth <= 0.0) {
-        visibility_out = 1.0;  // background
-        return;
-    }
     // As gtao.frag stores it, so that a texel at this very depth weighs fully.
     float inverse_here = 1.0 / surface_view_depth(depth);
     // The box whose centre is nearest this pixel's centre, in GTAO texels (at full resolution

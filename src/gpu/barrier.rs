@@ -45,6 +45,20 @@ impl Access {
         ),
         layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
     };
+    /// A depth-only image both tested against as a read-only depth attachment and sampled by
+    /// fragment shaders, in `DEPTH_READ_ONLY_OPTIMAL` (Vulkan allows the two at once when
+    /// nothing writes it).
+    pub const DEPTH_READ_SAMPLED: Self = Self {
+        stage: vk::PipelineStageFlags2::from_raw(
+            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw()
+                | vk::PipelineStageFlags2::FRAGMENT_SHADER.as_raw(),
+        ),
+        access: vk::AccessFlags2::from_raw(
+            vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw() | vk::AccessFlags2::SHADER_SAMPLED_READ.as_raw(),
+        ),
+        layout: vk::ImageLayout::DEPTH_READ_ONLY_OPTIMAL,
+    };
     /// Sampled by a fragment shader, in `SHADER_READ_ONLY_OPTIMAL`: the final state of textures and of
     /// targets a later pass reads.
     pub const FRAGMENT_SAMPLED: Self = Self {

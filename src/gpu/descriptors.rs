@@ -175,6 +175,12 @@ pub enum DescriptorWrite<'a> {
         image: &'a Image,
         sampler: &'a Sampler,
     },
+    /// A depth image sampled while it is a read-only depth attachment (`DEPTH_READ_ONLY_OPTIMAL`).
+    SampledReadOnlyDepth {
+        binding: u32,
+        image: &'a Image,
+        sampler: &'a Sampler,
+    },
     SampledView {
         binding: u32,
         view: &'a ImageView,
@@ -206,6 +212,11 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
                 image_view: image.view,
                 image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
             },
+            DescriptorWrite::SampledReadOnlyDepth { image, sampler, .. } => vk::DescriptorImageInfo {
+                sampler: sampler.raw,
+                image_view: image.view,
+                image_layout: vk::ImageLayout::DEPTH_READ_ONLY_OPTIMAL,
+            },
             DescriptorWrite::SampledView { view, sampler, .. } => vk::DescriptorImageInfo {
                 sampler: sampler.raw,
                 image_view: view.raw,
@@ -230,7 +241,9 @@ pub fn write_descriptors(device: &Device, set: vk::DescriptorSet, writes: &[Desc
                     (*binding, vk::DescriptorType::UNIFORM_BUFFER_DYNAMIC)
                 }
                 DescriptorWrite::StorageBuffer { binding, .. } => (*binding, vk::DescriptorType::STORAGE_BUFFER),
-                DescriptorWrite::SampledImage { binding, .. } | DescriptorWrite::SampledView { binding, .. } => {
+                DescriptorWrite::SampledImage { binding, .. }
+                | DescriptorWrite::SampledReadOnlyDepth { binding, .. }
+                | DescriptorWrite::SampledView { binding, .. } => {
                     (*binding, vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
                 }
                 DescriptorWrite::StorageView { binding, .. } => (*binding, vk::DescriptorType::STORAGE_IMAGE),

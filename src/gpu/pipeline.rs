@@ -70,12 +70,29 @@ pub struct GraphicsPipelineDesc {
     pub dynamic_cull: bool,
     /// Premultiplied-alpha "over" blending (ONE, ONE_MINUS_SRC_ALPHA) without depth writes.
     pub blend: bool,
-    /// Depth test and write (when there is a depth attachment); off for backgrounds.
-    pub depth_test: bool,
+    /// How the depth attachment (`depth_format`) is tested.
+    pub depth_test: DepthTest,
     /// (constant_id, value) for both stages (an ID a stage does not declare leaves it as it is).
     pub specialization: Vec<(u32, u32)>,
     /// A pipeline without a colour attachment, and which depth convention it renders.
     pub depth_only: Option<DepthOnly>,
+}
+
+/// How a pipeline tests the depth attachment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthTest {
+    /// Not tested or written (backgrounds, full-screen passes without a depth attachment).
+    Off,
+    /// The nearer fragment wins (GREATER in reverse-Z, LESS for shadow casters) and writes its
+    /// depth, unless the pipeline blends.
+    Nearest,
+    /// Every fragment writes its depth (a full-screen pass writing `gl_FragDepth`).
+    Always,
+    /// A full-screen pass (its triangle at depth 0) over a read-only reverse-Z depth
+    /// attachment: only pixels where a surface was drawn (depth above 0) are shaded. On
+    /// llvmpipe a branch does not skip work, but a block of pixels failing the early depth test
+    /// is not shaded at all.
+    SurfacesOnly,
 }
 
 /// What a depth-only pipeline renders.
@@ -86,6 +103,8 @@ pub enum DepthOnly {
     /// The camera's depth before shading (reverse-Z like the forward pass: GREATER, cleared
     /// to 0), no bias.
     Prepass,
+    /// A depth image written by a full-screen pass (`DepthTest::Always`), no bias.
+    Copy,
 }
 
 pub struct Pipeline {
@@ -170,10 +189,20 @@ impl Pipeline {
             .line_width(1.0);
         let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
         // Reverse-Z: depth cleared to 0, nearer fragments have larger depth.
+        let tested = desc.depth_format.is_some() && desc.depth_test != DepthTest::Off;
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
-            .depth_test_enable(desc.depth_format.is_some() && desc.depth_test)
-            .depth_write_enable(desc.depth_format.is_some() && desc.depth_test && !desc.blend)
-            .depth_compare_op(if shadow_caster { vk::CompareOp::LESS } else { vk::CompareOp::GREATER });
+            .depth_test_enable(tested)
+            .depth_write_enable(match desc.depth_test {
+                DepthTest::Nearest => tested && !desc.blend,
+                DepthTest::Always => tested,
+                DepthTest::Off | DepthTest::SurfacesOnly => false,
+            })
+            .depth_compare_op(match desc.depth_test {
+                DepthTest::Always => vk::CompareOp::ALWAYS,
+                DepthTest::SurfacesOnly => vk::CompareOp::LESS,
+                _ if shadow_caster => vk::CompareOp::LESS,
+                _ => vk::CompareOp::GREATER,
+            });
         let blend_attachments = [if desc.blend {
             vk::PipelineColorBlendAttachmentState::default()
                 .blend_enable(true)

@@ -40,6 +40,7 @@ pub const SHADOW_FRAG: ShaderSource = ShaderSource { name: "shadow.frag", spirv:
 pub const DEPTH_PREPASS_VERT: ShaderSource =
     ShaderSource { name: "depth_prepass.vert", spirv: spirv::DEPTH_PREPASS_VERT };
 pub const GTAO_FRAG: ShaderSource = ShaderSource { name: "gtao.frag", spirv: spirv::GTAO_FRAG };
+pub const GTAO_DEPTH_FRAG: ShaderSource = ShaderSource { name: "gtao_depth.frag", spirv: spirv::GTAO_DEPTH_FRAG };
 pub const GTAO_DENOISE_FRAG: ShaderSource = ShaderSource { name: "gtao_denoise.frag", spirv: spirv::GTAO_DENOISE_FRAG };
 
 pub const GROUND_FRAG: ShaderSource = ShaderSource { name: "ground.frag", spirv: spirv::GROUND_FRAG };
@@ -69,5 +70,6 @@ pub const ALL: &[ShaderSource] = &[
     GROUND_FRAG,
     DEPTH_PREPASS_VERT,
     GTAO_FRAG,
+    GTAO_DEPTH_FRAG,
     GTAO_DENOISE_FRAG,
 ];

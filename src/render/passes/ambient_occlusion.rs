@@ -2,8 +2,12 @@
 //! by the forward pass, `PbrForwardPass::record_depth_prepass`), then GTAO over it at full or
 //! half resolution (`SsaoResolution`; `shaders/gtao.frag`), then a depth-aware 4×4 denoise
 //! (`shaders/gtao_denoise.frag`) that writes one visibility per pixel, which opaque draws
-//! multiply into their IBL. Both are full-screen fragment passes. Recomputed only when the
-//! camera, the target or what the draws show changed.
+//! multiply into their IBL. Both are full-screen fragment passes, depth-tested (read-only)
+//! against the pre-pass's depth, or at half resolution GTAO against a copy of it at its own
+//! size (`shaders/gtao_depth.frag`), so that they shade only pixels showing a surface: llvmpipe
+//! runs both sides of a branch, but skips a block that fails the early depth test. The
+//! background keeps the targets' clear values. Recomputed only when the camera, the target or
+//! what the draws show changed.
 
 use std::sync::Arc;
 
@@ -13,7 +17,7 @@ use glam::Mat4;
 use super::full_scissor;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
-use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout};
+use crate::gpu::pipeline::{DepthOnly, DepthTest, GraphicsPipelineDesc, Pipeline, PipelineLayout};
 use crate::gpu::{Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::frame_targets::DEPTH_FORMAT;
 use crate::render::shaders;
@@ -34,36 +38,44 @@ const FADE_START: f32 = 0.8;
 pub(crate) struct AoTargets {
     /// The depth pre-pass: one sample per pixel, reverse-Z like the forward pass.
     pub depth: Image,
-    /// GTAO's output, the depth's size over `scale` in each axis (rounded up).
+    /// At half resolution, the depth of the pixel each GTAO texel stands for (GTAO's depth
+    /// test); at full resolution GTAO tests `depth` itself.
+    gtao_depth: Option<Image>,
+    /// GTAO's output, the depth's size over `scale` in each axis (rounded up); 0 (weighs
+    /// nothing) on the background.
     raw: Image,
     /// Output pixels per GTAO texel along each axis (1 or 2).
     scale: u32,
-    /// The denoised visibility the forward pass reads (FRAGMENT_SAMPLED once computed).
+    /// The denoised visibility the forward pass reads (FRAGMENT_SAMPLED once computed), 1
+    /// where the pre-pass drew no surface.
     pub visibility: Image,
 }
 
 impl AoTargets {
     pub fn new(device: &Arc<Device>, extent: vk::Extent2D, scale: u32) -> Result<Self> {
         let (w, h) = (extent.width, extent.height);
-        let depth = Image::new(
-            device,
-            ImageDesc::d2(w, h, DEPTH_FORMAT)
-                .usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED),
-            "ambient occlusion depth",
-        )?;
+        let depth_usage = vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED;
+        let depth =
+            Image::new(device, ImageDesc::d2(w, h, DEPTH_FORMAT).usage(depth_usage), "ambient occlusion depth")?;
         let usage = vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::SAMPLED;
         let (raw_w, raw_h) = (w.div_ceil(scale), h.div_ceil(scale));
+        let gtao_depth = if scale > 1 {
+            let desc = ImageDesc::d2(raw_w, raw_h, DEPTH_FORMAT).usage(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT);
+            Some(Image::new(device, desc, "ambient occlusion depth, half resolution")?)
+        } else {
+            None
+        };
         let raw = Image::new(device, ImageDesc::d2(raw_w, raw_h, RAW_FORMAT).usage(usage), "raw ambient occlusion")?;
         let visibility = Image::new(
             device,
             ImageDesc::d2(w, h, VISIBILITY_FORMAT).usage(usage | vk::ImageUsageFlags::TRANSFER_SRC),
             "ambient occlusion",
         )?;
-        Ok(Self { depth, raw, scale, visibility })
+        Ok(Self { depth, gtao_depth, raw, scale, visibility })
     }
 }
 
-/// The push constants both passes read (shaders/include/gtao.glsl).
+/// The push constants every pass reads (shaders/include/gtao.glsl).
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct AoParams {
@@ -76,6 +88,7 @@ struct AoParams {
 pub(crate) struct AmbientOcclusionPass {
     set_layout: DescriptorSetLayout,
     layout: PipelineLayout,
+    gtao_depth: Pipeline,
     gtao: Pipeline,
     denoise: Pipeline,
     sampler: Sampler,
@@ -84,7 +97,8 @@ pub(crate) struct AmbientOcclusionPass {
     device: Arc<Device>,
 }
 
-/// A full-screen pass writing `format`.
+/// A full-screen pass: writing the colour `format` where the depth attachment holds a surface,
+/// or (`format` UNDEFINED) writing the depth attachment itself.
 fn fullscreen(
     device: &Arc<Device>,
     fragment: crate::gpu::ShaderSource,
@@ -92,19 +106,20 @@ fn fullscreen(
     layout: &PipelineLayout,
     name: &str,
 ) -> Result<Pipeline> {
+    let depth_copy = format == vk::Format::UNDEFINED;
     let desc = GraphicsPipelineDesc {
         vertex: shaders::FULLSCREEN_VERT,
         fragment,
         vertex_layout: None,
         color_format: format,
-        depth_format: None,
+        depth_format: Some(DEPTH_FORMAT),
         samples: vk::SampleCountFlags::TYPE_1,
         cull_mode: vk::CullModeFlags::NONE,
         dynamic_cull: false,
         blend: false,
-        depth_test: false,
+        depth_test: if depth_copy { DepthTest::Always } else { DepthTest::SurfacesOnly },
         specialization: Vec::new(),
-        depth_only: None,
+        depth_only: depth_copy.then_some(DepthOnly::Copy),
     };
     Pipeline::graphics(device, &desc, layout, name)
 }
@@ -120,7 +135,9 @@ impl AmbientOcclusionPass {
         )?;
         let size = std::mem::size_of::<AoParams>() as u32;
         let layout = PipelineLayout::new(device, &[&set_layout], size, fragment, "ambient occlusion layout")?;
+        let undefined = vk::Format::UNDEFINED;
         Ok(Self {
+            gtao_depth: fullscreen(device, shaders::GTAO_DEPTH_FRAG, undefined, &layout, "gtao depth")?,
             gtao: fullscreen(device, shaders::GTAO_FRAG, RAW_FORMAT, &layout, "gtao")?,
             denoise: fullscreen(device, shaders::GTAO_DENOISE_FRAG, VISIBILITY_FORMAT, &layout, "gtao denoise")?,
             // Texel fetches and gathers only (D32 need not support linear filtering).
@@ -158,28 +175,26 @@ impl AmbientOcclusionPass {
         key: u64,
     ) -> Result<()> {
         let device = &self.device;
-        image_barriers(
-            device,
-            cmd,
-            &[
-                ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::FRAGMENT_SAMPLED),
-                ImageBarrier::new(&targets.raw, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
-                ImageBarrier::new(&targets.visibility, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
-            ],
-        );
+        let mut barriers = vec![
+            ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_READ_SAMPLED),
+            ImageBarrier::new(&targets.raw, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
+            ImageBarrier::new(&targets.visibility, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
+        ];
+        if let Some(gtao_depth) = &targets.gtao_depth {
+            barriers.push(ImageBarrier::new(gtao_depth, Access::UNDEFINED, Access::DEPTH_ATTACHMENT));
+        }
+        image_barriers(device, cmd, &barriers);
         let sampled = |binding, image| DescriptorWrite::SampledImage { binding, image, sampler: &self.sampler };
+        let depth =
+            |binding| DescriptorWrite::SampledReadOnlyDepth { binding, image: &targets.depth, sampler: &self.sampler };
         let gtao_set = descriptors.allocate(&self.set_layout, "gtao set")?;
         // The input binding is not read by gtao.frag, but every binding of a set holds a descriptor.
-        write_descriptors(
-            device,
-            gtao_set,
-            &[sampled(si::BINDING_AO_DEPTH, &targets.depth), sampled(si::BINDING_AO_INPUT, &targets.depth)],
-        );
+        write_descriptors(device, gtao_set, &[depth(si::BINDING_AO_DEPTH), depth(si::BINDING_AO_INPUT)]);
         let denoise_set = descriptors.allocate(&self.set_layout, "gtao denoise set")?;
         write_descriptors(
             device,
             denoise_set,
-            &[sampled(si::BINDING_AO_DEPTH, &targets.depth), sampled(si::BINDING_AO_INPUT, &targets.raw)],
+            &[depth(si::BINDING_AO_DEPTH), sampled(si::BINDING_AO_INPUT, &targets.raw)],
         );
         let constants = AoParams {
             inverse_projection: params.projection.inverse().to_cols_array_2d(),
@@ -188,8 +203,8 @@ impl AmbientOcclusionPass {
         };
         // SAFETY: cmd is recording outside any rendering; the pipelines, sets and images live
         // until the frame completes (the targets are retired per frame slot).
-        let draw = |pipeline: &Pipeline, set: vk::DescriptorSet, output: &Image| unsafe {
-            let extent = output.extent();
+        let draw = |pipeline: &Pipeline, set: vk::DescriptorSet, pass: FullScreenPass<'_>| unsafe {
+            let extent = pass.depth.extent();
             let viewport = vk::Viewport {
                 x: 0.0,
                 y: 0.0,
@@ -198,15 +213,37 @@ impl AmbientOcclusionPass {
                 min_depth: 0.0,
                 max_depth: 1.0,
             };
-            let attachments = [vk::RenderingAttachmentInfo::default()
-                .image_view(output.view())
-                .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-                .load_op(vk::AttachmentLoadOp::DONT_CARE)
-                .store_op(vk::AttachmentStoreOp::STORE)];
+            let colour: Vec<_> = pass
+                .colour
+                .iter()
+                .map(|(image, clear)| {
+                    vk::RenderingAttachmentInfo::default()
+                        .image_view(image.view())
+                        .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+                        .load_op(vk::AttachmentLoadOp::CLEAR)
+                        .store_op(vk::AttachmentStoreOp::STORE)
+                        .clear_value(vk::ClearValue { color: *clear })
+                })
+                .collect();
+            // Tested read-only by a colour pass, or written (and then only written) by a depth copy.
+            let depth_attachment = if pass.colour.is_some() {
+                vk::RenderingAttachmentInfo::default()
+                    .image_view(pass.depth.view())
+                    .image_layout(vk::ImageLayout::DEPTH_READ_ONLY_OPTIMAL)
+                    .load_op(vk::AttachmentLoadOp::LOAD)
+                    .store_op(vk::AttachmentStoreOp::NONE)
+            } else {
+                vk::RenderingAttachmentInfo::default()
+                    .image_view(pass.depth.view())
+                    .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+                    .load_op(vk::AttachmentLoadOp::DONT_CARE)
+                    .store_op(vk::AttachmentStoreOp::STORE)
+            };
             let rendering = vk::RenderingInfo::default()
                 .render_area(full_scissor(extent))
                 .layer_count(1)
-                .color_attachments(&attachments);
+                .color_attachments(&colour)
+                .depth_attachment(&depth_attachment);
             device.raw.cmd_begin_rendering(cmd, &rendering);
             device.raw.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw());
             device.raw.cmd_set_viewport(cmd, 0, &[viewport]);
@@ -224,13 +261,31 @@ impl AmbientOcclusionPass {
             device.raw.cmd_draw(cmd, 3, 1, 0, 0);
             device.raw.cmd_end_rendering(cmd);
         };
-        draw(&self.gtao, gtao_set, &targets.raw);
+        let gtao_depth = match &targets.gtao_depth {
+            Some(gtao_depth) => {
+                draw(&self.gtao_depth, gtao_set, FullScreenPass { colour: None, depth: gtao_depth });
+                image_barriers(
+                    device,
+                    cmd,
+                    &[ImageBarrier::new(gtao_depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_READ_SAMPLED)],
+                );
+                gtao_depth
+            }
+            None => &targets.depth,
+        };
+        let background = vk::ClearColorValue { uint32: [0; 4] };
+        draw(&self.gtao, gtao_set, FullScreenPass { colour: Some((&targets.raw, background)), depth: gtao_depth });
         image_barriers(
             device,
             cmd,
             &[ImageBarrier::new(&targets.raw, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
         );
-        draw(&self.denoise, denoise_set, &targets.visibility);
+        let open = vk::ClearColorValue { float32: [1.0, 0.0, 0.0, 0.0] };
+        draw(
+            &self.denoise,
+            denoise_set,
+            FullScreenPass { colour: Some((&targets.visibility, open)), depth: &targets.depth },
+        );
         image_barriers(
             device,
             cmd,
@@ -239,6 +294,13 @@ impl AmbientOcclusionPass {
         self.rendered = Some(key);
         Ok(())
     }
+}
+
+/// The attachments of one full-screen pass: a colour target cleared to the given value and
+/// written where `depth` holds a surface, or none and `depth` written.
+struct FullScreenPass<'a> {
+    colour: Option<(&'a Image, vk::ClearColorValue)>,
+    depth: &'a Image,
 }
 
 /// What the occlusion of one frame is computed with.

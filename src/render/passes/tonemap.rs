@@ -8,7 +8,7 @@ use ash::vk;
 use super::{full_scissor, FrameCtx};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
-use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout};
+use crate::gpu::pipeline::{DepthTest, GraphicsPipelineDesc, Pipeline, PipelineLayout};
 use crate::gpu::{Device, Image, Result, Sampler, SamplerDesc};
 use crate::render::shaders;
 use crate::render::target::RenderTarget;
@@ -49,7 +49,7 @@ impl TonemapPass {
             cull_mode: vk::CullModeFlags::NONE,
             dynamic_cull: false,
             blend: false,
-            depth_test: false,
+            depth_test: DepthTest::Off,
             specialization: vec![(si::SPEC_TONEMAP_OPERATOR, op.shader_id())],
             depth_only: None,
         };

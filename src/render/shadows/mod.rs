@@ -14,7 +14,7 @@ use ash::vk;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
 use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::image::ImageView;
-use crate::gpu::pipeline::{DepthOnly, GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
+use crate::gpu::pipeline::{DepthOnly, DepthTest, GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
 use crate::gpu::{Device, FrameSlot, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::gpu_scene::GpuScene;
 use crate::render::gpu_types::{GpuInstance, GpuShadow};
@@ -218,7 +218,7 @@ impl ShadowPass {
             cull_mode: vk::CullModeFlags::NONE,
             dynamic_cull: false,
             blend: false,
-            depth_test: true,
+            depth_test: DepthTest::Nearest,
             specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
             depth_only: Some(DepthOnly::ShadowCaster),
         };

@@ -6,7 +6,7 @@ use ash::vk;
 
 use super::{flipped_viewport, full_scissor, Draw, DrawPlan, FrameCtx, PbrForwardPass, DEPTH_FORMAT};
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
-use crate::gpu::pipeline::{DepthOnly, GraphicsPipelineDesc, Pipeline};
+use crate::gpu::pipeline::{DepthOnly, DepthTest, GraphicsPipelineDesc, Pipeline};
 use crate::gpu::{Image, Result};
 use crate::render::gpu_scene::GpuScene;
 use crate::render::shaders;
@@ -27,7 +27,7 @@ impl PbrForwardPass {
             cull_mode: vk::CullModeFlags::BACK,
             dynamic_cull: true,
             blend: false,
-            depth_test: true,
+            depth_test: DepthTest::Nearest,
             specialization: vec![(si::SPEC_SHADOW_ALPHA_TEST, alpha_test as u32)],
             depth_only: Some(DepthOnly::Prepass),
         };

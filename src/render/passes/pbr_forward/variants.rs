@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use crate::gpu::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
+use crate::gpu::pipeline::{DepthTest, GraphicsPipelineDesc, Pipeline, PipelineLayout, VertexLayout};
 use crate::gpu::{Device, Result};
 use crate::render::frame_targets::{DEPTH_FORMAT, HDR_FORMAT};
 use crate::render::gpu_types::{instance_attributes, GpuInstance, Vertex};
@@ -75,7 +75,7 @@ fn create(device: &Arc<Device>, layout: &PipelineLayout, key: PipelineKey) -> Re
         cull_mode: if key.skybox || key.ground { vk::CullModeFlags::NONE } else { vk::CullModeFlags::BACK },
         dynamic_cull: !key.skybox && !key.ground,
         blend: key.blend || key.ground,
-        depth_test: !key.skybox,
+        depth_test: if key.skybox { DepthTest::Off } else { DepthTest::Nearest },
         specialization: vec![
             (si::SPEC_BRDF_VARIANT, key.brdf.shader_id()),
             (si::SPEC_IBL, key.ibl as u32),

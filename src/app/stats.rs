@@ -13,6 +13,8 @@ pub struct Stats {
     pub first_frame_ms: f64,
     /// Median GPU time per frame (timestamp queries), over all frames.
     pub frame_ms: f64,
+    /// Median GPU time of each pass (`Renderer::finish_timings`), in the order they ran.
+    pub gpu_passes_ms: Vec<(&'static str, f64)>,
     /// Median CPU wall time per frame (record + submit + wait).
     pub frame_cpu_ms: f64,
     pub frames: usize,
@@ -45,6 +47,10 @@ impl Stats {
             None => String::new(),
         };
         let mut extra = format!(",\"pipelines_ms\":{:.3}", self.pipelines_ms);
+        if !self.gpu_passes_ms.is_empty() {
+            let passes: Vec<_> = self.gpu_passes_ms.iter().map(|(label, ms)| format!("\"{label}\":{ms:.3}")).collect();
+            extra += &format!(",\"gpu_passes_ms\":{{{}}}", passes.join(","));
+        }
         if let (Some(readback), Some(write)) = (self.readback_ms, self.write_ms) {
             extra += &format!(",\"readback_ms\":{readback:.3},\"write_ms\":{write:.3}");
         }

@@ -102,6 +102,9 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         stats.frame_ms,
         gpu_ms.len()
     );
+    for (label, ms) in &stats.gpu_passes_ms {
+        println!("    {label:<20}{ms:>10.1} ms  (median)");
+    }
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
     let covered = stats.covered_pixels.unwrap_or(0);
     if covered > 0 {

@@ -28,6 +28,7 @@ pub fn render_frames(
 ) -> Result<(Stats, Vec<f64>)> {
     let mut cpu_ms = Vec::new();
     let mut gpu_ms = Vec::new();
+    let mut timings = Vec::new();
     let mut pose_ms = Vec::new();
     let mut first_frame_ms = 0.0;
     for i in 0..frames.max(1) {
@@ -50,7 +51,9 @@ pub fn render_frames(
             &session.settings,
             &target.target(),
         )?;
-        gpu_ms.extend(session.renderer.finish()?);
+        let completed = session.renderer.finish_timings()?;
+        gpu_ms.extend(completed.iter().map(|t| t.total_ms));
+        timings.extend(completed);
         cpu_ms.push(ms_since(start));
         if i == 0 {
             first_frame_ms = ms_since(clock.0);
@@ -63,6 +66,7 @@ pub fn render_frames(
         upload_ms: session.upload_ms,
         first_frame_ms,
         frame_ms: median(&gpu_ms),
+        gpu_passes_ms: pass_medians(&timings),
         frame_cpu_ms: median(&cpu_ms),
         frames: cpu_ms.len(),
         peak_rss_mb: peak_rss_mb(),
@@ -76,4 +80,16 @@ pub fn render_frames(
         write_ms: None,
     };
     Ok((stats, gpu_ms))
+}
+
+/// Each pass's median GPU time over the frames, in the order the passes first ran.
+fn pass_medians(timings: &[glint::gpu::FrameTiming]) -> Vec<(&'static str, f64)> {
+    let mut by_pass: Vec<(&'static str, Vec<f64>)> = Vec::new();
+    for &(label, ms) in timings.iter().flat_map(|t| &t.passes) {
+        match by_pass.iter_mut().find(|(l, _)| *l == label) {
+            Some((_, times)) => times.push(ms),
+            None => by_pass.push((label, vec![ms])),
+        }
+    }
+    by_pass.into_iter().map(|(label, times)| (label, median(&times))).collect()
 }

@@ -10,7 +10,7 @@ use super::command::CommandPool;
 use super::descriptors::DescriptorPool;
 use super::device::Device;
 use super::error::{Error, Result};
-use super::query::TimestampPair;
+use super::query::{FrameTimestamps, FrameTiming};
 
 pub const FRAMES_IN_FLIGHT: usize = 2;
 
@@ -21,13 +21,15 @@ pub struct FrameSlot {
     pub commands: CommandPool,
     pub descriptors: DescriptorPool,
     pub ring: FrameRing,
-    timestamps: Option<TimestampPair>,
+    timestamps: Option<FrameTimestamps>,
+    /// Whether the frame being recorded wrote its start timestamp.
+    timing: bool,
     /// Whether the recorded submission wrote both timestamps.
     timed: bool,
     /// Timeline value of this slot's last submission (0: never submitted).
     pub submitted: u64,
-    /// GPU milliseconds of the last completed submission, once read.
-    pub last_gpu_ms: Option<f64>,
+    /// GPU time of the last completed submission, once read.
+    pub last_gpu_timing: Option<FrameTiming>,
 }
 
 impl FrameSlot {
@@ -49,10 +51,11 @@ impl FrameSlot {
                 &format!("{name} descriptors"),
             )?,
             ring: FrameRing::new(device, &format!("{name} ring"))?,
-            timestamps: TimestampPair::new(device, &format!("{name} timestamps"))?,
+            timestamps: FrameTimestamps::new(device, &format!("{name} timestamps"))?,
+            timing: false,
             timed: false,
             submitted: 0,
-            last_gpu_ms: None,
+            last_gpu_timing: None,
         })
     }
 
@@ -61,6 +64,7 @@ impl FrameSlot {
     pub fn begin(&mut self, device: &Device) -> Result<vk::CommandBuffer> {
         self.finish(device)?;
         self.ring.reset();
+        self.timing = false;
         self.timed = false;
         // SAFETY: finish() waited for the last submission that used the pool's sets and
         // command buffer.
@@ -76,6 +80,7 @@ impl FrameSlot {
     pub fn begin_external(&mut self, device: &Device) -> Result<()> {
         self.finish(device)?;
         self.ring.reset();
+        self.timing = false;
         self.timed = false;
         // SAFETY: Glint's own last submission with the slot is done (finish); the caller
         // guarantees that for the frames it submitted.
@@ -87,7 +92,7 @@ impl FrameSlot {
         if self.submitted != 0 {
             device.wait_for(self.submitted)?;
             if let (Some(timestamps), true) = (&self.timestamps, self.timed) {
-                self.last_gpu_ms = Some(timestamps.read_ms()?);
+                self.last_gpu_timing = Some(timestamps.read()?);
             }
             self.submitted = 0;
         }
@@ -97,15 +102,23 @@ impl FrameSlot {
 
 impl FrameSlot {
     /// Records the frame's start timestamp (if the device has timestamps).
-    pub fn time_begin(&self, cmd: vk::CommandBuffer) {
+    pub fn time_begin(&mut self, cmd: vk::CommandBuffer) {
         if let Some(t) = &self.timestamps {
             t.begin(cmd);
+            self.timing = true;
+        }
+    }
+
+    /// Marks the end of a pass (`label`) in the frame's timestamps (if the frame is timed).
+    pub fn time_mark(&self, cmd: vk::CommandBuffer, label: &'static str) {
+        if let (Some(t), true) = (&self.timestamps, self.timing) {
+            t.mark(cmd, label);
         }
     }
 
     /// Records the frame's end timestamp; the GPU time is read when the slot is next waited on.
     pub fn time_end(&mut self, cmd: vk::CommandBuffer) {
-        if let Some(t) = &self.timestamps {
+        if let (Some(t), true) = (&self.timestamps, self.timing) {
             t.end(cmd);
             self.timed = true;
         }

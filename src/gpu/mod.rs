@@ -41,6 +41,7 @@ pub use external::ExternalDevice;
 pub use frame::FrameSlot;
 pub use frame::FRAMES_IN_FLIGHT;
 pub use image::{Image, ImageDesc};
+pub use query::FrameTiming;
 #[doc(hidden)]
 pub use sampler::{Sampler, SamplerDesc};
 #[doc(hidden)]

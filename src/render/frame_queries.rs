@@ -3,7 +3,7 @@
 //! to be done again.
 
 use super::{FrameStats, Renderer};
-use crate::gpu::{Result, FRAMES_IN_FLIGHT};
+use crate::gpu::{FrameTiming, Result, FRAMES_IN_FLIGHT};
 
 impl Renderer {
     /// Makes the next frame render its shadow maps again, whatever changed (for a caller that
@@ -31,18 +31,24 @@ impl Renderer {
 
     /// GPU times (ms) of the frames that completed since the last call, without waiting.
     pub fn take_gpu_times(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.gpu_times_ms)
+        std::mem::take(&mut self.gpu_timings).into_iter().map(|t| t.total_ms).collect()
     }
 
     /// Waits for every frame in flight and returns the GPU time of each completed frame since
     /// the last call, in submission order.
     pub fn finish(&mut self) -> Result<Vec<f64>> {
+        Ok(self.finish_timings()?.into_iter().map(|t| t.total_ms).collect())
+    }
+
+    /// As `finish`, with each frame's time pass by pass (shadow maps, depth pre-pass, ambient
+    /// occlusion, forward, tone map, …, in the order they ran).
+    pub fn finish_timings(&mut self) -> Result<Vec<FrameTiming>> {
         let start = self.frame_index;
         for i in 0..FRAMES_IN_FLIGHT {
             let slot = &mut self.slots[(start + i) % FRAMES_IN_FLIGHT];
             slot.finish(&self.device)?;
-            self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+            self.gpu_timings.extend(slot.last_gpu_timing.take());
         }
-        Ok(std::mem::take(&mut self.gpu_times_ms))
+        Ok(std::mem::take(&mut self.gpu_timings))
     }
 }

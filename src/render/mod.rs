@@ -41,7 +41,9 @@ use ash::vk;
 use crate::gpu::descriptors::DescriptorSetLayout;
 use crate::gpu::format::sample_count_flags;
 use crate::gpu::upload::Uploader;
-use crate::gpu::{Access, Device, Error, FrameSlot, Image, ImageDesc, Result, Sampler, SamplerDesc, FRAMES_IN_FLIGHT};
+use crate::gpu::{
+    Access, Device, Error, FrameSlot, FrameTiming, Image, ImageDesc, Result, Sampler, SamplerDesc, FRAMES_IN_FLIGHT,
+};
 use crate::scene::{Camera, Light, Scene};
 use crate::settings::Tonemap;
 use crate::shader_interface as si;
@@ -72,7 +74,8 @@ pub struct Renderer {
     targets: Option<FrameTargets>,
     slots: Vec<FrameSlot>,
     frame_index: usize,
-    gpu_times_ms: Vec<f64>,
+    /// GPU times of the frames completed and not yet taken.
+    gpu_timings: Vec<FrameTiming>,
     last_frame: FrameStats,
     /// CPU milliseconds the last frame's recording took (planning, constants, commands).
     last_record_ms: f64,
@@ -140,7 +143,7 @@ impl Renderer {
             targets: None,
             slots,
             frame_index: 0,
-            gpu_times_ms: Vec::new(),
+            gpu_timings: Vec::new(),
             last_frame: FrameStats::default(),
             last_record_ms: 0.0,
             retired: (0..FRAMES_IN_FLIGHT).map(|_| Vec::new()).collect(),
@@ -394,10 +397,12 @@ impl Renderer {
         self.deform.record(cmd, slot, &jobs)?;
         let dirty = rows_edited || !jobs.is_empty();
         drop(jobs);
+        slot.time_mark(cmd, "deform");
         let frame = self.frame_index as u64;
         let layers = shadow_plan.views.iter().map(|v| v.view_proj);
         let key = shadows::content_key(layers, settings.shadow_size, scene, dirty, frame);
         let shadows_rendered = self.shadows.record(cmd, slot, scene, &shadow_plan, settings.shadow_size, key)?;
+        slot.time_mark(cmd, "shadow maps");
         let targets = self.targets.as_ref().expect("frame targets were created above");
         let ctx = FrameCtx {
             cmd,
@@ -411,8 +416,10 @@ impl Renderer {
             let key = frame_data::ssao_key(view_proj, target.extent, radius, scene, dirty, frame);
             if self.ambient_occlusion.stale(key) {
                 self.forward.record_depth_prepass(&ctx, &ao.depth, scene, frame_set, &plan)?;
+                slot.time_mark(cmd, "depth pre-pass");
                 let params = AoSettings::new(camera, aspect, target.extent.height, radius);
-                self.ambient_occlusion.record(cmd, &slot.descriptors, ao, &params, key)?;
+                self.ambient_occlusion.record(cmd, slot, ao, &params, key)?;
+                slot.time_mark(cmd, "ao denoise");
                 ssao_computed = true;
             }
         }
@@ -429,6 +436,7 @@ impl Renderer {
             extras,
             targets.scene_color.as_ref().filter(|_| plan.transmissive_from.is_some()),
         )?;
+        slot.time_mark(cmd, "forward");
         self.last_frame = FrameStats {
             draw_calls: plan.batches.len(),
             objects: plan.order.len(),
@@ -441,6 +449,7 @@ impl Renderer {
         if let Some(overlay) = overlay {
             let drawn = RenderTarget { final_access: Access::COLOR_ATTACHMENT, ..*target };
             self.tonemap.record(&ctx, &targets.hdr, &drawn, tonemap)?;
+            slot.time_mark(cmd, "tone map");
             overlay(cmd, &drawn)?;
             let to_final = crate::gpu::ImageBarrier {
                 image: target.image,
@@ -452,6 +461,7 @@ impl Renderer {
             crate::gpu::barrier::image_barriers(&self.device, cmd, &[to_final]);
         } else {
             self.tonemap.record(&ctx, &targets.hdr, target, tonemap)?;
+            slot.time_mark(cmd, "tone map");
         }
         if timed {
             slot.time_end(cmd);
@@ -468,7 +478,7 @@ impl Renderer {
         self.retired_shadow_maps[index].clear();
         let slot = &mut self.slots[index];
         let cmd = slot.begin(&self.device)?;
-        self.gpu_times_ms.extend(slot.last_gpu_ms.take());
+        self.gpu_timings.extend(slot.last_gpu_timing.take());
         Ok((index, cmd))
     }
 

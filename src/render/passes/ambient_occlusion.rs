@@ -16,9 +16,9 @@ use glam::Mat4;
 
 use super::full_scissor;
 use crate::gpu::barrier::{image_barriers, Access, ImageBarrier};
-use crate::gpu::descriptors::{write_descriptors, DescriptorPool, DescriptorSetLayout, DescriptorWrite};
+use crate::gpu::descriptors::{write_descriptors, DescriptorSetLayout, DescriptorWrite};
 use crate::gpu::pipeline::{DepthOnly, DepthTest, GraphicsPipelineDesc, Pipeline, PipelineLayout};
-use crate::gpu::{Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
+use crate::gpu::{Device, FrameSlot, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::render::frame_targets::DEPTH_FORMAT;
 use crate::render::shaders;
 use crate::scene::Camera;
@@ -169,12 +169,13 @@ impl AmbientOcclusionPass {
     pub fn record(
         &mut self,
         cmd: vk::CommandBuffer,
-        descriptors: &DescriptorPool,
+        slot: &FrameSlot,
         targets: &AoTargets,
         params: &AoSettings,
         key: u64,
     ) -> Result<()> {
         let device = &self.device;
+        let descriptors = &slot.descriptors;
         let mut barriers = vec![
             ImageBarrier::new(&targets.depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_READ_SAMPLED),
             ImageBarrier::new(&targets.raw, Access::UNDEFINED, Access::COLOR_ATTACHMENT),
@@ -269,6 +270,7 @@ impl AmbientOcclusionPass {
                     cmd,
                     &[ImageBarrier::new(gtao_depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_READ_SAMPLED)],
                 );
+                slot.time_mark(cmd, "gtao depth");
                 gtao_depth
             }
             None => &targets.depth,
@@ -280,6 +282,7 @@ impl AmbientOcclusionPass {
             cmd,
             &[ImageBarrier::new(&targets.raw, Access::COLOR_ATTACHMENT, Access::FRAGMENT_SAMPLED)],
         );
+        slot.time_mark(cmd, "gtao");
         let open = vk::ClearColorValue { float32: [1.0, 0.0, 0.0, 0.0] };
         draw(
             &self.denoise,

@@ -30,13 +30,13 @@ const float HALF_PI = 0.5 * PI;
 
 // The nearer of the two neighbours along `axis` (so that a silhouette does not bend the
 // normal), as the difference from `p` pointing in +axis.
-vec3 depth_slope(ivec2 pixel, vec3 p, ivec2 axis, ivec2 size, vec2 fsize) {
+vec3 depth_slope(ivec2 pixel, vec3 p, ivec2 axis, ivec2 size, vec2 texel) {
     ivec2 a = clamp(pixel - axis, ivec2(0), size - 1);
     ivec2 b = clamp(pixel + axis, ivec2(0), size - 1);
     float da = depth_at(a);
     float db = depth_at(b);
-    vec3 pa = da > 0.0 ? view_position(a, da, fsize) : p;
-    vec3 pb = db > 0.0 ? view_position(b, db, fsize) : p;
+    vec3 pa = da > 0.0 ? view_position(a, da, texel) : p;
+    vec3 pb = db > 0.0 ? view_position(b, db, texel) : p;
     vec3 back = p - pa;
     vec3 ahead = pb - p;
     bool use_ahead = a == pixel || (b != pixel && db > 0.0 && (da <= 0.0 || abs(ahead.z) < abs(back.z)));
@@ -48,16 +48,17 @@ void main() {
     ivec2 cell = ivec2(gl_FragCoord.xy);  // the texel written
     ivec2 pixel = min(ao_scale() * cell, size - 1);  // the depth texel it stands for
     vec2 fsize = vec2(size);
+    vec2 texel = 1.0 / fsize;
     // Drawn only where the depth shows a surface (a depth test against it, or at half
     // resolution against gtao_depth.frag's copy); the background keeps the target's clear
     // value, 0, which weighs nothing in the denoiser.
     float depth = depth_at(pixel);
     float view_z = surface_view_depth(depth);
-    vec3 p = view_position(pixel, depth, fsize);
+    vec3 p = view_position(pixel, depth, texel);
     vec3 V = orthographic() ? vec3(0.0, 0.0, 1.0) : normalize(-p);
     // Right and down in the image: their cross product points towards the camera.
-    vec3 right = depth_slope(pixel, p, ivec2(1, 0), size, fsize);
-    vec3 down = depth_slope(pixel, p, ivec2(0, 1), size, fsize);
+    vec3 right = depth_slope(pixel, p, ivec2(1, 0), size, texel);
+    vec3 down = depth_slope(pixel, p, ivec2(0, 1), size, texel);
     vec3 n = cross(down, right);
     n = dot(n, n) > 0.0 ? normalize(n) : V;
     if (dot(n, V) < 0.0) {
@@ -70,7 +71,11 @@ void main() {
         return;
     }
     radius_pixels = min(radius_pixels, 0.25 * fsize.y);
+    // The occluders' weight, 1 up to fade_start × radius and 0 from the radius on, as a
+    // multiply-add of the distance (divisions are costly on llvmpipe, see gtao.glsl).
     float fade_start = ao.params.w;
+    float fade_scale = -1.0 / (radius * (1.0 - fade_start));
+    float fade_bias = 1.0 / (1.0 - fade_start);
 
     uint noise = bayer4(cell);
     float slice_offset = (float(noise) + 0.5) / 16.0;
@@ -105,14 +110,15 @@ void main() {
                 if (at.x < 0.5 || at.y < 0.5 || at.x > fsize.x - 0.5 || at.y > fsize.y - 0.5) {
                     continue;
                 }
-                float d = depth_between(at, fsize);
+                float d = depth_between(at, texel);
                 if (d <= 0.0) {
                     continue;  // background occludes nothing
                 }
-                vec3 delta = view_position_at(at, d, fsize) - p;
-                float dist = length(delta);
-                float c = dot(delta, V) / max(dist, 1e-20);
-                float weight = saturate((1.0 - dist / radius) / (1.0 - fade_start));
+                vec3 delta = view_position_at(at, d, texel) - p;
+                float squared = max(dot(delta, delta), 1e-30);
+                float inverse_dist = inversesqrt(squared);
+                float c = dot(delta, V) * inverse_dist;
+                float weight = saturate(squared * inverse_dist * fade_scale + fade_bias);
                 if (side == 0) {
                     horizon0 = max(horizon0, mix(low0, c, weight));
                 } else {

@@ -40,7 +40,7 @@ void main() {
                 vec2 integrals = unpackHalf2x16(packed[i]);
                 // The texel's view depth over this pixel's (the background, at 0, weighs nothing).
                 float gap = abs(there_z[i] * inverse_here - 1.0);
-                sum += saturate(1.0 - gap / 0.1) * integrals;
+                sum += saturate(1.0 - 10.0 * gap) * integrals;  // 0 from a tenth apart
                 if (there_z[i] > 0.0 && gap < nearest_gap) {
                     nearest_gap = gap;
                     nearest = integrals;

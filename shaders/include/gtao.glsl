@@ -22,17 +22,22 @@ int ao_scale() { return int(ao.layout_.x); }
 
 bool orthographic() { return ao.params.z > 0.5; }
 
-// The view-space point at image position `at` (pixel centres at +0.5) and `depth`. Row 0 is
-// the top of the image (the forward pass's viewport is flipped: NDC +Y up).
-vec3 view_position_at(vec2 at, float depth, vec2 size) {
-    vec2 ndc = vec2(at.x / size.x * 2.0 - 1.0, 1.0 - at.y / size.y * 2.0);
-    vec4 v = ao.inverse_projection * vec4(ndc, depth, 1.0);
-    return v.xyz / v.w;
+// The view-space point at image position `at` (pixel centres at +0.5) and `depth`; `texel`:
+// one over the depth's size. Row 0 is the top of the image (the forward pass's viewport is
+// flipped: NDC +Y up). The inverse projection's z and w rows do not depend on the image
+// position (see view_depth), so that this is the matrix product with the terms known to be 0
+// left out and one division instead of three (llvmpipe divides exactly, lane by lane).
+vec3 view_position_at(vec2 at, float depth, vec2 texel) {
+    vec2 ndc = at * texel * vec2(2.0, -2.0) + vec2(-1.0, 1.0);
+    mat4 m = ao.inverse_projection;
+    vec2 xy = m[0].xy * ndc.x + m[1].xy * ndc.y + m[2].xy * depth + m[3].xy;
+    float z = m[2].z * depth + m[3].z;
+    return vec3(xy, z) * (1.0 / (m[2].w * depth + m[3].w));
 }
 
 // The view-space point a pixel (its centre) shows at `depth`.
-vec3 view_position(ivec2 pixel, float depth, vec2 size) {
-    return view_position_at(vec2(pixel) + 0.5, depth, size);
+vec3 view_position(ivec2 pixel, float depth, vec2 texel) {
+    return view_position_at(vec2(pixel) + 0.5, depth, texel);
 }
 
 // The view-space distance in front of the camera (−z) at `depth`. Glint's perspective and
@@ -57,8 +62,8 @@ float depth_at(ivec2 pixel) {
 // need not filter). Reverse-Z depth is proportional to 1/z, which is affine in image space over
 // a plane, so that an interpolated sample lies exactly on the plane. 0 (background) when any of
 // the four is background.
-float depth_between(vec2 at, vec2 size) {
-    vec4 d = textureGather(depth_map, at / size, 0);  // (0,1), (1,1), (1,0), (0,0)
+float depth_between(vec2 at, vec2 texel) {
+    vec4 d = textureGather(depth_map, at * texel, 0);  // (0,1), (1,1), (1,0), (0,0)
     if (min(min(d.x, d.y), min(d.z, d.w)) <= 0.0) {
         return 0.0;
     }

@@ -13,8 +13,9 @@ pub struct Stats {
     pub first_frame_ms: f64,
     /// Median GPU time per frame (timestamp queries), over all frames.
     pub frame_ms: f64,
-    /// Median GPU time of each pass (`Renderer::finish_timings`), in the order they ran.
-    pub gpu_passes_ms: Vec<(&'static str, f64)>,
+    /// Median GPU time of each pass (`Renderer::finish_timings`) over the frames that ran it,
+    /// and how many did, in the order they ran.
+    pub gpu_passes_ms: Vec<(&'static str, f64, usize)>,
     /// Median CPU wall time per frame (record + submit + wait).
     pub frame_cpu_ms: f64,
     pub frames: usize,
@@ -48,7 +49,8 @@ impl Stats {
         };
         let mut extra = format!(",\"pipelines_ms\":{:.3}", self.pipelines_ms);
         if !self.gpu_passes_ms.is_empty() {
-            let passes: Vec<_> = self.gpu_passes_ms.iter().map(|(label, ms)| format!("\"{label}\":{ms:.3}")).collect();
+            let passes: Vec<_> =
+                self.gpu_passes_ms.iter().map(|(label, ms, _)| format!("\"{label}\":{ms:.3}")).collect();
             extra += &format!(",\"gpu_passes_ms\":{{{}}}", passes.join(","));
         }
         if let (Some(readback), Some(write)) = (self.readback_ms, self.write_ms) {

@@ -102,8 +102,9 @@ pub fn run(args: BenchArgs, clock: &ProcessClock) -> Result<()> {
         stats.frame_ms,
         gpu_ms.len()
     );
-    for (label, ms) in &stats.gpu_passes_ms {
-        println!("    {label:<20}{ms:>10.1} ms  (median)");
+    for &(label, ms, frames) in &stats.gpu_passes_ms {
+        let of = if frames < gpu_ms.len() { format!(", {frames} of {} frames", gpu_ms.len()) } else { String::new() };
+        println!("    {label:<20}{ms:>10.1} ms  (median{of})");
     }
     println!("  {:<22}{:>10.1} ms  (record + submit + wait)", "frame, CPU wall", stats.frame_cpu_ms);
     let covered = stats.covered_pixels.unwrap_or(0);

@@ -82,8 +82,9 @@ pub fn render_frames(
     Ok((stats, gpu_ms))
 }
 
-/// Each pass's median GPU time over the frames, in the order the passes first ran.
-fn pass_medians(timings: &[glint::gpu::FrameTiming]) -> Vec<(&'static str, f64)> {
+/// Each pass's median GPU time over the frames that ran it, and how many did, in the order the
+/// passes first ran.
+fn pass_medians(timings: &[glint::gpu::FrameTiming]) -> Vec<(&'static str, f64, usize)> {
     let mut by_pass: Vec<(&'static str, Vec<f64>)> = Vec::new();
     for &(label, ms) in timings.iter().flat_map(|t| &t.passes) {
         match by_pass.iter_mut().find(|(l, _)| *l == label) {
@@ -91,5 +92,5 @@ fn pass_medians(timings: &[glint::gpu::FrameTiming]) -> Vec<(&'static str, f64)>
             None => by_pass.push((label, vec![ms])),
         }
     }
-    by_pass.into_iter().map(|(label, times)| (label, median(&times))).collect()
+    by_pass.into_iter().map(|(label, times)| (label, median(&times), times.len())).collect()
 }

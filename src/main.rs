@@ -13,6 +13,9 @@ use clap::{Parser, Subcommand};
 
 use app::stats::ProcessClock;
 
+#[global_allocator]
+static ALLOCATOR: app::huge_pages::HugePageHint = app::huge_pages::HugePageHint;
+
 fn main() -> ExitCode {
     let clock = ProcessClock(Instant::now());
     limit_mmap_threshold();

@@ -3,6 +3,7 @@
 //! timing statistics. `cli` and `viewer` use this module and never each other.
 
 pub mod device;
+pub mod huge_pages;
 pub mod option_values;
 pub mod options;
 pub mod output;

@@ -90,6 +90,7 @@ impl Buffer {
                 unsafe { device.raw.destroy_buffer(raw, None) };
                 Error::Allocation { name: name.to_string(), source }
             })?;
+        super::huge_pages::advise_device_memory(device, &allocation);
         // SAFETY: the allocation satisfies the requirements queried above.
         unsafe { device.raw.bind_buffer_memory(raw, allocation.memory(), allocation.offset()) }
             .context("vkBindBufferMemory")?;

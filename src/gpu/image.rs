@@ -163,6 +163,7 @@ impl Image {
                 unsafe { device.raw.destroy_image(raw, None) };
                 Error::Allocation { name: name.to_string(), source }
             })?;
+        super::huge_pages::advise_device_memory(device, &allocation);
         // SAFETY: the allocation satisfies the queried requirements.
         unsafe { device.raw.bind_image_memory(raw, allocation.memory(), allocation.offset()) }
             .context("vkBindImageMemory")?;

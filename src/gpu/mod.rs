@@ -16,6 +16,7 @@ mod features;
 pub mod format;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod frame;
+pub mod huge_pages;
 pub mod image;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod instance;

@@ -1,0 +1,42 @@
+//! Transparent huge pages for large blocks of host memory that are about to be written for the
+//! first time.
+//!
+//! A fresh mapping faults in, and zero-fills, one 4 KiB page at a time on first touch: for a
+//! 2048² RGBA8 image 4,096 faults per copy of it (the decoded image, the packed texels, the
+//! staging buffer, and on a CPU device the image's own memory, which is the host's). With the
+//! kernel's THP mode `madvise` (Debian's and Ubuntu's default) a range marked `MADV_HUGEPAGE`
+//! faults in 2 MiB at a time. Only the block's whole 2 MiB pages are marked, so that nothing
+//! beyond the block becomes resident.
+
+/// Blocks from this size on are marked.
+pub const LARGE_BLOCK: usize = 4 << 20;
+
+/// Asks for transparent huge pages on the whole 2 MiB pages inside `[block, block + size)`, if
+/// the block is `LARGE_BLOCK` or larger (a hint: the contents are unchanged, and where the
+/// kernel declines, nothing changes).
+pub fn advise(block: *mut u8, size: usize) {
+    #[cfg(target_os = "linux")]
+    if !block.is_null() && size >= LARGE_BLOCK {
+        const HUGE: usize = 2 << 20;
+        let start = (block as usize).next_multiple_of(HUGE);
+        let end = (block as usize).saturating_add(size) & !(HUGE - 1);
+        if end > start {
+            // SAFETY: [start, end) lies inside the caller's block; MADV_HUGEPAGE changes no
+            // contents and no mapping, only how the kernel backs the range.
+            unsafe { libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE) };
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = (block, size);
+}
+
+/// `advise` for a new allocation's mapped memory on a CPU device (lavapipe), whose device
+/// memory is host memory; nothing for other devices, whose mappings are not plain host pages.
+pub(crate) fn advise_device_memory(device: &super::Device, allocation: &gpu_allocator::vulkan::Allocation) {
+    if device.info.device_type != ash::vk::PhysicalDeviceType::CPU {
+        return;
+    }
+    if let Some(mapped) = allocation.mapped_ptr() {
+        advise(mapped.as_ptr().cast(), allocation.size() as usize);
+    }
+}

@@ -3,7 +3,8 @@
 //! front of a wall) gives each pixel's cosine-weighted visibility within the radius; the GPU's
 //! GTAO must agree on a floor with a wall and a box, computed at full and at half resolution,
 //! stay open on a plane seen from grazing to steep, dim only the environment light (by exactly
-//! its visibility), and be computed again only when the view changes.
+//! its visibility), and be computed again only when the view changes (which the frame's pass
+//! timings show as well).
 
 mod common;
 
@@ -289,6 +290,45 @@ fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
     }
     renderer.finish().expect("finish");
     assert_eq!(computed, [true, false, false, true, false], "when the occlusion was computed");
+    common::assert_validation_clean(&device);
+}
+
+#[test]
+fn frame_timings_name_the_passes_that_ran_in_order_and_add_up_to_the_frame() {
+    let device = common::gpu();
+    let mut renderer = Renderer::new(&device).expect("renderer");
+    let environment = renderer.bake_environment(&EnvironmentImage::uniform(64, 32, Vec3::ONE)).expect("bake");
+    renderer.set_environment(Some(std::sync::Arc::new(environment)));
+    let scene = renderer.upload(&gpu_scene(&floor_wall_and_box())).expect("upload");
+    // 1280×720 and up computes GTAO at half resolution, with its own copy of the depth.
+    let target = OffscreenTarget::new(&device, 1280, 720).expect("target");
+    let s = settings(DebugView::None);
+    let mut camera = Camera::look_at(Vec3::new(0.2, 1.4, 2.4), Vec3::new(0.3, 0.2, -0.8), 50f32.to_radians());
+    let always = ["deform", "shadow maps"];
+    let occlusion = ["depth pre-pass", "gtao depth", "gtao", "ao denoise"];
+    let after = ["forward", "tone map", "other"];
+    for frame in 0..3 {
+        if frame == 2 {
+            camera.eye.x += 0.01;
+        }
+        renderer.render(&scene, &camera, &[], &s, &target.target()).expect("render");
+        let computed = renderer.frame_stats().ssao_computed;
+        let timings = renderer.finish_timings().expect("finish");
+        assert_eq!(timings.len(), 1, "frame {frame}: one timing per frame");
+        let timing = &timings[0];
+        let labels: Vec<&str> = timing.passes.iter().map(|&(label, _)| label).collect();
+        let expected: Vec<&str> =
+            always.iter().chain(if computed { &occlusion[..] } else { &[] }).chain(&after).copied().collect();
+        assert_eq!(labels, expected, "frame {frame} (occlusion computed: {computed})");
+        let sum: f64 = timing.passes.iter().map(|&(_, ms)| ms).sum();
+        assert!(timing.passes.iter().all(|&(_, ms)| ms >= 0.0), "frame {frame}: {:?}", timing.passes);
+        assert!(
+            (sum - timing.total_ms).abs() <= 1e-6 * timing.total_ms.max(1.0) && timing.total_ms > 0.0,
+            "frame {frame}: the passes add up to {sum} ms, the frame took {} ms",
+            timing.total_ms
+        );
+        assert_eq!(computed, frame != 1, "frame {frame}: occlusion computed");
+    }
     common::assert_validation_clean(&device);
 }
 

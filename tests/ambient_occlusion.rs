@@ -270,16 +270,26 @@ fn occlusion_dims_the_environment_light_by_its_visibility_and_leaves_lights_alon
     common::assert_validation_clean(&device);
 }
 
-#[test]
-fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
+/// The floor, wall and box under a uniform white environment, uploaded, a target of `w`×`h` and
+/// a camera looking at the box.
+fn lit_room(
+    w: u32,
+    h: u32,
+) -> (std::sync::Arc<glint::gpu::Device>, Renderer, glint::GpuScene, OffscreenTarget, Camera) {
     let device = common::gpu();
     let mut renderer = Renderer::new(&device).expect("renderer");
     let environment = renderer.bake_environment(&EnvironmentImage::uniform(64, 32, Vec3::ONE)).expect("bake");
     renderer.set_environment(Some(std::sync::Arc::new(environment)));
     let scene = renderer.upload(&gpu_scene(&floor_wall_and_box())).expect("upload");
-    let target = OffscreenTarget::new(&device, 128, 128).expect("target");
+    let target = OffscreenTarget::new(&device, w, h).expect("target");
+    let camera = Camera::look_at(Vec3::new(0.2, 1.4, 2.4), Vec3::new(0.3, 0.2, -0.8), 50f32.to_radians());
+    (device, renderer, scene, target, camera)
+}
+
+#[test]
+fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
+    let (device, mut renderer, scene, target, mut camera) = lit_room(128, 128);
     let s = settings(DebugView::None);
-    let mut camera = Camera::look_at(Vec3::new(0.2, 1.4, 2.4), Vec3::new(0.3, 0.2, -0.8), 50f32.to_radians());
     let mut computed = Vec::new();
     for frame in 0..5 {
         if frame == 3 {
@@ -295,15 +305,9 @@ fn occlusion_is_computed_again_only_when_the_view_or_the_scene_changes() {
 
 #[test]
 fn frame_timings_name_the_passes_that_ran_in_order_and_add_up_to_the_frame() {
-    let device = common::gpu();
-    let mut renderer = Renderer::new(&device).expect("renderer");
-    let environment = renderer.bake_environment(&EnvironmentImage::uniform(64, 32, Vec3::ONE)).expect("bake");
-    renderer.set_environment(Some(std::sync::Arc::new(environment)));
-    let scene = renderer.upload(&gpu_scene(&floor_wall_and_box())).expect("upload");
     // 1280×720 and up computes GTAO at half resolution, with its own copy of the depth.
-    let target = OffscreenTarget::new(&device, 1280, 720).expect("target");
+    let (device, mut renderer, scene, target, mut camera) = lit_room(1280, 720);
     let s = settings(DebugView::None);
-    let mut camera = Camera::look_at(Vec3::new(0.2, 1.4, 2.4), Vec3::new(0.3, 0.2, -0.8), 50f32.to_radians());
     let always = ["deform", "shadow maps"];
     let occlusion = ["depth pre-pass", "gtao depth", "gtao", "ao denoise"];
     let after = ["forward", "tone map", "other"];

@@ -1,8 +1,10 @@
 //! What a caller asks the `Renderer` between frames: the last frame's statistics and timings,
 //! waiting for the frames in flight, and forcing cached work (shadow maps, ambient occlusion)
-//! to be done again.
+//! to be done again; and how a frame takes its slot and submits it.
 
 use super::{FrameStats, Renderer};
+use ash::vk;
+
 use crate::gpu::{FrameTiming, Result, FRAMES_IN_FLIGHT};
 
 impl Renderer {
@@ -50,5 +52,30 @@ impl Renderer {
             self.gpu_timings.extend(slot.last_gpu_timing.take());
         }
         Ok(std::mem::take(&mut self.gpu_timings))
+    }
+
+    /// Takes the next frame slot (waiting for its previous frame) and starts its command buffer.
+    pub(super) fn begin_slot(&mut self) -> Result<(usize, vk::CommandBuffer)> {
+        let index = self.frame_index % FRAMES_IN_FLIGHT;
+        self.frame_index += 1;
+        self.retired[index].clear();
+        self.retired_shadow_maps[index].clear();
+        let slot = &mut self.slots[index];
+        let cmd = slot.begin(&self.device)?;
+        self.gpu_timings.extend(slot.last_gpu_timing.take());
+        Ok((index, cmd))
+    }
+
+    /// Ends and submits the slot's command buffer; returns its timeline value.
+    pub(super) fn submit_slot(
+        &mut self,
+        index: usize,
+        waits: &[vk::SemaphoreSubmitInfo<'_>],
+        signals: &[vk::SemaphoreSubmitInfo<'_>],
+    ) -> Result<u64> {
+        let slot = &mut self.slots[index];
+        let cmd = slot.commands.end()?;
+        slot.submitted = self.device.submit(&[cmd], waits, signals)?;
+        Ok(slot.submitted)
     }
 }

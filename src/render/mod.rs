@@ -469,31 +469,6 @@ impl Renderer {
         self.last_record_ms = started.elapsed().as_secs_f64() * 1e3;
         Ok(())
     }
-
-    /// Takes the next frame slot (waiting for its previous frame) and starts its command buffer.
-    fn begin_slot(&mut self) -> Result<(usize, vk::CommandBuffer)> {
-        let index = self.frame_index % FRAMES_IN_FLIGHT;
-        self.frame_index += 1;
-        self.retired[index].clear();
-        self.retired_shadow_maps[index].clear();
-        let slot = &mut self.slots[index];
-        let cmd = slot.begin(&self.device)?;
-        self.gpu_timings.extend(slot.last_gpu_timing.take());
-        Ok((index, cmd))
-    }
-
-    /// Ends and submits the slot's command buffer; returns its timeline value.
-    fn submit_slot(
-        &mut self,
-        index: usize,
-        waits: &[vk::SemaphoreSubmitInfo<'_>],
-        signals: &[vk::SemaphoreSubmitInfo<'_>],
-    ) -> Result<u64> {
-        let slot = &mut self.slots[index];
-        let cmd = slot.commands.end()?;
-        slot.submitted = self.device.submit(&[cmd], waits, signals)?;
-        Ok(slot.submitted)
-    }
 }
 
 // The viewer's loader thread uploads while the render thread draws.

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Where a frame's GPU time goes: glint bench over scenes that add one cost at a time (the
-# README's performance table). Each line is the lowest median of three runs, since a shared host
+# README's performance tables). Each line is the lowest median of three runs, since a shared host
 # varies by +-20 % between runs. Run from the repository root after `cargo build --release`;
 # B=path/to/glint compares another build.
 [ -n "$XDG_RUNTIME_DIR" ] || { export XDG_RUNTIME_DIR=$(mktemp -d); }
@@ -13,7 +13,21 @@ PARK=$A/environments/rooitou_park_1k/rooitou_park_1k.hdr
 Q="--msaa 1 --no-shadows --no-ssao --frames 12"
 FULL="--orbit 0,90,0.9"
 DIR="--no-lights --light dir:0,-1,-1:3"
-run() { name="$1"; shift; best=9999; for i in 1 2 3; do m=$($B bench "$@" 2>&1 | sed -nE 's/ +frame, GPU +([0-9.]+) ms.*/\1/p'); best=$(awk -v a="$best" -v b="${m:-9999}" 'BEGIN { print (a < b) ? a : b }'); done; printf "%-44s %8.1f ms\n" "$name" "$best"; }
+# Each row: the frame's lowest median and, after it, each pass's lowest median over the runs
+# (glint bench's timestamps; passes under 0.2 ms left out).
+run() {
+  name="$1"; shift
+  for i in 1 2 3; do
+    $B bench "$@" 2>&1 | sed -nE 's/^ +frame, GPU +([0-9.]+) ms.*/frame \1/p; s/^    ([a-z][a-z -]*[a-z]) +([0-9.]+) ms .*/\1=\2/p' | sed -E 's/ /_/g; s/^frame_/frame /'
+  done | awk -v name="$name" '
+    /^frame / { if (!("frame" in best) || $2 < best["frame"]) best["frame"] = $2; next }
+    { split($0, kv, "="); k = kv[1]; if (!(k in best)) order[n++] = k; if (!(k in best) || kv[2] < best[k]) best[k] = kv[2] }
+    END {
+      line = sprintf("%-44s %8.1f ms", name, best["frame"])
+      for (i = 0; i < n; i++) if (best[order[i]] >= 0.2) { k = order[i]; gsub("_", " ", k); line = line sprintf("  %s %.1f", k, best[order[i]]) }
+      print line
+    }'
+}
 run "box far away (clear, tone map, submit)" $BOX --orbit 0,90,50 --env none $DIR $Q
 run "box full view, 1 directional" $BOX $FULL --env none $DIR $Q
 run "box full view, 1 point" $BOX $FULL --env none --no-lights --light point:0,0,1.5:3 $Q

@@ -16,6 +16,10 @@
 
 #include "gtao.glsl"
 
+// The depth test that skips the background runs before shading (nothing here writes depth
+// or discards).
+layout(early_fragment_tests) in;
+
 // x: the slices' visibility integral and the same integral with nothing occluding (see the end),
 // as two halves; y: the bits of the view depth (0 for the background), which the denoiser weighs
 // by, read with the visibility in one fetch instead of a second fetch of the depth and its

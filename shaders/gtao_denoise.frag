@@ -11,6 +11,10 @@
 
 #include "gtao.glsl"
 
+// The depth test that skips the background runs before shading (nothing here writes depth
+// or discards).
+layout(early_fragment_tests) in;
+
 layout(set = 0, binding = BINDING_AO_INPUT) uniform usampler2D raw_visibility;
 layout(location = 0) out float visibility_out;
 

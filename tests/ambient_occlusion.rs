@@ -308,7 +308,7 @@ fn frame_timings_name_the_passes_that_ran_in_order_and_add_up_to_the_frame() {
     // 1280×720 and up computes GTAO at half resolution, with its own copy of the depth.
     let (device, mut renderer, scene, target, mut camera) = lit_room(1280, 720);
     let s = settings(DebugView::None);
-    let always = ["deform", "shadow maps"];
+    let always = ["scene updates", "shadow maps"];
     let occlusion = ["depth pre-pass", "gtao depth", "gtao", "ao denoise"];
     let after = ["forward", "tone map", "other"];
     for frame in 0..3 {

@@ -63,11 +63,15 @@ float depth_at(ivec2 pixel) {
 // a plane, so that an interpolated sample lies exactly on the plane. 0 (background) when any of
 // the four is background.
 float depth_between(vec2 at, vec2 texel) {
-    vec4 d = textureGather(depth_map, at * texel, 0);  // (0,1), (1,1), (1,0), (0,0)
+    // Gathered at the corner the four texels share, so that the texels the sampler picks are
+    // exactly the ones the weights below are for (at `at` itself its rounding could pick the
+    // next texel when the weight is near 0 or 1).
+    vec2 corner = floor(at - 0.5) + 1.0;
+    vec4 d = textureGather(depth_map, corner * texel, 0);  // (0,1), (1,1), (1,0), (0,0)
     if (min(min(d.x, d.y), min(d.z, d.w)) <= 0.0) {
         return 0.0;
     }
-    vec2 f = fract(at - 0.5);
+    vec2 f = at - 0.5 - (corner - 1.0);
     return mix(mix(d.w, d.z, f.x), mix(d.x, d.y, f.x), f.y);
 }
 

@@ -45,6 +45,16 @@ impl Access {
         ),
         layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
     };
+    /// A depth-only image tested against as a read-only depth attachment, in
+    /// `DEPTH_READ_ONLY_OPTIMAL`.
+    pub const DEPTH_READ: Self = Self {
+        stage: vk::PipelineStageFlags2::from_raw(
+            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw(),
+        ),
+        access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
+        layout: vk::ImageLayout::DEPTH_READ_ONLY_OPTIMAL,
+    };
     /// A depth-only image both tested against as a read-only depth attachment and sampled by
     /// fragment shaders, in `DEPTH_READ_ONLY_OPTIMAL` (Vulkan allows the two at once when
     /// nothing writes it).

@@ -119,7 +119,9 @@ impl Device {
         let features = vk::PhysicalDeviceFeatures::default()
             .sampler_anisotropy(features::supports_anisotropy(&instance, physical))
             .shader_storage_image_extended_formats(packed_storage);
-        let mut features12 = vk::PhysicalDeviceVulkan12Features::default().timeline_semaphore(true);
+        // separateDepthStencilLayouts: the depth-only layouts (DEPTH_ATTACHMENT_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL).
+        let mut features12 =
+            vk::PhysicalDeviceVulkan12Features::default().timeline_semaphore(true).separate_depth_stencil_layouts(true);
         // maintenance4: glslang emits LocalSizeId for SPIR-V 1.6 compute shaders (SETUP.md).
         let mut features13 = vk::PhysicalDeviceVulkan13Features::default()
             .dynamic_rendering(true)
@@ -472,7 +474,14 @@ fn usable(instance: &Instance, physical: vk::PhysicalDevice) -> Option<Candidate
     let mut features = vk::PhysicalDeviceFeatures2::default().push_next(&mut f12).push_next(&mut f13);
     // SAFETY: the chain points at live locals.
     unsafe { instance.raw.get_physical_device_features2(physical, &mut features) };
-    if f12.timeline_semaphore == 0 || f13.dynamic_rendering == 0 || f13.synchronization2 == 0 || f13.maintenance4 == 0 {
+    let required = [
+        f12.timeline_semaphore,
+        f12.separate_depth_stencil_layouts,
+        f13.dynamic_rendering,
+        f13.synchronization2,
+        f13.maintenance4,
+    ];
+    if required.contains(&0) {
         log::info!("skipping '{name}': missing a required Vulkan 1.2/1.3 feature");
         return None;
     }

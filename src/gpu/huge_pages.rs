@@ -13,17 +13,23 @@ pub const LARGE_BLOCK: usize = 4 << 20;
 
 /// Asks for transparent huge pages on the whole 2 MiB pages inside `[block, block + size)`, if
 /// the block is `LARGE_BLOCK` or larger (a hint: the contents are unchanged, and where the
-/// kernel declines, nothing changes).
+/// kernel declines, or its huge pages are another size, nothing changes). The caller passes a
+/// block it owns: other mappings inside the range would be marked too.
 pub fn advise(block: *mut u8, size: usize) {
     #[cfg(target_os = "linux")]
     if !block.is_null() && size >= LARGE_BLOCK {
         const HUGE: usize = 2 << 20;
-        let start = (block as usize).next_multiple_of(HUGE);
-        let end = (block as usize).saturating_add(size) & !(HUGE - 1);
+        let Some(start) = (block as usize).checked_next_multiple_of(HUGE) else { return };
+        let Some(end) = (block as usize).checked_add(size).map(|end| end & !(HUGE - 1)) else { return };
         if end > start {
             // SAFETY: [start, end) lies inside the caller's block; MADV_HUGEPAGE changes no
-            // contents and no mapping, only how the kernel backs the range.
-            unsafe { libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE) };
+            // contents and no mapping, only how the kernel backs the range. errno is put back,
+            // so that an allocation leaves it as it found it.
+            unsafe {
+                let errno = *libc::__errno_location();
+                libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
+                *libc::__errno_location() = errno;
+            }
         }
     }
     #[cfg(not(target_os = "linux"))]

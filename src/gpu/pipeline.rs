@@ -81,7 +81,7 @@ pub struct GraphicsPipelineDesc {
 /// How a pipeline tests the depth attachment.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DepthTest {
-    /// Not tested or written (backgrounds, full-screen passes without a depth attachment).
+    /// Not tested or written (the skybox, full-screen passes).
     Off,
     /// The nearer fragment wins (GREATER in reverse-Z, LESS for shadow casters) and writes its
     /// depth, unless the pipeline blends.

@@ -42,8 +42,8 @@ impl Renderer {
         Ok(self.finish_timings()?.into_iter().map(|t| t.total_ms).collect())
     }
 
-    /// As `finish`, with each frame's time pass by pass (shadow maps, depth pre-pass, ambient
-    /// occlusion, forward, tone map, …, in the order they ran).
+    /// As `finish`, with each frame's time pass by pass (scene updates, shadow maps, depth
+    /// pre-pass, GTAO's depth, GTAO, its denoise, forward, tone map, in the order they ran).
     pub fn finish_timings(&mut self) -> Result<Vec<FrameTiming>> {
         let start = self.frame_index;
         for i in 0..FRAMES_IN_FLIGHT {

@@ -397,7 +397,7 @@ impl Renderer {
         self.deform.record(cmd, slot, &jobs)?;
         let dirty = rows_edited || !jobs.is_empty();
         drop(jobs);
-        slot.time_mark(cmd, "deform");
+        slot.time_mark(cmd, "scene updates");
         let frame = self.frame_index as u64;
         let layers = shadow_plan.views.iter().map(|v| v.view_proj);
         let key = shadows::content_key(layers, settings.shadow_size, scene, dirty, frame);

@@ -268,7 +268,7 @@ impl AmbientOcclusionPass {
                 image_barriers(
                     device,
                     cmd,
-                    &[ImageBarrier::new(gtao_depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_READ_SAMPLED)],
+                    &[ImageBarrier::new(gtao_depth, Access::DEPTH_ATTACHMENT, Access::DEPTH_READ)],
                 );
                 slot.time_mark(cmd, "gtao depth");
                 gtao_depth

@@ -25,13 +25,16 @@ const float SHADOW_GRAZING_OFFSET = 1.8;
 // The fraction of the filtered comparisons that see `position` lit in `layer` (1 outside the
 // map), the receiver first moved off its surface along the geometric normal by its footprint in
 // the layer's texels, more the more grazing the light.
-float shadow_pcf(uint layer, vec3 position, vec3 geometric, float NoL, vec3 light_position) {
+// `orthographic`: the layer is a directional light's cascade (a constant where the light's kind
+// is), whose texel footprint does not grow with distance and whose clip w is exactly 1, so that
+// neither the distance nor the division is computed.
+float shadow_pcf(uint layer, vec3 position, vec3 geometric, float NoL, vec3 light_position, bool orthographic) {
     GpuShadow s = shadows[layer];
-    float texel = s.params.x * (s.params.y > 0.5 ? distance(position, light_position) : 1.0);
+    float texel = orthographic ? s.params.x : s.params.x * (s.params.y > 0.5 ? distance(position, light_position) : 1.0);
     float sine = sqrt(saturate(1.0 - NoL * NoL));
     vec3 receiver = position + geometric * texel * (SHADOW_NORMAL_OFFSET + SHADOW_GRAZING_OFFSET * sine);
     vec4 clip = s.view_proj * vec4(receiver, 1.0);
-    vec3 ndc = clip.xyz / clip.w;
+    vec3 ndc = orthographic ? clip.xyz : clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
     if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z >= 1.0) {
         return 1.0;
@@ -82,9 +85,10 @@ float shadow_visibility(uint kind, GpuLight light, vec3 position, vec3 geometric
         vec3 a = abs(d);
         layer += a.x >= a.y && a.x >= a.z ? (d.x > 0.0 ? 0u : 1u) : a.y >= a.z ? (d.y > 0.0 ? 2u : 3u) : (d.z > 0.0 ? 4u : 5u);
     }
-    float lit = shadow_pcf(layer, position, geometric, NoL, light.position);
+    bool orthographic = kind == LIGHT_DIRECTIONAL;
+    float lit = shadow_pcf(layer, position, geometric, NoL, light.position, orthographic);
     if (keep < 1.0) {
-        lit = mix(shadow_pcf(layer + 1u, position, geometric, NoL, light.position), lit, keep);
+        lit = mix(shadow_pcf(layer + 1u, position, geometric, NoL, light.position, orthographic), lit, keep);
     }
     return lit;
 }

@@ -10,6 +10,7 @@ mod common;
 use glint::{Camera, FrameSettings, FrameView, Light, OffscreenTarget, Renderer};
 
 const SIZE: u32 = 96;
+const EXTENT: ash::vk::Extent2D = ash::vk::Extent2D { width: SIZE, height: SIZE };
 
 /// Pipelines created by the device while `f` runs.
 fn created(device: &glint::gpu::Device, f: impl FnOnce()) -> u64 {
@@ -34,30 +35,37 @@ fn frame() -> Frame {
     Frame { cpu, camera, lights, settings: FrameSettings { msaa: 1, ..Default::default() } }
 }
 
+/// A new renderer with the frame's scene uploaded.
+fn uploaded(device: &std::sync::Arc<glint::gpu::Device>, frame: &Frame) -> (Renderer, glint::GpuScene) {
+    let renderer = Renderer::new(device).expect("renderer");
+    let scene = renderer.upload(&frame.cpu).expect("upload");
+    (renderer, scene)
+}
+
+/// Draws the frame into a new SIZE² target: the pipelines the frame created and its pixels.
+fn draw(renderer: &mut Renderer, scene: &glint::GpuScene, frame: &Frame) -> (u64, Vec<u8>) {
+    let device = renderer.device().clone();
+    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
+    let Frame { camera, lights, settings, .. } = frame;
+    let created = created(&device, || {
+        renderer.render(scene, camera, lights, settings, &target.target()).expect("render");
+    });
+    (created, target.read_back(&device).expect("read back"))
+}
+
 #[test]
 fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
     let device = common::gpu();
-    let Frame { cpu, camera, lights, settings } = frame();
-    let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
-    let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
+    let frame = frame();
+    let view = FrameView { camera: &frame.camera, lights: &frame.lights, settings: &frame.settings };
 
-    let mut prepared = Renderer::new(&device).expect("renderer");
-    let scene = prepared.upload(&cpu).expect("upload");
-    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
-    let by_prepare = created(&device, || prepared.prepare(&scene, &view, extent).expect("prepare"));
-    let again = created(&device, || prepared.prepare(&scene, &view, extent).expect("prepare again"));
-    let by_prepared_frame = created(&device, || {
-        prepared.render(&scene, &camera, &lights, &settings, &target.target()).expect("render");
-    });
-    let image = target.read_back(&device).expect("read back");
+    let (mut prepared, scene) = uploaded(&device, &frame);
+    let by_prepare = created(&device, || prepared.prepare(&scene, &view, EXTENT).expect("prepare"));
+    let again = created(&device, || prepared.prepare(&scene, &view, EXTENT).expect("prepare again"));
+    let (by_prepared_frame, image) = draw(&mut prepared, &scene, &frame);
 
-    let mut unprepared = Renderer::new(&device).expect("renderer");
-    let scene_b = unprepared.upload(&cpu).expect("upload");
-    let target_b = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
-    let by_unprepared_frame = created(&device, || {
-        unprepared.render(&scene_b, &camera, &lights, &settings, &target_b.target()).expect("render");
-    });
-    let image_b = target_b.read_back(&device).expect("read back");
+    let (mut unprepared, scene_b) = uploaded(&device, &frame);
+    let (by_unprepared_frame, image_b) = draw(&mut unprepared, &scene_b, &frame);
 
     println!(
         "pipelines: prepare {by_prepare} (again {again}), then its frame {by_prepared_frame}; \
@@ -73,43 +81,35 @@ fn prepare_creates_the_frames_forward_pipelines_ahead_of_it() {
     assert!(image == image_b, "the prepared renderer drew other pixels");
     let covered = image.chunks_exact(4).filter(|p| p[3] > 0).count();
     assert!(covered > (SIZE * SIZE / 10) as usize, "the frame is nearly empty ({covered} covered pixels)");
-    drop((target, target_b, scene, scene_b, prepared, unprepared));
+    drop((scene, scene_b, prepared, unprepared));
     common::assert_validation_clean(&device);
 }
 
 #[test]
 fn a_plan_from_the_scene_before_its_upload_covers_the_frame() {
     let device = common::gpu();
-    let Frame { cpu, camera, lights, settings } = frame();
-    let view = FrameView { camera: &camera, lights: &lights, settings: &settings };
-    let extent = ash::vk::Extent2D { width: SIZE, height: SIZE };
+    let frame = frame();
+    let view = FrameView { camera: &frame.camera, lights: &frame.lights, settings: &frame.settings };
 
     // The reference: prepared from the uploaded scene.
-    let mut reference = Renderer::new(&device).expect("renderer");
-    let scene_ref = reference.upload(&cpu).expect("upload");
-    let by_prepare = created(&device, || reference.prepare(&scene_ref, &view, extent).expect("prepare"));
+    let (mut reference, scene_ref) = uploaded(&device, &frame);
+    let by_prepare = created(&device, || reference.prepare(&scene_ref, &view, EXTENT).expect("prepare"));
 
     let mut planned = Renderer::new(&device).expect("renderer");
-    let plan = planned.plan_pipelines(&cpu, &view, extent).expect("plan");
+    let plan = planned.plan_pipelines(&frame.cpu, &view, EXTENT).expect("plan");
     let uploader = planned.uploader();
     let mut scene = None;
     let by_plan = created(&device, || {
         std::thread::scope(|s| {
-            let upload = s.spawn(|| uploader.upload(&cpu).expect("upload"));
+            let upload = s.spawn(|| uploader.upload(&frame.cpu).expect("upload"));
             planned.prepare_planned(&plan).expect("prepare the plan");
             scene = Some(upload.join().expect("upload thread"));
         })
     });
     let scene = scene.expect("uploaded");
-    let again = created(&device, || planned.prepare(&scene, &view, extent).expect("prepare after the plan"));
-    let target = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
-    let by_frame = created(&device, || {
-        planned.render(&scene, &camera, &lights, &settings, &target.target()).expect("render");
-    });
-    let target_ref = OffscreenTarget::new(&device, SIZE, SIZE).expect("target");
-    let by_reference_frame = created(&device, || {
-        reference.render(&scene_ref, &camera, &lights, &settings, &target_ref.target()).expect("render");
-    });
+    let again = created(&device, || planned.prepare(&scene, &view, EXTENT).expect("prepare after the plan"));
+    let (by_frame, image) = draw(&mut planned, &scene, &frame);
+    let (by_reference_frame, image_ref) = draw(&mut reference, &scene_ref, &frame);
 
     println!(
         "pipelines: prepare {by_prepare}, then its frame {by_reference_frame}; plan and upload \
@@ -118,8 +118,7 @@ fn a_plan_from_the_scene_before_its_upload_covers_the_frame() {
     assert!(by_plan >= by_prepare, "the plan and upload created {by_plan} pipelines, prepare alone {by_prepare}");
     assert_eq!(by_frame, by_reference_frame, "the planned frame created other pipelines than a prepared one");
     assert_eq!(again, 0, "prepare after the plan created pipelines the plan missed");
-    let image = target.read_back(&device).expect("read back");
-    assert!(image == target_ref.read_back(&device).expect("read back"), "the planned renderer drew other pixels");
-    drop((target, target_ref, scene, scene_ref, planned, reference));
+    assert!(image == image_ref, "the planned renderer drew other pixels");
+    drop((scene, scene_ref, planned, reference));
     common::assert_validation_clean(&device);
 }

@@ -5,7 +5,6 @@ mod cli;
 mod viewer;
 
 use std::process::ExitCode;
-use std::time::Instant;
 
 use anyhow::Result;
 use clap::error::ErrorKind;
@@ -17,7 +16,7 @@ use app::stats::ProcessClock;
 static ALLOCATOR: app::huge_pages::HugePageHint = app::huge_pages::HugePageHint;
 
 fn main() -> ExitCode {
-    let clock = ProcessClock(Instant::now());
+    let clock = ProcessClock::start();
     limit_mmap_threshold();
     env_logger::Builder::from_env(env_logger::Env::new().filter_or("GLINT_LOG", "warn").write_style("GLINT_LOG_STYLE"))
         .format_timestamp(None)

@@ -35,11 +35,12 @@ pub struct FrameOptions {
     #[arg(long)]
     pub no_multiscatter: bool,
 
-    /// Directory of the IBL bake cache [default: $XDG_CACHE_HOME/glint, else ~/.cache/glint]
+    /// Directory of the caches: IBL bakes, pipelines, decoded images [default:
+    /// $XDG_CACHE_HOME/glint, else ~/.cache/glint]
     #[arg(long, value_name = "DIR")]
     pub cache_dir: Option<PathBuf>,
 
-    /// Always bake the environment; neither read nor write the cache
+    /// Always bake the environment and decode the images; neither read nor write the caches
     #[arg(long, conflicts_with = "cache_dir")]
     pub no_cache: bool,
 

@@ -69,7 +69,7 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
     let load = |generated: Option<(Scene, String)>| {
         let loaded = match generated {
             Some((scene, name)) => Ok((scene, name.clone(), format!("{name} (generated)\n"))),
-            None => load_scene(scene_path),
+            None => load_scene(scene_path, cache_dir(options).as_deref()),
         };
         let loaded = loaded.and_then(|loaded| {
             let view = view_of(&loaded.0, options, environment_image.is_some())?;
@@ -324,13 +324,15 @@ pub fn load_environment(env: &str) -> Result<Option<EnvironmentImage>> {
     })
 }
 
-/// The scene, its name and its `glint info` report.
-pub fn load_scene(path: Option<&Path>) -> Result<(Scene, String, String)> {
+/// The scene, its name and its `glint info` report; its decoded images come from the image cache
+/// in `cache_dir` where it holds them.
+pub fn load_scene(path: Option<&Path>, cache_dir: Option<&Path>) -> Result<(Scene, String, String)> {
     let Some(path) = path else {
         let info = "the built-in demo: a 7×7 metalness × roughness sphere grid under three lights\n".into();
         return Ok((demo_scene(), "demo".into(), info));
     };
-    let import = glint::scene::gltf::load(path)?;
+    let image_cache = cache_dir.map(glint::scene::image_cache::ImageCache::new);
+    let import = glint::scene::gltf::load_cached(path, image_cache.as_ref())?;
     for warning in &import.report.warnings {
         log::warn!("{}: {warning}", path.display());
     }

@@ -87,8 +87,16 @@ pub fn peak_rss_mb() -> f64 {
 /// Logs (at debug level) the resident memory and the CPU time used so far (all threads) after a
 /// start-up stage: where the peak comes from, and how busy the cores were.
 pub fn log_rss(stage: &str) {
-    log::debug!("after {stage}: resident memory {:.1} MiB, CPU time {:.0} ms", current_rss_mb(), cpu_time_ms());
+    let wall = PROCESS_START.get().map_or(0.0, |start| start.elapsed().as_secs_f64() * 1e3);
+    log::debug!(
+        "after {stage}: resident memory {:.1} MiB, CPU time {:.0} ms, wall time {wall:.0} ms",
+        current_rss_mb(),
+        cpu_time_ms()
+    );
 }
+
+/// The instant `ProcessClock::start` captured, for the stage log's wall times.
+static PROCESS_START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
 
 /// User and system time of the whole process, from /proc/self/stat (clock ticks of 10 ms).
 fn cpu_time_ms() -> f64 {
@@ -117,6 +125,15 @@ fn proc_status_mb(field: &str) -> f64 {
 
 /// Process start, captured by main before anything else.
 pub struct ProcessClock(pub Instant);
+
+impl ProcessClock {
+    /// Now, also kept for the stage log (`log_rss`).
+    pub fn start() -> Self {
+        let now = Instant::now();
+        let _ = PROCESS_START.set(now);
+        Self(now)
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -8,6 +8,7 @@ pub mod demo;
 pub mod environment;
 pub mod frustum;
 pub mod gltf;
+pub mod image_cache;
 pub mod ktx2;
 pub mod light;
 pub mod material;

@@ -167,7 +167,8 @@ impl Drop for Loader {
 fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>, request: &Request) -> Result<Loaded> {
     match request {
         Request::Scene(path) => {
-            let import = glint::scene::gltf::load(path)?;
+            let image_cache = cache_dir.map(glint::scene::image_cache::ImageCache::new);
+            let import = glint::scene::gltf::load_cached(path, image_cache.as_ref())?;
             for warning in &import.report.warnings {
                 log::warn!("{}: {warning}", path.display());
             }

@@ -121,7 +121,7 @@ impl Runner {
 
         let environment = self.environment(options)?;
         self.renderer.set_environment(environment.clone());
-        let scene = self.scene(job.scene.as_ref())?;
+        let scene = self.scene(job.scene.as_ref(), setup::cache_dir(options).as_deref())?;
         let (cpu, name) = &*scene;
         let (camera, lights, background) = setup::view_of(cpu, options, environment.is_some())?;
         let animation = setup::select_animation(cpu, options)?;
@@ -191,13 +191,14 @@ impl Runner {
         Ok(environment)
     }
 
-    /// The scene file (or the demo), loaded the first time.
-    fn scene(&mut self, path: Option<&PathBuf>) -> Result<Arc<(Scene, String)>> {
+    /// The scene file (or the demo), loaded the first time (its images read from the image cache
+    /// in `cache_dir` where it holds them).
+    fn scene(&mut self, path: Option<&PathBuf>, cache_dir: Option<&std::path::Path>) -> Result<Arc<(Scene, String)>> {
         let key = path.cloned().unwrap_or_default();
         if let Some(scene) = self.scenes.get(&key) {
             return Ok(scene.clone());
         }
-        let (scene, name, _) = setup::load_scene(path.map(|p| p.as_path()))?;
+        let (scene, name, _) = setup::load_scene(path.map(|p| p.as_path()), cache_dir)?;
         let scene = Arc::new((scene, name));
         self.scenes.insert(key, scene.clone());
         Ok(scene)

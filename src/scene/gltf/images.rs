@@ -2,6 +2,7 @@
 //! becomes a warning and `None`; materials then use a neutral fallback texture.
 
 use super::container::{image_bytes, Container};
+use crate::scene::image_cache::ImageCache;
 use crate::scene::texture::{Image, ImageData};
 
 fn decode(bytes: &[u8], name: &str) -> Result<Image, String> {
@@ -54,8 +55,21 @@ fn decode_jpeg_rgba(bytes: &[u8], name: &str) -> Option<Image> {
     Some(Image { name: name.to_string(), width: width as u32, height: height as u32, data: ImageData::Rgba8(pixels) })
 }
 
-/// Decodes every image; index i of the result is glTF image i.
-pub fn decode_all(container: &Container, warnings: &mut Vec<String>) -> Vec<Option<Image>> {
+/// An image from `cache` when it holds it, else decoded (and stored there).
+fn decode_cached(bytes: &[u8], name: &str, cache: Option<&ImageCache>) -> Result<Image, String> {
+    let Some(cache) = cache else { return decode(bytes, name) };
+    let key = ImageCache::key(bytes);
+    if let Some(image) = cache.read(key, name) {
+        log::debug!("image '{name}' read from the image cache");
+        return Ok(image);
+    }
+    let image = decode(bytes, name)?;
+    cache.write(key, &image);
+    Ok(image)
+}
+
+/// Decodes every image, or reads it from `cache`; index i of the result is glTF image i.
+pub fn decode_all(container: &Container, cache: Option<&ImageCache>, warnings: &mut Vec<String>) -> Vec<Option<Image>> {
     let images: Vec<gltf::Image<'_>> = container.document.images().collect();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(images.len().max(1));
     let mut results: Vec<Option<Result<Image, String>>> = (0..images.len()).map(|_| None).collect();
@@ -71,7 +85,7 @@ pub fn decode_all(container: &Container, warnings: &mut Vec<String>) -> Vec<Opti
                             let name = image.name().map_or_else(|| format!("image {}", image.index()), str::to_string);
                             super::guard::catch(|| image_bytes(image, container))
                                 .unwrap_or_else(|panic| Err(format!("its source is invalid ({panic})")))
-                                .and_then(|bytes| decode(&bytes, &name))
+                                .and_then(|bytes| decode_cached(&bytes, &name, cache))
                         })
                         .collect::<Vec<_>>()
                 })

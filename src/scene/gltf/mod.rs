@@ -20,6 +20,7 @@ use std::path::{Path, PathBuf};
 
 pub use container::SUPPORTED_EXTENSIONS;
 
+use super::image_cache::ImageCache;
 use super::texture::ImageData;
 use super::{Material, Scene};
 
@@ -74,16 +75,30 @@ pub struct Import {
 
 /// Imports a `.gltf` or `.glb` file; external files resolve relative to it.
 pub fn load(path: &Path) -> Result<Import, ImportError> {
+    load_cached(path, None)
+}
+
+/// `load`, reading decoded images from `cache` where it holds them and storing the others there.
+pub fn load_cached(path: &Path, cache: Option<&ImageCache>) -> Result<Import, ImportError> {
     let error = |message: String| ImportError { path: path.to_path_buf(), message };
     let bytes = std::fs::read(path).map_err(|e| error(format!("cannot read it: {e}")))?;
-    load_slice(&bytes, path.parent(), path)
+    import(&bytes, path.parent(), path, cache)
 }
 
 /// Imports from memory; `base_dir` resolves external URIs, `name` is used in errors.
 pub fn load_slice(bytes: &[u8], base_dir: Option<&Path>, name: &Path) -> Result<Import, ImportError> {
+    import(bytes, base_dir, name, None)
+}
+
+fn import(
+    bytes: &[u8],
+    base_dir: Option<&Path>,
+    name: &Path,
+    cache: Option<&ImageCache>,
+) -> Result<Import, ImportError> {
     let error = |message: String| ImportError { path: name.to_path_buf(), message };
     let container = container::parse(bytes, base_dir).map_err(error)?;
-    build(&container).map_err(error)
+    build(&container, cache).map_err(error)
 }
 
 /// glTF skins: joint node indices and inverse bind matrices (identity when absent).
@@ -130,7 +145,7 @@ fn check_skinned_instances(scene: &Scene) -> Result<(), String> {
     Ok(())
 }
 
-fn build(container: &container::Container) -> Result<Import, String> {
+fn build(container: &container::Container, cache: Option<&ImageCache>) -> Result<Import, String> {
     let document = &container.document;
     let mut warnings = container.warnings.clone();
     for used in document.extensions_used() {
@@ -146,7 +161,7 @@ fn build(container: &container::Container) -> Result<Import, String> {
     let (decoded, image_warnings, built) = std::thread::scope(|scope| {
         let decoding = scope.spawn(|| {
             let mut image_warnings = Vec::new();
-            let decoded = images::decode_all(container, &mut image_warnings);
+            let decoded = images::decode_all(container, cache, &mut image_warnings);
             (decoded, image_warnings)
         });
         let built = meshes::import(document, &container.buffers, &variant_names);

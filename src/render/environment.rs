@@ -58,7 +58,10 @@ impl Environment {
         stage("irradiance");
         let prefiltered = prefilter::bake_prefiltered(device, &cube, Access::FRAGMENT_SAMPLED)?;
         stage("prefilter");
-        let luts = [brdf_lut::bake(device, BrdfVariant::Khronos)?, brdf_lut::bake(device, BrdfVariant::Seed)?];
+        let luts = [
+            brdf_lut::shipped_or_bake(device, BrdfVariant::Khronos)?,
+            brdf_lut::shipped_or_bake(device, BrdfVariant::Seed)?,
+        ];
         stage("BRDF LUTs");
         let sheen = prefilter::bake_sheen(device, &cube, Access::FRAGMENT_SAMPLED)?;
         stage("sheen");

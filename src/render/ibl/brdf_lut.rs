@@ -1,6 +1,12 @@
 //! The split-sum BRDF LUT bake (`shaders/ibl/brdf_lut.comp`): R16G16_SFLOAT (A, B) over
 //! N·V × roughness texel centres, one LUT per BRDF variant, integrating that variant's own
 //! visibility term from brdf.glsl.
+//!
+//! The tables depend on no environment, so this build ships them (`assets/luts/`, KTX2 as
+//! `glint bake` writes them) and an environment's bake uploads them instead of running the
+//! shader, 76 ms of a ~750 ms bake on lavapipe. `tests/brdf_lut.rs` holds the shipped tables
+//! to the f64 oracle and to this build's bake, and writes the baked ones to copy over when
+//! the shader or its constants change.
 
 use std::sync::Arc;
 
@@ -18,6 +24,29 @@ use crate::settings::BrdfVariant;
 use crate::shader_interface as si;
 
 pub const FORMAT: vk::Format = vk::Format::R16G16_SFLOAT;
+
+/// The shipped table of `variant` (KTX2), as `glint bake` wrote it from `bake`.
+pub fn shipped_ktx2(variant: BrdfVariant) -> &'static [u8] {
+    match variant {
+        BrdfVariant::Khronos => include_bytes!("../../../assets/luts/lut-khronos.ktx2"),
+        BrdfVariant::Seed => include_bytes!("../../../assets/luts/lut-seed.ktx2"),
+    }
+}
+
+/// The LUT for `variant` from the shipped table, or baked where that does not fit this build
+/// (another size or format); the image ends in FRAGMENT_SAMPLED. Waits for the GPU.
+pub fn shipped_or_bake(device: &Arc<Device>, variant: BrdfVariant) -> Result<Image> {
+    let desc = ImageDesc::d2(si::BRDF_LUT_SIZE, si::BRDF_LUT_SIZE, FORMAT)
+        .usage(vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::TRANSFER_SRC);
+    let name = format!("BRDF LUT {variant:?}");
+    match super::cache::from_ktx2(device, shipped_ktx2(variant), desc, Access::FRAGMENT_SAMPLED, &name)? {
+        Ok(image) => Ok(image),
+        Err(reason) => {
+            log::warn!("the shipped {name} {reason}; baking it");
+            bake(device, variant)
+        }
+    }
+}
 
 /// Bakes the LUT for `variant`; the image ends in FRAGMENT_SAMPLED. Waits for the GPU.
 pub fn bake(device: &Arc<Device>, variant: BrdfVariant) -> Result<Image> {

@@ -100,26 +100,41 @@ pub fn load(
     name: &str,
 ) -> Result<Option<Image>> {
     let Ok(bytes) = std::fs::read(file) else { return Ok(None) };
-    let ktx = match Ktx2Image::decode(&bytes) {
-        Ok(ktx) => ktx,
-        Err(e) => {
-            log::warn!("IBL cache entry '{}' is unreadable ({e}); rebaking", file.display());
-            return Ok(None);
+    Ok(match from_ktx2(device, &bytes, expected, final_access, name)? {
+        Ok(image) => Some(image),
+        Err(reason) => {
+            log::warn!("IBL cache entry '{}' {reason}; rebaking", file.display());
+            None
         }
+    })
+}
+
+/// An image of shape `expected` uploaded from KTX2 bytes that `store` wrote, or why not (the
+/// bytes are unreadable, of another shape, or fail their checksum).
+pub fn from_ktx2(
+    device: &Arc<Device>,
+    bytes: &[u8],
+    expected: ImageDesc,
+    final_access: Access,
+    name: &str,
+) -> Result<std::result::Result<Image, String>> {
+    let ktx = match Ktx2Image::decode(bytes) {
+        Ok(ktx) => ktx,
+        Err(e) => return Ok(Err(format!("is unreadable ({e})"))),
     };
     let faces = if expected.cube { 6 } else { 1 };
-    let shape_ok = ktx.width == expected.extent.width
+    let shape_ok = ktx.vk_format == expected.format.as_raw() as u32
+        && ktx.width == expected.extent.width
         && ktx.height == expected.extent.height
         && ktx.faces == faces
         && ktx.levels.len() as u32 == expected.mip_levels;
     let checksum_ok = ktx.metadata(CHECKSUM_KEY) == Some(checksum(&ktx.levels).as_bytes());
     if !shape_ok || !checksum_ok {
-        log::warn!("IBL cache entry '{}' is stale or corrupt; rebaking", file.display());
-        return Ok(None);
+        return Ok(Err("is stale or corrupt".into()));
     }
     let image = Image::new(device, expected, name)?;
     let mut uploader = Uploader::new(device);
     uploader.image_levels(&image, &ktx.levels, final_access, name)?;
     uploader.finish()?;
-    Ok(Some(image))
+    Ok(Ok(image))
 }

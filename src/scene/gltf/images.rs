@@ -68,6 +68,18 @@ fn decode_cached(bytes: &[u8], name: &str, cache: Option<&ImageCache>) -> Result
     Ok(image)
 }
 
+/// Puts the calling thread at the lowest CPU priority (nice 19; on Linux a thread's own). Where
+/// the decoders compete for a core it is with the IBL bake, whose dispatches keep ~1.4 of two
+/// cores busy and which the first frame waits for longer than for the scene, or with the
+/// viewer's frames; elsewhere the priority changes nothing.
+fn lowest_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: setpriority only reads its arguments; PRIO_PROCESS with id 0 is the calling thread.
+    unsafe {
+        libc::setpriority(libc::PRIO_PROCESS, 0, 19);
+    }
+}
+
 /// Decodes every image, or reads it from `cache`; index i of the result is glTF image i.
 pub fn decode_all(container: &Container, cache: Option<&ImageCache>, warnings: &mut Vec<String>) -> Vec<Option<Image>> {
     let images: Vec<gltf::Image<'_>> = container.document.images().collect();
@@ -79,6 +91,7 @@ pub fn decode_all(container: &Container, cache: Option<&ImageCache>, warnings: &
             .chunks(chunk)
             .map(|batch| {
                 scope.spawn(move || {
+                    lowest_priority();
                     batch
                         .iter()
                         .map(|image| {

@@ -55,6 +55,29 @@ fn main() {
         panic!("shader compilation failed:\n{}", failures.join("\n"));
     }
     std::fs::write(out_dir.join("shaders.rs"), embedded).expect("write shaders.rs");
+    decoder_versions(&root);
+}
+
+/// The versions of the image decoders in Cargo.lock, as GLINT_DECODER_VERSIONS: part of the
+/// decoded-image cache's key (`scene/image_cache.rs`), so that an update of a decoder that may
+/// decode the same bytes differently does not serve the old texels. "unknown" without a lock
+/// file (Glint built as another crate's dependency), which only means fewer cache hits.
+fn decoder_versions(root: &Path) {
+    println!("cargo:rerun-if-changed=Cargo.lock");
+    let lock = std::fs::read_to_string(root.join("Cargo.lock")).unwrap_or_default();
+    let mut versions = Vec::new();
+    let mut name = None;
+    for line in lock.lines() {
+        if let Some(value) = line.strip_prefix("name = ") {
+            name = Some(value.trim_matches('"').to_string());
+        } else if let (Some(package), Some(version)) = (name.take(), line.strip_prefix("version = ")) {
+            if ["image", "png", "zune-core", "zune-jpeg"].contains(&package.as_str()) {
+                versions.push(format!("{package} {}", version.trim_matches('"')));
+            }
+        }
+    }
+    let versions = if versions.is_empty() { "unknown".to_string() } else { versions.join(", ") };
+    println!("cargo:rustc-env=GLINT_DECODER_VERSIONS={versions}");
 }
 
 fn constants_header() -> String {

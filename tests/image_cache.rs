@@ -35,8 +35,8 @@ fn a_second_render_reads_the_decoded_image_and_a_corrupt_entry_is_decoded_again(
     assert!(!log.contains("read from the image cache"), "an empty cache served an image:\n{log}");
     let stored = entries();
     assert_eq!(stored.len(), 1, "BoxTextured has one image: {stored:?}");
-    // A 256² RGBA8 image behind the 32-byte header.
-    assert_eq!(std::fs::metadata(&stored[0]).unwrap().len(), 32 + 256 * 256 * 4);
+    // A 256² RGBA8 image behind the 40-byte header.
+    assert_eq!(std::fs::metadata(&stored[0]).unwrap().len(), 40 + 256 * 256 * 4);
 
     let (log, cached) = render("cached.png");
     assert!(log.contains("read from the image cache"), "the second render decoded again:\n{log}");

@@ -332,7 +332,10 @@ pub fn load_scene(path: Option<&Path>, cache_dir: Option<&Path>) -> Result<(Scen
         return Ok((demo_scene(), "demo".into(), info));
     };
     let image_cache = cache_dir.map(glint::scene::image_cache::ImageCache::new);
-    let import = glint::scene::gltf::load_cached(path, image_cache.as_ref())?;
+    // The decoders yield where they compete for a core: with the IBL bake, which keeps ~1.4 of
+    // two cores busy and which the first frame waits for longer than for the scene.
+    let images = glint::scene::gltf::ImageOptions { cache: image_cache.as_ref(), low_priority: true };
+    let import = glint::scene::gltf::load_with(path, images)?;
     for warning in &import.report.warnings {
         log::warn!("{}: {warning}", path.display());
     }

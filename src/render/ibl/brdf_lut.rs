@@ -4,7 +4,7 @@
 //!
 //! The tables depend on no environment, so this build ships them (`assets/luts/`, KTX2 as
 //! `glint bake` writes them) and an environment's bake uploads them instead of running the
-//! shader, 76 ms of a ~750 ms bake on lavapipe. `tests/brdf_lut.rs` holds the shipped tables
+//! shader, 76 ms of a ~620 ms bake on lavapipe. `tests/brdf_lut.rs` holds the shipped tables
 //! to the f64 oracle and to this build's bake, and writes the baked ones to copy over when
 //! the shader or its constants change.
 

@@ -2,6 +2,7 @@
 //! becomes a warning and `None`; materials then use a neutral fallback texture.
 
 use super::container::{image_bytes, Container};
+use super::ImageOptions;
 use crate::scene::image_cache::ImageCache;
 use crate::scene::texture::{Image, ImageData};
 
@@ -68,10 +69,8 @@ fn decode_cached(bytes: &[u8], name: &str, cache: Option<&ImageCache>) -> Result
     Ok(image)
 }
 
-/// Puts the calling thread at the lowest CPU priority (nice 19; on Linux a thread's own). Where
-/// the decoders compete for a core it is with the IBL bake, whose dispatches keep ~1.4 of two
-/// cores busy and which the first frame waits for longer than for the scene, or with the
-/// viewer's frames; elsewhere the priority changes nothing.
+/// Puts the calling thread, a decoder of its own, at the lowest CPU priority (nice 19; on Linux
+/// a thread's own).
 fn lowest_priority() {
     #[cfg(target_os = "linux")]
     // SAFETY: setpriority only reads its arguments; PRIO_PROCESS with id 0 is the calling thread.
@@ -80,8 +79,10 @@ fn lowest_priority() {
     }
 }
 
-/// Decodes every image, or reads it from `cache`; index i of the result is glTF image i.
-pub fn decode_all(container: &Container, cache: Option<&ImageCache>, warnings: &mut Vec<String>) -> Vec<Option<Image>> {
+/// Decodes every image, or reads it from the options' cache; index i of the result is glTF
+/// image i.
+pub fn decode_all(container: &Container, options: ImageOptions<'_>, warnings: &mut Vec<String>) -> Vec<Option<Image>> {
+    let cache = options.cache;
     let images: Vec<gltf::Image<'_>> = container.document.images().collect();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(images.len().max(1));
     let mut results: Vec<Option<Result<Image, String>>> = (0..images.len()).map(|_| None).collect();
@@ -91,7 +92,9 @@ pub fn decode_all(container: &Container, cache: Option<&ImageCache>, warnings: &
             .chunks(chunk)
             .map(|batch| {
                 scope.spawn(move || {
-                    lowest_priority();
+                    if options.low_priority {
+                        lowest_priority();
+                    }
                     batch
                         .iter()
                         .map(|image| {

@@ -73,32 +73,38 @@ pub struct Import {
     pub report: ImportReport,
 }
 
-/// Imports a `.gltf` or `.glb` file; external files resolve relative to it.
-pub fn load(path: &Path) -> Result<Import, ImportError> {
-    load_cached(path, None)
+/// How an import gets the document's images (`load_with`); the default decodes every image at
+/// the caller's priority.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ImageOptions<'a> {
+    /// Where decoded images are read from, and stored when decoded (`None`: always decode).
+    pub cache: Option<&'a ImageCache>,
+    /// Decode on threads at the lowest CPU priority (nice 19 on Linux), yielding to other work
+    /// the caller runs meanwhile, such as an IBL bake.
+    pub low_priority: bool,
 }
 
-/// `load`, reading decoded images from `cache` where it holds them and storing the others there.
-pub fn load_cached(path: &Path, cache: Option<&ImageCache>) -> Result<Import, ImportError> {
+/// Imports a `.gltf` or `.glb` file; external files resolve relative to it.
+pub fn load(path: &Path) -> Result<Import, ImportError> {
+    load_with(path, ImageOptions::default())
+}
+
+/// `load`, its images gotten as `images` says.
+pub fn load_with(path: &Path, images: ImageOptions<'_>) -> Result<Import, ImportError> {
     let error = |message: String| ImportError { path: path.to_path_buf(), message };
     let bytes = std::fs::read(path).map_err(|e| error(format!("cannot read it: {e}")))?;
-    import(&bytes, path.parent(), path, cache)
+    import(&bytes, path.parent(), path, images)
 }
 
 /// Imports from memory; `base_dir` resolves external URIs, `name` is used in errors.
 pub fn load_slice(bytes: &[u8], base_dir: Option<&Path>, name: &Path) -> Result<Import, ImportError> {
-    import(bytes, base_dir, name, None)
+    import(bytes, base_dir, name, ImageOptions::default())
 }
 
-fn import(
-    bytes: &[u8],
-    base_dir: Option<&Path>,
-    name: &Path,
-    cache: Option<&ImageCache>,
-) -> Result<Import, ImportError> {
+fn import(bytes: &[u8], base_dir: Option<&Path>, name: &Path, images: ImageOptions<'_>) -> Result<Import, ImportError> {
     let error = |message: String| ImportError { path: name.to_path_buf(), message };
     let container = container::parse(bytes, base_dir).map_err(error)?;
-    build(&container, cache).map_err(error)
+    build(&container, images).map_err(error)
 }
 
 /// glTF skins: joint node indices and inverse bind matrices (identity when absent).
@@ -145,7 +151,7 @@ fn check_skinned_instances(scene: &Scene) -> Result<(), String> {
     Ok(())
 }
 
-fn build(container: &container::Container, cache: Option<&ImageCache>) -> Result<Import, String> {
+fn build(container: &container::Container, image_options: ImageOptions<'_>) -> Result<Import, String> {
     let document = &container.document;
     let mut warnings = container.warnings.clone();
     for used in document.extensions_used() {
@@ -161,7 +167,7 @@ fn build(container: &container::Container, cache: Option<&ImageCache>) -> Result
     let (decoded, image_warnings, built) = std::thread::scope(|scope| {
         let decoding = scope.spawn(|| {
             let mut image_warnings = Vec::new();
-            let decoded = images::decode_all(container, cache, &mut image_warnings);
+            let decoded = images::decode_all(container, image_options, &mut image_warnings);
             (decoded, image_warnings)
         });
         let built = meshes::import(document, &container.buffers, &variant_names);

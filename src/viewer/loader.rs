@@ -168,8 +168,9 @@ fn load(device: &Arc<Device>, uploader: &SceneUploader, cache_dir: Option<&Path>
     match request {
         Request::Scene(path) => {
             let image_cache = cache_dir.map(glint::scene::image_cache::ImageCache::new);
-            // The decoders yield to the frames drawn meanwhile.
-            let images = glint::scene::gltf::ImageOptions { cache: image_cache.as_ref(), low_priority: true };
+            // The decoders keep their priority: an animated scene is redrawn without pause while
+            // the next one loads, and decoders at the lowest priority would get ~2 % of a core.
+            let images = glint::scene::gltf::ImageOptions { cache: image_cache.as_ref(), low_priority: false };
             let import = glint::scene::gltf::load_with(path, images)?;
             for warning in &import.report.warnings {
                 log::warn!("{}: {warning}", path.display());

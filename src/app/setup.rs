@@ -80,10 +80,9 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
         loaded
     };
     let (loaded, gpu) = if start.device.display.is_none() {
-        // Headless, the device, the renderer and the IBL set come up on a second thread while
-        // this one loads the scene: each leaves a core idle for part of its time (the device's
-        // creation is serial, as are the scene's parsing and tangents). A window system's
-        // display handle is not for other threads, so the viewer starts in order.
+        // The device, the renderer and the IBL set come up on a second thread while this one
+        // loads the scene: each leaves a core idle for part of its time (the device's creation is
+        // serial, as are the scene's parsing and tangents).
         let (validation, preferred_name) = (start.device.validation, start.device.preferred_name.clone());
         std::thread::scope(|scope| {
             let gpu = scope.spawn(|| {
@@ -94,8 +93,13 @@ pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: Star
             (loaded, gpu.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)))
         })
     } else {
-        let loaded = load(start.scene)?;
-        (Ok(loaded), start_gpu(&start.device, options, environment_image.as_ref(), &scene_failed))
+        // A window system's display handle is not for other threads: with a window the device
+        // comes up on this thread and the scene loads on the second.
+        std::thread::scope(|scope| {
+            let loading = scope.spawn(|| load(start.scene));
+            let gpu = start_gpu(&start.device, options, environment_image.as_ref(), &scene_failed);
+            (loading.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)), gpu)
+        })
     };
     let ((scene, scene_name, scene_info), (camera, lights, background), load_ms) = loaded?;
     let Gpu { device, renderer, bake_ms, pipeline_cache } = gpu?;

@@ -61,8 +61,14 @@ pub fn start(scene_path: Option<&Path>, options: &FrameOptions) -> Result<Sessio
 pub fn start_with(scene_path: Option<&Path>, options: &FrameOptions, start: StartOptions<'_>) -> Result<Session> {
     let load_start = Instant::now();
     let environment_image = load_environment(&options.env)?;
+    // A file that cannot be read is reported before any Vulkan call (and whatever the Vulkan
+    // loader prints), as it was when the scene loaded before the device came up.
+    if let Some(path) = scene_path.filter(|path| std::fs::metadata(path).is_err()) {
+        load_scene(Some(path), None)?;
+    }
     // Set when the scene fails to load, so that no bake is started for a run that will only
-    // report that (a missing or malformed file fails before the device is up).
+    // report that (a malformed file fails before the device is up, so no bake starts; a
+    // failure later in the load, such as a --camera the file lacks, waits for the bake).
     let scene_failed = std::sync::atomic::AtomicBool::new(false);
     // The scene and what its frame shows (everything that needs the CPU scene is decided
     // before the upload consumes it).

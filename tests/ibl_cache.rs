@@ -19,8 +19,12 @@ fn second_run_reads_the_cache_and_corruption_forces_a_rebake() {
     let (first, cached) = Environment::load_or_bake(&device, &image, Some(&dir)).expect("bake");
     assert!(!cached, "an empty cache cannot serve the set");
     let key = cache::key(&image);
-    for name in ["irradiance", "prefiltered", "lut-khronos", "lut-seed"] {
+    for name in ["irradiance", "prefiltered", "sheen"] {
         assert!(cache::path(&dir, key, name).exists(), "{name} was not written");
+    }
+    // The BRDF LUTs depend on no environment: the build ships them, the cache holds none.
+    for name in ["lut-khronos", "lut-seed"] {
+        assert!(!cache::path(&dir, key, name).exists(), "{name} was written to the cache");
     }
     let (second, cached) = Environment::load_or_bake(&device, &image, Some(&dir)).expect("load");
     assert!(cached, "the second run must not bake");

@@ -81,12 +81,10 @@ impl Environment {
         let usage =
             vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::TRANSFER_SRC;
         let cube = |size: u32| ImageDesc::cube(size, cubemap::CUBE_FORMAT).usage(usage);
-        let lut_desc = ImageDesc::d2(si::BRDF_LUT_SIZE, si::BRDF_LUT_SIZE, brdf_lut::FORMAT).usage(usage);
+        // The BRDF LUTs depend on no environment: the build ships them (`brdf_lut`).
         let entries = [
             ("irradiance", cube(si::IRRADIANCE_SIZE)),
             ("prefiltered", cube(si::PREFILTER_SIZE).full_mips()),
-            ("lut-khronos", lut_desc),
-            ("lut-seed", lut_desc),
             ("sheen", cube(si::SHEEN_PREFILTER_SIZE).full_mips()),
         ];
         let mut loaded = Vec::new();
@@ -99,16 +97,25 @@ impl Environment {
         if loaded.len() == entries.len() {
             let mut it = loaded.into_iter();
             let mut next = || it.next().expect("one image per entry");
-            let (irradiance, prefiltered) = (next(), next());
-            let luts = [next(), next()];
-            let sheen = next();
+            let (irradiance, prefiltered, sheen) = (next(), next(), next());
+            let luts = [
+                brdf_lut::shipped_or_bake(device, BrdfVariant::Khronos)?,
+                brdf_lut::shipped_or_bake(device, BrdfVariant::Seed)?,
+            ];
             let (cube_sampler, lut_sampler) = Self::samplers(device)?;
             log::info!("IBL set loaded from the cache ({key:016x})");
             let environment = Self { irradiance, prefiltered, luts, sheen, cube_sampler, lut_sampler, enabled: true };
             return Ok((environment, true));
         }
         let environment = Self::bake(device, image)?;
-        environment.store(device, &|name| cache::path(dir, key, name))?;
+        let access = Access::FRAGMENT_SAMPLED;
+        for (name, image) in [
+            ("irradiance", &environment.irradiance),
+            ("prefiltered", &environment.prefiltered),
+            ("sheen", &environment.sheen),
+        ] {
+            cache::store(device, image, access, &cache::path(dir, key, name))?;
+        }
         Ok((environment, false))
     }
 

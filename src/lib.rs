@@ -52,6 +52,7 @@
 // Every public item is documented; a build fails when one is not.
 #![deny(missing_docs)]
 
+pub mod cache_file;
 #[cfg(feature = "compare")]
 pub mod compare;
 pub mod gpu;

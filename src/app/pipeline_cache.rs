@@ -1,6 +1,6 @@
 //! The device's pipeline cache kept between runs, next to the IBL bake cache:
 //! `pipelines-<driver UUID>-<shaders hash>.bin`, read when a command starts and written back
-//! (through a temporary file) when it ends, if pipelines were added. A missing, foreign or damaged
+//! (through a temporary file, `cache_file`) when it ends, if pipelines were added. A missing, foreign or damaged
 //! file only means compiling again.
 
 use std::hash::{Hash, Hasher};
@@ -49,12 +49,7 @@ impl PipelineCacheFile {
         if data.len() == self.loaded {
             return Ok(false);
         }
-        if let Some(dir) = self.path.parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        let temp = self.path.with_extension(format!("tmp-{}", std::process::id()));
-        std::fs::write(&temp, &data)?;
-        std::fs::rename(&temp, &self.path)?;
+        glint::cache_file::write_atomically(&self.path, &[&data])?;
         Ok(true)
     }
 }

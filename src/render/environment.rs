@@ -58,10 +58,7 @@ impl Environment {
         stage("irradiance");
         let prefiltered = prefilter::bake_prefiltered(device, &cube, Access::FRAGMENT_SAMPLED)?;
         stage("prefilter");
-        let luts = [
-            brdf_lut::shipped_or_bake(device, BrdfVariant::Khronos)?,
-            brdf_lut::shipped_or_bake(device, BrdfVariant::Seed)?,
-        ];
+        let luts = shipped_luts(device)?;
         stage("BRDF LUTs");
         let sheen = prefilter::bake_sheen(device, &cube, Access::FRAGMENT_SAMPLED)?;
         stage("sheen");
@@ -98,36 +95,28 @@ impl Environment {
             let mut it = loaded.into_iter();
             let mut next = || it.next().expect("one image per entry");
             let (irradiance, prefiltered, sheen) = (next(), next(), next());
-            let luts = [
-                brdf_lut::shipped_or_bake(device, BrdfVariant::Khronos)?,
-                brdf_lut::shipped_or_bake(device, BrdfVariant::Seed)?,
-            ];
+            let luts = shipped_luts(device)?;
             let (cube_sampler, lut_sampler) = Self::samplers(device)?;
             log::info!("IBL set loaded from the cache ({key:016x})");
             let environment = Self { irradiance, prefiltered, luts, sheen, cube_sampler, lut_sampler, enabled: true };
             return Ok((environment, true));
         }
         let environment = Self::bake(device, image)?;
-        let access = Access::FRAGMENT_SAMPLED;
-        for (name, image) in [
-            ("irradiance", &environment.irradiance),
-            ("prefiltered", &environment.prefiltered),
-            ("sheen", &environment.sheen),
-        ] {
-            cache::store(device, image, access, &cache::path(dir, key, name))?;
-        }
+        store_images(device, &environment.baked_images(), &|name| cache::path(dir, key, name))?;
         Ok((environment, false))
+    }
+
+    /// The images baked from the environment, by their file names (the BRDF LUTs are not).
+    fn baked_images(&self) -> Vec<(&'static str, &Image)> {
+        vec![("irradiance", &self.irradiance), ("prefiltered", &self.prefiltered), ("sheen", &self.sheen)]
     }
 
     /// Writes the baked images as KTX2 files at `path(name)` (irradiance, prefiltered,
     /// lut-khronos, lut-seed, sheen).
     pub fn store(&self, device: &Arc<Device>, path: &dyn Fn(&str) -> std::path::PathBuf) -> Result<()> {
-        let access = Access::FRAGMENT_SAMPLED;
-        cache::store(device, &self.irradiance, access, &path("irradiance"))?;
-        cache::store(device, &self.prefiltered, access, &path("prefiltered"))?;
-        cache::store(device, &self.luts[0], access, &path("lut-khronos"))?;
-        cache::store(device, &self.luts[1], access, &path("lut-seed"))?;
-        cache::store(device, &self.sheen, access, &path("sheen"))
+        let mut images = self.baked_images();
+        images.extend([("lut-khronos", &self.luts[0]), ("lut-seed", &self.luts[1])]);
+        store_images(device, &images, path)
     }
 
     /// Black 1×1 cubes and a zero LUT: what set 0 binds when the frame has no IBL.
@@ -176,4 +165,21 @@ impl Environment {
             BrdfVariant::Seed => &self.luts[1],
         }
     }
+}
+
+/// Both variants' split-sum LUTs, from the tables the build ships (`brdf_lut`).
+fn shipped_luts(device: &Arc<Device>) -> Result<[Image; 2]> {
+    Ok([
+        brdf_lut::shipped_or_bake(device, BrdfVariant::Khronos)?,
+        brdf_lut::shipped_or_bake(device, BrdfVariant::Seed)?,
+    ])
+}
+
+/// Writes each image as a KTX2 file at `path(name)`.
+fn store_images(
+    device: &Arc<Device>,
+    images: &[(&str, &Image)],
+    path: &dyn Fn(&str) -> std::path::PathBuf,
+) -> Result<()> {
+    images.iter().try_for_each(|(name, image)| cache::store(device, image, Access::FRAGMENT_SAMPLED, &path(name)))
 }

@@ -5,11 +5,11 @@
 //! An entry is named by a hash of the encoded image's bytes and the decoder's version, and holds
 //! the decoded texels behind a header with their size, bit depth and a checksum. A missing,
 //! short, foreign or corrupt entry is decoded again and rewritten, never trusted. Entries are
-//! written through a temporary file and renamed, so a reader never sees a partial one. Past
+//! written through a temporary file and renamed (`cache_file`), so a reader never sees a partial one. Past
 //! `capacity` bytes the least recently read entries are removed.
 
 use std::fs::File;
-use std::io::{Read, Write};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
@@ -138,20 +138,7 @@ impl ImageCache {
         header.extend_from_slice(&key.encoded_len.to_le_bytes());
         let sum = checksum(&header, payload);
         header.extend_from_slice(&sum.to_le_bytes());
-        std::fs::create_dir_all(&self.dir)?;
-        let path = self.path(key);
-        // Written to a temporary sibling and renamed, so that a reader never sees a partial entry;
-        // named by process and thread, since two of either may write the same entry at once.
-        let thread = format!("{:?}", std::thread::current().id()).replace(|c: char| !c.is_ascii_alphanumeric(), "");
-        let temp = path.with_extension(format!("{}-{thread}.partial", std::process::id()));
-        let written = File::create(&temp).and_then(|mut file| {
-            file.write_all(&header)?;
-            file.write_all(payload)
-        });
-        if let Err(e) = written.and_then(|()| std::fs::rename(&temp, &path)) {
-            let _ = std::fs::remove_file(&temp);
-            return Err(e);
-        }
+        crate::cache_file::write_atomically(&self.path(key), &[&header, payload])?;
         self.trim()
     }
 
@@ -165,7 +152,9 @@ impl ImageCache {
             let Ok((modified, len)) = entry.metadata().and_then(|m| Ok((m.modified()?, m.len()))) else { continue };
             match path.extension().and_then(|e| e.to_str()) {
                 Some("texels") => entries.push((modified, len, path)),
-                Some("partial") if now.duration_since(modified).is_ok_and(|age| age > STALE_TEMPORARY) => {
+                Some(crate::cache_file::TEMPORARY_EXTENSION)
+                    if now.duration_since(modified).is_ok_and(|age| age > STALE_TEMPORARY) =>
+                {
                     let _ = std::fs::remove_file(&path);
                 }
                 _ => {}
@@ -345,7 +334,7 @@ mod tests {
     #[test]
     fn past_its_capacity_the_least_recently_read_entries_go() {
         let dir = dir("capacity");
-        // Each entry: 32 header bytes and 16×16×4 texels.
+        // Each entry: its header and 16×16×4 texels.
         let entry = (HEADER_BYTES + 16 * 16 * 4) as u64;
         let cache = ImageCache::with_capacity(&dir, 2 * entry);
         let old = SystemTime::now() - Duration::from_secs(3600);
@@ -356,7 +345,7 @@ mod tests {
             File::options().write(true).open(cache.path(key)).unwrap().set_modified(old).unwrap();
         }
         // A writer stopped an hour ago left a temporary file; one writing now has a fresh one.
-        let (stale, fresh) = (dir.join("images/0.1-1.partial"), dir.join("images/0.2-1.partial"));
+        let (stale, fresh) = (dir.join("images/0.texels.1-1.partial"), dir.join("images/0.texels.2-1.partial"));
         std::fs::write(&stale, b"partial").unwrap();
         File::options().write(true).open(&stale).unwrap().set_modified(old).unwrap();
         std::fs::write(&fresh, b"partial").unwrap();

@@ -73,17 +73,8 @@ pub fn store(device: &Arc<Device>, image: &Image, current: Access, file: &Path) 
         ],
         levels,
     };
-    let write = || -> std::io::Result<()> {
-        if let Some(parent) = file.parent() {
-            std::fs::create_dir_all(parent)?;
-        }
-        // Written to a temporary sibling and renamed, so a crash never leaves a torn entry.
-        // Named by process and thread: batch workers may write the same entry at once.
-        let thread = format!("{:?}", std::thread::current().id()).replace(|c: char| !c.is_ascii_alphanumeric(), "");
-        let temp = file.with_extension(format!("tmp{}-{thread}", std::process::id()));
-        std::fs::write(&temp, ktx.encode().map_err(std::io::Error::other)?)?;
-        std::fs::rename(&temp, file)
-    };
+    // Batch workers may write the same entry at once; `write_atomically` keeps each whole.
+    let write = || crate::cache_file::write_atomically(file, &[&ktx.encode().map_err(std::io::Error::other)?]);
     if let Err(e) = write() {
         log::warn!("cannot write the IBL cache entry '{}': {e}", file.display());
     }

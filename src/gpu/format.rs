@@ -15,9 +15,11 @@ pub fn aspect_of(format: vk::Format) -> vk::ImageAspectFlags {
 /// Bytes per texel of the uncompressed formats Glint reads back or uploads.
 pub fn bytes_per_texel(format: vk::Format) -> Option<u32> {
     Some(match format {
+        vk::Format::R8_UNORM => 1,
+        vk::Format::R8G8_UNORM => 2,
         vk::Format::R8G8B8A8_UNORM | vk::Format::R8G8B8A8_SRGB | vk::Format::B8G8R8A8_UNORM => 4,
         vk::Format::R16G16_SFLOAT | vk::Format::D32_SFLOAT => 4,
-        vk::Format::R16G16B16A16_SFLOAT => 8,
+        vk::Format::R16G16B16A16_SFLOAT | vk::Format::R16G16B16A16_UNORM => 8,
         vk::Format::R32G32B32A32_SFLOAT => 16,
         _ => return None,
     })

@@ -2,8 +2,8 @@
 //! first time.
 //!
 //! A fresh mapping faults in, and zero-fills, one 4 KiB page at a time on first touch: for a
-//! 2048² RGBA8 image 4,096 faults per copy of it (the decoded image, the packed texels, the
-//! staging buffer, and on a CPU device the image's own memory, which is the host's). With the
+//! 2048² RGBA8 image 4,096 faults per copy of it (the decoded image, and on a CPU device the
+//! image's own memory, which is the host's; its staging chunks are smaller and reused). With the
 //! kernel's THP mode `madvise` (Debian's and Ubuntu's default) a range marked `MADV_HUGEPAGE`
 //! faults in 2 MiB at a time. Only the block's whole 2 MiB pages are marked, so that nothing
 //! beyond the block becomes resident.

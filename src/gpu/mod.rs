@@ -29,6 +29,8 @@ pub mod query;
 pub mod sampler;
 #[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
 pub mod shader;
+#[doc(hidden)] // internal: public for the project's own tests and tools, not a stable API
+pub mod stream_upload;
 pub mod swapchain;
 pub mod upload;
 

@@ -31,43 +31,56 @@ pub(crate) fn slot_channels(slot: TextureSlot) -> u8 {
     }
 }
 
-/// An RGBA8 image's level 0 packed to the channels read of it.
-pub(crate) struct Packed {
+/// How an RGBA8 image is stored packed to the channels read of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Packing {
     pub format: vk::Format,
     /// The default view's mapping: each read channel from where it was packed, ONE elsewhere.
     pub swizzle: [vk::ComponentSwizzle; 4],
-    /// The texels, tightly packed.
-    pub texels: Vec<u8>,
+    /// The RGBA channels kept, in the packed texel's order (`count` of them).
+    picked: [usize; 2],
+    count: usize,
 }
 
-/// Packs a linear RGBA8 image read for one or two `channels` into R8 or R8G8 (`None` for more).
-pub(crate) fn pack(width: u32, height: u32, rgba: &[u8], channels: u8) -> Option<Packed> {
+/// The packing for an image read for `channels`, or `None` where it stays RGBA8 (three or
+/// four channels read).
+pub(crate) fn packing(channels: u8) -> Option<Packing> {
     let picked: Vec<usize> = (0..4).filter(|c| channels & (1 << c) != 0).collect();
     let format = match picked.len() {
         1 => vk::Format::R8_UNORM,
         2 => vk::Format::R8G8_UNORM,
         _ => return None,
     };
-    if rgba.len() != width as usize * height as usize * 4 {
-        return None;
-    }
     let mut swizzle = [vk::ComponentSwizzle::ONE; 4];
     let sources = [vk::ComponentSwizzle::R, vk::ComponentSwizzle::G];
     for (&channel, &source) in picked.iter().zip(&sources) {
         swizzle[channel] = source;
     }
-    let base: Vec<u8> = match picked[..] {
-        [c] => rgba.chunks_exact(4).map(|texel| texel[c]).collect(),
-        [c0, c1] => {
-            let mut out = Vec::with_capacity(rgba.len() / 2);
-            for texel in rgba.chunks_exact(4) {
-                out.extend_from_slice(&[texel[c0], texel[c1]]);
+    Some(Packing { format, swizzle, picked: [picked[0], *picked.last().expect("one or two")], count: picked.len() })
+}
+
+impl Packing {
+    /// Bytes per packed texel.
+    pub fn texel_bytes(&self) -> usize {
+        self.count
+    }
+
+    /// Writes the kept channels of the RGBA8 texels `rgba` into `out` (`texel_bytes` each).
+    pub fn pick_into(&self, rgba: &[u8], out: &mut [u8]) {
+        match self.count {
+            1 => {
+                for (texel, o) in rgba.chunks_exact(4).zip(out.iter_mut()) {
+                    *o = texel[self.picked[0]];
+                }
             }
-            out
+            _ => {
+                for (texel, o) in rgba.chunks_exact(4).zip(out.chunks_exact_mut(2)) {
+                    o[0] = texel[self.picked[0]];
+                    o[1] = texel[self.picked[1]];
+                }
+            }
         }
-        _ => unreachable!("one or two channels"),
-    };
-    Some(Packed { format, swizzle, texels: base })
+    }
 }
 
 #[cfg(test)]
@@ -78,15 +91,22 @@ mod tests {
     fn one_or_two_read_channels_are_packed_with_a_swizzle_that_reads_them_back() {
         // 2×2 RGBA texels; the occlusion reads red only, metallic-roughness green and blue.
         let rgba = [10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160];
-        let occlusion = pack(2, 2, &rgba, R).expect("one channel");
+        let picked = |packing: Packing| {
+            let mut out = vec![0; 4 * packing.texel_bytes()];
+            packing.pick_into(&rgba, &mut out);
+            out
+        };
+        let occlusion = packing(R).expect("one channel");
         assert_eq!(occlusion.format, vk::Format::R8_UNORM);
-        assert_eq!(occlusion.texels, vec![10, 50, 90, 130]);
+        assert_eq!(picked(occlusion), vec![10, 50, 90, 130]);
         assert_eq!(occlusion.swizzle[0], vk::ComponentSwizzle::R);
-        let mr = pack(2, 2, &rgba, G | B).expect("two channels");
+        let mr = packing(G | B).expect("two channels");
         assert_eq!(mr.format, vk::Format::R8G8_UNORM);
-        assert_eq!(mr.texels, vec![20, 30, 60, 70, 100, 110, 140, 150]);
+        assert_eq!(picked(mr), vec![20, 30, 60, 70, 100, 110, 140, 150]);
         assert_eq!(&mr.swizzle[1..3], &[vk::ComponentSwizzle::R, vk::ComponentSwizzle::G]);
-        assert!(pack(2, 2, &rgba, R | G | B).is_none(), "three channels stay RGBA8");
+        let alpha = packing(A).expect("one channel");
+        assert_eq!(picked(alpha), vec![40, 80, 120, 160]);
+        assert!(packing(R | G | B).is_none(), "three channels stay RGBA8");
     }
 
     #[test]

@@ -1,10 +1,9 @@
 //! A scene's images uploaded side by side: one worker per core, each taking the next image and
 //! making every GPU copy of it (`upload_image`), then letting its decoded texels go.
 //!
-//! One image's upload is a chain of single-threaded steps (packing, the staging copy, waiting
-//! for the GPU's copy and mip generation), so uploading one image after another left a core
-//! idle most of the time; with two workers one packs and copies while the other's submission
-//! runs.
+//! One image's upload is a chain of single-threaded steps (packing into staging, waiting for the
+//! GPU's copies, mip generation), so uploading one image after another left a core idle most of
+//! the time; with two workers one writes texels while the other's mips are made.
 
 use std::borrow::Cow;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -16,8 +15,9 @@ use crate::gpu::{Device, Image, Result};
 use crate::scene::texture::ImageData;
 use crate::scene::Image as SceneImage;
 
-/// At most this many images upload at once: each holds a staging copy (and a packed one) of its
-/// texels, and the device's one queue runs their copies and mips one after another anyway.
+/// At most this many images upload at once: each holds two staging chunks of its texels
+/// (`stream_upload`), and the device's one queue runs their copies and mips one after another
+/// anyway.
 const MAX_WORKERS: usize = 4;
 
 /// The GPU copies one scene image needs: (sRGB, channels read) for each.

@@ -2,16 +2,16 @@
 //! generated on the GPU, samplers from the glTF sampler state, and neutral 1×1 fallbacks.
 //! `TextureStore` holds a scene's textures by handle.
 
-use std::borrow::Cow;
 use std::collections::HashMap;
 use std::sync::Arc;
 
 use ash::vk;
 
 use super::mipmaps::MipGenerator;
-use super::texture_channels;
+use super::texture_channels::{self, Packing};
+use crate::gpu::stream_upload::{stream_base_level, ThenLevels, CHUNK_BYTES};
 use crate::gpu::upload::Uploader;
-use crate::gpu::{Access, Device, Image, ImageDesc, Result, Sampler, SamplerDesc};
+use crate::gpu::{Access, Device, Error, Image, ImageDesc, Result, Sampler, SamplerDesc};
 use crate::scene::texture::{Filter, ImageData, SamplerInfo, Wrap};
 use crate::scene::Image as SceneImage;
 
@@ -76,20 +76,63 @@ pub fn sampler_desc(info: &SamplerInfo, max_anisotropy: u32) -> SamplerDesc {
     }
 }
 
-/// Texels and Vulkan format for an image in a colour space; 16-bit colour (sRGB) images are
-/// reduced to 8-bit sRGB since Vulkan has no 16-bit sRGB format.
-/// 8-bit data is borrowed, not copied: a copy would be one more texture-sized buffer at peak.
-fn texels(image: &SceneImage, srgb: bool) -> (vk::Format, Cow<'_, [u8]>) {
-    match (&image.data, srgb) {
-        (ImageData::Rgba8(data), true) => (vk::Format::R8G8B8A8_SRGB, Cow::Borrowed(data)),
-        (ImageData::Rgba8(data), false) => (vk::Format::R8G8B8A8_UNORM, Cow::Borrowed(data)),
-        (ImageData::Rgba16(data), true) => (
-            vk::Format::R8G8B8A8_SRGB,
-            Cow::Owned(data.iter().map(|&v| ((v as u32 * 255 + 32767) / 65535) as u8).collect()),
-        ),
-        (ImageData::Rgba16(data), false) => {
-            (vk::Format::R16G16B16A16_UNORM, Cow::Owned(data.iter().flat_map(|v| v.to_le_bytes()).collect()))
+/// Where a GPU copy's level-0 texels come from. They are written a chunk of rows at a time
+/// straight into staging memory (`stream_upload`), packed or converted on the way, so that no
+/// second whole copy of the image exists.
+enum Texels<'a> {
+    /// 8-bit RGBA as decoded.
+    Rgba8(&'a [u8]),
+    /// 8-bit RGBA stored as the one or two channels read of it (`texture_channels`).
+    Packed(&'a [u8], Packing),
+    /// 16-bit RGBA reduced to 8 bits, for sRGB: Vulkan has no 16-bit sRGB format.
+    Rgba16As8(&'a [u16]),
+    /// 16-bit RGBA, little-endian.
+    Rgba16(&'a [u16]),
+}
+
+impl Texels<'_> {
+    /// Writes the rows from `first_row` on that fit `out` (whole rows of `width` texels).
+    fn write_rows(&self, width: u32, first_row: u32, out: &mut [u8]) {
+        let first = first_row as usize * width as usize * 4; // RGBA values before the row
+        match self {
+            Texels::Rgba8(data) => out.copy_from_slice(&data[first..first + out.len()]),
+            Texels::Packed(data, packing) => {
+                let values = out.len() / packing.texel_bytes() * 4;
+                packing.pick_into(&data[first..first + values], out);
+            }
+            Texels::Rgba16As8(data) => {
+                for (o, &v) in out.iter_mut().zip(&data[first..]) {
+                    *o = ((v as u32 * 255 + 32767) / 65535) as u8;
+                }
+            }
+            Texels::Rgba16(data) => {
+                for (o, &v) in out.chunks_exact_mut(2).zip(&data[first..]) {
+                    o.copy_from_slice(&v.to_le_bytes());
+                }
+            }
         }
+    }
+}
+
+/// The Vulkan format, default view swizzle and texel source of an image in a colour space. A
+/// linear 8-bit image of which only one or two of `channels` are read is stored in those alone
+/// where the mip generator can write the packed format; the channels held are returned last.
+fn texels(
+    image: &SceneImage,
+    srgb: bool,
+    channels: u8,
+    packed_storage: bool,
+) -> (vk::Format, [vk::ComponentSwizzle; 4], Texels<'_>, u8) {
+    let identity = [vk::ComponentSwizzle::IDENTITY; 4];
+    let all = texture_channels::RGBA;
+    match (&image.data, srgb) {
+        (ImageData::Rgba8(data), true) => (vk::Format::R8G8B8A8_SRGB, identity, Texels::Rgba8(data), all),
+        (ImageData::Rgba8(data), false) => match texture_channels::packing(channels).filter(|_| packed_storage) {
+            Some(packing) => (packing.format, packing.swizzle, Texels::Packed(data, packing), channels),
+            None => (vk::Format::R8G8B8A8_UNORM, identity, Texels::Rgba8(data), all),
+        },
+        (ImageData::Rgba16(data), true) => (vk::Format::R8G8B8A8_SRGB, identity, Texels::Rgba16As8(data), all),
+        (ImageData::Rgba16(data), false) => (vk::Format::R16G16B16A16_UNORM, identity, Texels::Rgba16(data), all),
     }
 }
 
@@ -113,10 +156,9 @@ fn fit(image: &SceneImage, max: u32) -> Option<SceneImage> {
     Some(SceneImage { name: image.name.clone(), width: w, height: h, data })
 }
 
-/// Uploads one image in one colour space with its full mip chain, in its own submission (so at
-/// most two images' staging memory is alive at a time instead of every texture's: DamagedHelmet
-/// peak RSS 401 → 369 MiB). A linear 8-bit image of which only one or two of `channels` are
-/// read is stored in those alone (`texture_channels`). Returns the image, the channels it
+/// Uploads one image in one colour space with its full mip chain, its level 0 streamed through
+/// two small staging chunks (`stream_upload`). A linear 8-bit image of which only one or two of
+/// `channels` are read is stored in those alone (`texture_channels`). Returns the image, the channels it
 /// holds, and a warning when it had to be downscaled to the device limit.
 pub(crate) fn upload_image(
     device: &Arc<Device>,
@@ -125,6 +167,16 @@ pub(crate) fn upload_image(
     channels: u8,
     mipgen: &dyn Fn() -> Result<Arc<MipGenerator>>,
 ) -> Result<(Image, u8, Option<String>)> {
+    let values = match &source.data {
+        ImageData::Rgba8(data) => data.len(),
+        ImageData::Rgba16(data) => data.len(),
+    };
+    if source.width == 0 || source.height == 0 || values != source.width as usize * source.height as usize * 4 {
+        return Err(Error::Unsupported(format!(
+            "image '{}' holds {values} channel values, not the {}x{}x4 its size needs",
+            source.name, source.width, source.height
+        )));
+    }
     let max = device.info.max_image_dimension_2d;
     let resized = fit(source, max);
     let warning = resized.is_some().then(|| {
@@ -134,21 +186,7 @@ pub(crate) fn upload_image(
         )
     });
     let source = resized.as_ref().unwrap_or(source);
-    // Packed to the channels read of it, where the mip generator can write the packed format.
-    let packed = match (&source.data, srgb) {
-        (ImageData::Rgba8(data), false) if device.info.packed_storage => {
-            texture_channels::pack(source.width, source.height, data, channels)
-        }
-        _ => None,
-    };
-    let held = if packed.is_some() { channels } else { texture_channels::RGBA };
-    let (format, bytes, swizzle) = match packed {
-        Some(p) => (p.format, Cow::Owned(p.texels), p.swizzle),
-        None => {
-            let (format, bytes) = texels(source, srgb);
-            (format, bytes, [vk::ComponentSwizzle::IDENTITY; 4])
-        }
-    };
+    let (format, swizzle, texels, held) = texels(source, srgb, channels, device.info.packed_storage);
     let compute_mips = MipGenerator::supports(device, format);
     let mut desc = ImageDesc::d2(source.width, source.height, format)
         .usage(
@@ -163,16 +201,15 @@ pub(crate) fn upload_image(
     }
     let name = format!("{} ({})", source.name, if srgb { "sRGB" } else { "linear" });
     let image = Image::new(device, desc, &name)?;
-    let mut own = Uploader::new(device);
-    if compute_mips {
-        own.image_base_level(&image, &bytes, Access::COMPUTE_SAMPLED, &name)?;
-        drop(bytes);
-        own.finish()?;
-        mipgen()?.generate(&image, Access::FRAGMENT_SAMPLED)?;
+    let then = if compute_mips {
+        ThenLevels::Level0(Access::COMPUTE_SAMPLED)
     } else {
-        own.image(&image, &bytes, Access::FRAGMENT_SAMPLED, &name)?;
-        drop(bytes);
-        own.finish()?;
+        ThenLevels::BlitMips(Access::FRAGMENT_SAMPLED)
+    };
+    let width = source.width;
+    stream_base_level(device, &image, CHUNK_BYTES, &mut |row, out| texels.write_rows(width, row, out), then, &name)?;
+    if compute_mips {
+        mipgen()?.generate(&image, Access::FRAGMENT_SAMPLED)?;
     }
     Ok((image, held, warning))
 }
@@ -250,5 +287,45 @@ impl TextureStore {
                 Fallback::FlatNormal => (&self.flat_normal, &self.fallback_sampler),
             },
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RGBA_ALL: u8 = texture_channels::RGBA;
+
+    /// A 3×4 image whose every channel value is distinct: rows 1–2 written from each source.
+    fn rows_1_and_2(data: ImageData, srgb: bool, channels: u8) -> (vk::Format, Vec<u8>) {
+        let image = SceneImage { name: "rows".into(), width: 3, height: 4, data };
+        let (format, _, texels, _) = texels(&image, srgb, channels, true);
+        let texel = crate::gpu::format::bytes_per_texel(format).expect("a known format") as usize;
+        let mut out = vec![0; 2 * 3 * texel];
+        texels.write_rows(3, 1, &mut out);
+        (format, out)
+    }
+
+    #[test]
+    fn each_texel_source_writes_the_rows_asked_for_in_its_format() {
+        let rgba8: Vec<u8> = (0..48).collect();
+        let rows8 = rgba8[12..36].to_vec(); // rows 1 and 2: values 12..35
+        assert_eq!(
+            rows_1_and_2(ImageData::Rgba8(rgba8.clone()), true, RGBA_ALL),
+            (vk::Format::R8G8B8A8_SRGB, rows8.clone())
+        );
+        assert_eq!(rows_1_and_2(ImageData::Rgba8(rgba8.clone()), false, RGBA_ALL), (vk::Format::R8G8B8A8_UNORM, rows8));
+        let green_blue: Vec<u8> = (3..9).flat_map(|t| [4 * t + 1, 4 * t + 2]).collect();
+        let g_b = texture_channels::G | texture_channels::B;
+        assert_eq!(rows_1_and_2(ImageData::Rgba8(rgba8), false, g_b), (vk::Format::R8G8_UNORM, green_blue));
+
+        let rgba16: Vec<u16> = (0..48).map(|v| v * 1000 + 257).collect();
+        let reduced: Vec<u8> = rgba16[12..36].iter().map(|&v| ((v as u32 * 255 + 32767) / 65535) as u8).collect();
+        assert_eq!(
+            rows_1_and_2(ImageData::Rgba16(rgba16.clone()), true, RGBA_ALL),
+            (vk::Format::R8G8B8A8_SRGB, reduced)
+        );
+        let bytes: Vec<u8> = rgba16[12..36].iter().flat_map(|v| v.to_le_bytes()).collect();
+        assert_eq!(rows_1_and_2(ImageData::Rgba16(rgba16), false, RGBA_ALL), (vk::Format::R16G16B16A16_UNORM, bytes));
     }
 }

@@ -1,13 +1,16 @@
 //! Level 0 streamed through two staging chunks (`gpu::stream_upload`): every texel lands where
 //! it belongs, whatever the chunk size, and the blitted mip chain is the one a whole-image
-//! upload makes. Images whose texel data does not match their size, or that have none, are
+//! upload makes. Buffers: a large one streamed in whole records, and many small ones that
+//! overflow the uploader's staging budget, hold every byte they were given. Images whose texel data does not match their size, or that have none, are
 //! refused by name.
 
 mod common;
 
+use glint::gpu::barrier::transfer_to_host_barrier;
+use glint::gpu::command::submit_and_wait;
 use glint::gpu::stream_upload::{stream_base_level, ThenLevels};
 use glint::gpu::upload::{read_back_subresource, Uploader};
-use glint::gpu::{vk, Access, Image, ImageDesc};
+use glint::gpu::{vk, Access, Buffer, BufferDesc, Device, Image, ImageDesc};
 use glint::scene::texture::{ImageData, SamplerInfo};
 use glint::scene::Image as SceneImage;
 use glint::{ColorSpace, Renderer};
@@ -101,5 +104,52 @@ fn a_texture_whose_texels_do_not_fit_its_size_is_refused_by_name() {
         panic!("a 0x4 image was uploaded");
     };
     assert!(error.to_string().contains("empty.png"), "{error}");
+    common::assert_validation_clean(&device);
+}
+
+/// The bytes of a device-local buffer, copied to host-visible memory.
+fn read_back_buffer(device: &std::sync::Arc<Device>, buffer: &Buffer) -> Vec<u8> {
+    let size = buffer.desc.size;
+    let readback = Buffer::new(device, BufferDesc::readback(size), "read-back").expect("read-back buffer");
+    submit_and_wait(device, "read back buffer", |cmd| {
+        let region = vk::BufferCopy { src_offset: 0, dst_offset: 0, size };
+        // SAFETY: both buffers are alive and `size` long; cmd is recording.
+        unsafe { device.ash_device().cmd_copy_buffer(cmd, buffer.raw(), readback.raw(), &[region]) };
+        transfer_to_host_barrier(device, cmd);
+        Ok(())
+    })
+    .expect("read back");
+    readback.mapped().expect("host-visible")[..size as usize].to_vec()
+}
+
+#[test]
+fn buffers_hold_what_they_were_given_streamed_or_batched() {
+    let device = common::gpu();
+    let usage = vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC;
+    let mut uploader = Uploader::new(&device);
+    // 5 MiB + 40 bytes of 80-byte records, written by offset: streamed (from 4 MiB), in chunks
+    // of whole records, the last one short.
+    let records = (5 << 20) / 80 + 1;
+    let large = pattern(records * 80, 11);
+    let mut offsets = Vec::new();
+    let mut write = |offset: usize, out: &mut [u8]| {
+        offsets.push((offset, out.len()));
+        out.copy_from_slice(&large[offset..offset + out.len()]);
+    };
+    let streamed = uploader.buffer_from(usage, (large.len(), 80), &mut write, "large").expect("large buffer");
+    assert!(offsets.len() > 1, "a 5 MiB buffer is written in more than one chunk");
+    assert!(offsets.iter().all(|&(o, len)| o % 80 == 0 && len % 80 == 0), "chunks of whole records: {offsets:?}");
+    // Twelve 2 MiB buffers: more than the uploader stages before it submits early.
+    let small: Vec<Vec<u8>> = (0..12).map(|i| pattern(2 << 20, 100 + i)).collect();
+    let batched: Vec<Buffer> = small
+        .iter()
+        .enumerate()
+        .map(|(i, bytes)| uploader.buffer(usage, bytes, &format!("small {i}")).expect("small buffer"))
+        .collect();
+    uploader.finish().expect("upload");
+    assert!(read_back_buffer(&device, &streamed) == large, "the streamed buffer differs from its bytes");
+    for (i, (buffer, bytes)) in batched.iter().zip(&small).enumerate() {
+        assert!(read_back_buffer(&device, buffer) == *bytes, "batched buffer {i} differs from its bytes");
+    }
     common::assert_validation_clean(&device);
 }

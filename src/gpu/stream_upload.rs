@@ -1,7 +1,7 @@
-//! Level 0 of a 2D image streamed to the GPU through two small staging buffers in turn, so that
-//! an image's upload holds two chunks of host memory instead of a copy of all its texels: the
-//! caller writes each chunk's rows straight into mapped staging memory (packing channels or
-//! converting on the way), and fills one chunk while the GPU copies the other.
+//! Level 0 of a 2D image, or a large buffer, streamed to the GPU through two small staging
+//! buffers in turn, so that an upload holds two chunks of host memory instead of a copy of all
+//! its bytes: the caller writes each chunk straight into mapped staging memory (packing
+//! channels or converting on the way), and fills one chunk while the GPU copies the other.
 //!
 //! On a CPU device staging memory is the host's, so a whole-image staging copy was as large
 //! as the decoded image itself: 16 MiB per 2048² RGBA8 image and upload worker, 256 MiB for an
@@ -53,50 +53,22 @@ pub fn stream_base_level(
         return Err(Error::Unsupported(format!("{name}: a streamed upload takes one layer")));
     }
     let row_bytes = extent.width as usize * texel as usize;
-    let rows_per_chunk = (chunk_bytes / row_bytes).clamp(1, extent.height as usize) as u32;
-    let chunk_size = (rows_per_chunk as usize * row_bytes) as u64;
-    let chunks = extent.height.div_ceil(rows_per_chunk);
-    let slots = chunks.min(2) as usize;
-    let mut staging = Vec::with_capacity(slots);
-    let mut pools = Vec::with_capacity(slots);
-    for slot in 0..slots {
-        // Memory of their own, freed with them: in one of gpu-allocator's blocks, which it keeps,
-        // the chunks' pages stayed resident through the first frame (DamagedHelmet's peak RSS
-        // +8 MiB).
-        let desc = BufferDesc { dedicated: true, ..BufferDesc::staging(chunk_size) };
-        staging.push(Buffer::new(device, desc, &format!("{name} staging {slot}"))?);
-        pools.push(CommandPool::new(device, &format!("{name} upload {slot}"))?);
-    }
     let mips = image.desc.mip_levels;
-    let first_levels = match then {
-        ThenLevels::Level0(_) => 1,
-        ThenLevels::BlitMips(_) => mips,
+    let level0 = ImageBarrier {
+        image: image.raw,
+        aspect: vk::ImageAspectFlags::COLOR,
+        from: Access::UNDEFINED,
+        to: Access::TRANSFER_DST,
+        mips: (0, if matches!(then, ThenLevels::Level0(_)) { 1 } else { mips }),
     };
-    let mut pending = [0u64; 2];
-    let mut last = 0;
-    for chunk in 0..chunks {
-        let slot = chunk as usize % 2;
-        // The slot's previous copy must be done before its memory and commands are reused.
-        device.wait_for(pending[slot])?;
-        let first_row = chunk * rows_per_chunk;
-        let rows = rows_per_chunk.min(extent.height - first_row);
-        let bytes = rows as usize * row_bytes;
-        let mapped = staging[slot]
-            .mapped_mut()
-            .ok_or_else(|| Error::Unsupported(format!("{name}: staging memory is not mapped")))?;
-        write_rows(first_row, &mut mapped[..bytes]);
-        // SAFETY: the slot's previous submission completed (waited for above).
-        let cmd = unsafe { pools[slot].begin()? };
-        let level0 = ImageBarrier {
-            image: image.raw,
-            aspect: vk::ImageAspectFlags::COLOR,
-            from: Access::UNDEFINED,
-            to: Access::TRANSFER_DST,
-            mips: (0, first_levels),
-        };
-        if chunk == 0 {
+    let total = row_bytes * extent.height as usize;
+    let mut write = |offset: usize, out: &mut [u8]| write_rows((offset / row_bytes) as u32, out);
+    let mut record = |cmd: vk::CommandBuffer, chunk: Chunk| {
+        if chunk.first {
             image_barriers(device, cmd, &[level0]);
         }
+        let first_row = (chunk.offset / row_bytes) as u32;
+        let rows = (chunk.len / row_bytes) as u32;
         let region = vk::BufferImageCopy::default()
             .image_subresource(
                 vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).layer_count(1),
@@ -108,13 +80,13 @@ pub fn stream_base_level(
         unsafe {
             device.raw.cmd_copy_buffer_to_image(
                 cmd,
-                staging[slot].raw,
+                chunk.staging,
                 image.raw,
                 vk::ImageLayout::TRANSFER_DST_OPTIMAL,
                 &[region],
             )
         };
-        if chunk + 1 == chunks {
+        if chunk.last {
             // A barrier's first scope holds every command submitted before it on the queue, so
             // this one orders all chunks' copies before what reads level 0.
             match then {
@@ -124,6 +96,85 @@ pub fn stream_base_level(
                 ThenLevels::BlitMips(access) => record_mip_chain(device, cmd, image.raw, extent, mips, access),
             }
         }
+    };
+    stream_chunks(device, total, row_bytes, chunk_bytes, &mut write, &mut record, name)
+}
+
+/// Fills the first `len` bytes of `dst` (TRANSFER_DST usage) in chunks of whole `unit`s of at
+/// most `chunk_bytes`, `write(offset, out)` writing the bytes from `offset` on that fit `out`
+/// (a whole number of units); waits for the last copy. Work submitted to the device's queue
+/// after this returns sees the bytes.
+pub fn stream_buffer(
+    device: &Arc<Device>,
+    dst: &Buffer,
+    (len, unit): (usize, usize),
+    chunk_bytes: usize,
+    write: &mut dyn FnMut(usize, &mut [u8]),
+    name: &str,
+) -> Result<()> {
+    let mut record = |cmd: vk::CommandBuffer, chunk: Chunk| {
+        let region = vk::BufferCopy { src_offset: 0, dst_offset: chunk.offset as u64, size: chunk.len as u64 };
+        // SAFETY: both buffers are alive and large enough; cmd is recording.
+        unsafe { device.raw.cmd_copy_buffer(cmd, chunk.staging, dst.raw, &[region]) };
+    };
+    stream_chunks(device, len, unit, chunk_bytes, write, &mut record, name)
+}
+
+/// One chunk's copy to record: `len` bytes of staging, from `offset` of the whole upload.
+#[derive(Clone, Copy)]
+struct Chunk {
+    staging: vk::Buffer,
+    offset: usize,
+    len: usize,
+    first: bool,
+    last: bool,
+}
+
+/// The loop both uploads share: `total` bytes in chunks of whole `unit`s (at least one unit,
+/// at most `chunk_bytes` where a unit fits), each written by `write(offset, out)` into one of
+/// two staging buffers and copied by the commands `record` adds, in submissions that alternate
+/// between two command pools. Waits for the last submission.
+fn stream_chunks(
+    device: &Arc<Device>,
+    total: usize,
+    unit: usize,
+    chunk_bytes: usize,
+    write: &mut dyn FnMut(usize, &mut [u8]),
+    record: &mut dyn FnMut(vk::CommandBuffer, Chunk),
+    name: &str,
+) -> Result<()> {
+    if total == 0 || unit == 0 {
+        return Ok(());
+    }
+    let chunk_size = (chunk_bytes / unit).clamp(1, total.div_ceil(unit)) * unit;
+    let chunks = total.div_ceil(chunk_size);
+    let slots = chunks.min(2);
+    let mut staging = Vec::with_capacity(slots);
+    let mut pools = Vec::with_capacity(slots);
+    for slot in 0..slots {
+        // Memory of their own, freed with them: in one of gpu-allocator's blocks, which it keeps,
+        // the chunks' pages stayed resident through the first frame (DamagedHelmet's peak RSS
+        // +8 MiB).
+        let desc = BufferDesc { dedicated: true, ..BufferDesc::staging(chunk_size as u64) };
+        staging.push(Buffer::new(device, desc, &format!("{name} staging {slot}"))?);
+        pools.push(CommandPool::new(device, &format!("{name} upload {slot}"))?);
+    }
+    let mut pending = [0u64; 2];
+    let mut last = 0;
+    for index in 0..chunks {
+        let slot = index % 2;
+        // The slot's previous copy must be done before its memory and commands are reused.
+        device.wait_for(pending[slot])?;
+        let offset = index * chunk_size;
+        let len = chunk_size.min(total - offset);
+        let mapped = staging[slot]
+            .mapped_mut()
+            .ok_or_else(|| Error::Unsupported(format!("{name}: staging memory is not mapped")))?;
+        write(offset, &mut mapped[..len]);
+        // SAFETY: the slot's previous submission completed (waited for above).
+        let cmd = unsafe { pools[slot].begin()? };
+        let chunk = Chunk { staging: staging[slot].raw, offset, len, first: index == 0, last: index + 1 == chunks };
+        record(cmd, chunk);
         pools[slot].end()?;
         last = device.submit(&[cmd], &[], &[])?;
         pending[slot] = last;

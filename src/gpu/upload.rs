@@ -12,6 +12,7 @@ use super::device::Device;
 use super::error::{Error, Result};
 use super::format::bytes_per_texel;
 use super::image::{full_range, Image};
+use super::stream_upload::{stream_buffer, CHUNK_BYTES};
 
 enum Copy {
     Buffer {
@@ -43,27 +44,65 @@ pub struct Uploader {
     device: Arc<Device>,
     staging: Vec<Buffer>,
     copies: Vec<Copy>,
+    /// Bytes the queued copies' staging buffers hold.
+    staged_bytes: usize,
 }
+
+/// A buffer from this size on is streamed through staging chunks (`stream_upload`) at once,
+/// instead of being staged whole until `finish`.
+const STREAMED_BUFFER_BYTES: usize = 4 << 20;
+/// Queued copies are submitted early once their staging would exceed this, so that a scene of
+/// many meshes does not hold a staging copy of all of them until `finish`.
+const STAGING_BUDGET_BYTES: usize = 16 << 20;
 
 impl Uploader {
     /// An empty batch for `device`.
     pub fn new(device: &Arc<Device>) -> Self {
-        Self { device: device.clone(), staging: Vec::new(), copies: Vec::new() }
+        Self { device: device.clone(), staging: Vec::new(), copies: Vec::new(), staged_bytes: 0 }
     }
 
     fn stage(&mut self, bytes: &[u8], name: &str) -> Result<usize> {
-        let mut staging =
-            Buffer::new(&self.device, BufferDesc::staging(bytes.len() as u64), &format!("{name} staging"))?;
-        staging.write(0, bytes);
+        self.stage_with(bytes.len(), &mut |_, out| out.copy_from_slice(bytes), name)
+    }
+
+    /// A staging buffer of `len` bytes filled by `write(0, mapped)`; its index.
+    fn stage_with(&mut self, len: usize, write: &mut dyn FnMut(usize, &mut [u8]), name: &str) -> Result<usize> {
+        if self.staged_bytes + len > STAGING_BUDGET_BYTES {
+            self.flush()?;
+        }
+        self.staged_bytes += len;
+        let mut staging = Buffer::new(&self.device, BufferDesc::staging(len as u64), &format!("{name} staging"))?;
+        let mapped =
+            staging.mapped_mut().ok_or_else(|| Error::Unsupported(format!("{name}: staging memory is not mapped")))?;
+        write(0, &mut mapped[..len]);
         self.staging.push(staging);
         Ok(self.staging.len() - 1)
     }
 
-    /// A device-local buffer holding `bytes`, valid once `finish` returns.
+    /// A device-local buffer holding `bytes`, valid once `finish` returns (a large one is copied
+    /// before this returns, through staging chunks).
     pub fn buffer(&mut self, usage: vk::BufferUsageFlags, bytes: &[u8], name: &str) -> Result<Buffer> {
-        let dst = Buffer::new(&self.device, BufferDesc::gpu_only(bytes.len() as u64, usage), name)?;
-        let staging = self.stage(bytes, name)?;
-        self.copies.push(Copy::Buffer { staging, dst: dst.raw, size: bytes.len() as u64 });
+        let copy = &mut |offset: usize, out: &mut [u8]| out.copy_from_slice(&bytes[offset..offset + out.len()]);
+        self.buffer_from(usage, (bytes.len(), 1), copy, name)
+    }
+
+    /// A device-local buffer of `len` bytes that `write(offset, out)` produces a whole number of
+    /// `unit`-byte records at a time (e.g. vertices interleaved on the way), so that no CPU
+    /// copy of the whole buffer need exist; valid once `finish` returns.
+    pub fn buffer_from(
+        &mut self,
+        usage: vk::BufferUsageFlags,
+        (len, unit): (usize, usize),
+        write: &mut dyn FnMut(usize, &mut [u8]),
+        name: &str,
+    ) -> Result<Buffer> {
+        let dst = Buffer::new(&self.device, BufferDesc::gpu_only(len as u64, usage), name)?;
+        if len >= STREAMED_BUFFER_BYTES {
+            stream_buffer(&self.device, &dst, (len, unit), CHUNK_BYTES, write, name)?;
+            return Ok(dst);
+        }
+        let staging = self.stage_with(len, write, name)?;
+        self.copies.push(Copy::Buffer { staging, dst: dst.raw, size: len as u64 });
         Ok(dst)
     }
 
@@ -112,7 +151,12 @@ impl Uploader {
 
     /// Records every queued copy into one command buffer, submits it and waits for it, then drops the staging
     /// buffers (through the deletion queue); returns at once when nothing was queued.
-    pub fn finish(self) -> Result<()> {
+    pub fn finish(mut self) -> Result<()> {
+        self.flush()
+    }
+
+    /// Submits what is queued so far and waits for it, freeing its staging buffers.
+    fn flush(&mut self) -> Result<()> {
         if self.copies.is_empty() {
             return Ok(());
         }
@@ -185,7 +229,11 @@ impl Uploader {
                 }
             }
             Ok(())
-        })
+        })?;
+        self.copies.clear();
+        self.staging.clear();
+        self.staged_bytes = 0;
+        Ok(())
     }
 }
 

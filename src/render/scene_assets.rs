@@ -34,26 +34,39 @@ impl GpuScene {
 
     /// Records a mesh's upload into `uploader` (valid once it finishes).
     pub(crate) fn push_mesh(&mut self, uploader: &mut Uploader, mesh: &Mesh, name: &str) -> Result<MeshHandle> {
-        let vertices: Vec<Vertex> = (0..mesh.positions.len())
-            .map(|i| Vertex {
-                position: mesh.positions[i].to_array(),
-                normal: mesh.normals.get(i).copied().unwrap_or(glam::Vec3::Z).to_array(),
-                tangent: mesh.tangents.get(i).copied().unwrap_or(glam::Vec4::ZERO).to_array(),
-                uv0: mesh.uv0.get(i).copied().unwrap_or_default().to_array(),
-                uv1: mesh.uv1.get(i).copied().unwrap_or_default().to_array(),
-                color: mesh.colors.get(i).copied().unwrap_or(glam::Vec4::ONE).to_array(),
-            })
-            .collect();
+        let vertex = |i: usize| Vertex {
+            position: mesh.positions[i].to_array(),
+            normal: mesh.normals.get(i).copied().unwrap_or(glam::Vec3::Z).to_array(),
+            tangent: mesh.tangents.get(i).copied().unwrap_or(glam::Vec4::ZERO).to_array(),
+            uv0: mesh.uv0.get(i).copied().unwrap_or_default().to_array(),
+            uv1: mesh.uv1.get(i).copied().unwrap_or_default().to_array(),
+            color: mesh.colors.get(i).copied().unwrap_or(glam::Vec4::ONE).to_array(),
+        };
+        // Interleaved straight into staging memory, a chunk at a time: no CPU copy of the whole
+        // vertex buffer (a 1.44 M-vertex mesh's is 115 MB).
+        let stride = std::mem::size_of::<Vertex>();
+        let mut write_vertices = |offset: usize, out: &mut [u8]| {
+            for (k, record) in out.chunks_exact_mut(stride).enumerate() {
+                record.copy_from_slice(bytemuck::bytes_of(&vertex(offset / stride + k)));
+            }
+        };
+        // STORAGE: the deformation pre-pass reads skinned and morphed meshes' rest vertices.
+        let vertex_usage = vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER;
+        let vertex_name = format!("{name} vertices");
         // Vulkan buffers cannot be empty; an empty mesh keeps a placeholder and draws nothing.
-        let vertex_bytes: &[u8] = if vertices.is_empty() { &[0; 4] } else { bytemuck::cast_slice(&vertices) };
+        let vertices = if mesh.positions.is_empty() {
+            uploader.buffer(vertex_usage, &[0; 4], &vertex_name)?
+        } else {
+            uploader.buffer_from(
+                vertex_usage,
+                (mesh.positions.len() * stride, stride),
+                &mut write_vertices,
+                &vertex_name,
+            )?
+        };
         let index_bytes: &[u8] = if mesh.indices.is_empty() { &[0; 4] } else { bytemuck::cast_slice(&mesh.indices) };
         let gpu_mesh = GpuMesh {
-            // STORAGE: the deformation pre-pass reads skinned and morphed meshes' rest vertices.
-            vertices: uploader.buffer(
-                vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
-                vertex_bytes,
-                &format!("{name} vertices"),
-            )?,
+            vertices,
             indices: uploader.buffer(vk::BufferUsageFlags::INDEX_BUFFER, index_bytes, &format!("{name} indices"))?,
             index_count: mesh.indices.len() as u32,
             bounds: mesh.bounds(),

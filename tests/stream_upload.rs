@@ -6,11 +6,9 @@
 
 mod common;
 
-use glint::gpu::barrier::transfer_to_host_barrier;
-use glint::gpu::command::submit_and_wait;
 use glint::gpu::stream_upload::{stream_base_level, ThenLevels};
-use glint::gpu::upload::{read_back_subresource, Uploader};
-use glint::gpu::{vk, Access, Buffer, BufferDesc, Device, Image, ImageDesc};
+use glint::gpu::upload::{read_back_buffer, read_back_subresource, Uploader};
+use glint::gpu::{vk, Access, Buffer, Image, ImageDesc};
 use glint::scene::texture::{ImageData, SamplerInfo};
 use glint::scene::Image as SceneImage;
 use glint::{ColorSpace, Renderer};
@@ -107,27 +105,12 @@ fn a_texture_whose_texels_do_not_fit_its_size_is_refused_by_name() {
     common::assert_validation_clean(&device);
 }
 
-/// The bytes of a device-local buffer, copied to host-visible memory.
-fn read_back_buffer(device: &std::sync::Arc<Device>, buffer: &Buffer) -> Vec<u8> {
-    let size = buffer.desc.size;
-    let readback = Buffer::new(device, BufferDesc::readback(size), "read-back").expect("read-back buffer");
-    submit_and_wait(device, "read back buffer", |cmd| {
-        let region = vk::BufferCopy { src_offset: 0, dst_offset: 0, size };
-        // SAFETY: both buffers are alive and `size` long; cmd is recording.
-        unsafe { device.ash_device().cmd_copy_buffer(cmd, buffer.raw(), readback.raw(), &[region]) };
-        transfer_to_host_barrier(device, cmd);
-        Ok(())
-    })
-    .expect("read back");
-    readback.mapped().expect("host-visible")[..size as usize].to_vec()
-}
-
 #[test]
 fn buffers_hold_what_they_were_given_streamed_or_batched() {
     let device = common::gpu();
     let usage = vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC;
     let mut uploader = Uploader::new(&device);
-    // 5 MiB + 40 bytes of 80-byte records, written by offset: streamed (from 4 MiB), in chunks
+    // 5 MiB + 80 bytes of 80-byte records, written by offset: streamed (from 4 MiB), in chunks
     // of whole records, the last one short.
     let records = (5 << 20) / 80 + 1;
     let large = pattern(records * 80, 11);
@@ -147,9 +130,15 @@ fn buffers_hold_what_they_were_given_streamed_or_batched() {
         .map(|(i, bytes)| uploader.buffer(usage, bytes, &format!("small {i}")).expect("small buffer"))
         .collect();
     uploader.finish().expect("upload");
-    assert!(read_back_buffer(&device, &streamed) == large, "the streamed buffer differs from its bytes");
+    assert!(
+        read_back_buffer(&device, &streamed).expect("read back") == large,
+        "the streamed buffer differs from its bytes"
+    );
     for (i, (buffer, bytes)) in batched.iter().zip(&small).enumerate() {
-        assert!(read_back_buffer(&device, buffer) == *bytes, "batched buffer {i} differs from its bytes");
+        assert!(
+            read_back_buffer(&device, buffer).expect("read back") == *bytes,
+            "batched buffer {i} differs from its bytes"
+        );
     }
     common::assert_validation_clean(&device);
 }

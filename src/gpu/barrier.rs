@@ -174,6 +174,26 @@ pub fn memory_barrier(
     unsafe { device.raw.cmd_pipeline_barrier2(cmd, &info) };
 }
 
+/// Makes transfer writes to buffers visible to every later read of them on the queue: vertex
+/// and index fetches, uniform and storage reads in any shader stage, and further copies (a
+/// barrier's second scope holds every command after it in submission order, later
+/// submissions' too; waiting on the host for the copy makes nothing visible to the device).
+pub fn transfer_to_reads_barrier(device: &Device, cmd: vk::CommandBuffer) {
+    memory_barrier(
+        device,
+        cmd,
+        (vk::PipelineStageFlags2::COPY, vk::AccessFlags2::TRANSFER_WRITE),
+        (
+            vk::PipelineStageFlags2::ALL_COMMANDS,
+            vk::AccessFlags2::VERTEX_ATTRIBUTE_READ
+                | vk::AccessFlags2::INDEX_READ
+                | vk::AccessFlags2::UNIFORM_READ
+                | vk::AccessFlags2::SHADER_STORAGE_READ
+                | vk::AccessFlags2::TRANSFER_READ,
+        ),
+    );
+}
+
 /// Makes transfer writes visible to host reads (host writes before a submit need no barrier:
 /// vkQueueSubmit makes them visible).
 pub fn transfer_to_host_barrier(device: &Device, cmd: vk::CommandBuffer) {

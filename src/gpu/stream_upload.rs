@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::barrier::{image_barriers, Access, ImageBarrier};
+use super::barrier::{image_barriers, transfer_to_reads_barrier, Access, ImageBarrier};
 use super::buffer::{Buffer, BufferDesc};
 use super::command::CommandPool;
 use super::device::Device;
@@ -20,7 +20,7 @@ use super::format::bytes_per_texel;
 use super::image::Image;
 use super::upload::record_mip_chain;
 
-/// Bytes of rows one staging chunk holds (at least one row).
+/// Bytes one staging chunk holds (whole rows or records, at least one).
 pub const CHUNK_BYTES: usize = 2 << 20;
 
 /// What follows level 0's copy.
@@ -102,8 +102,8 @@ pub fn stream_base_level(
 
 /// Fills the first `len` bytes of `dst` (TRANSFER_DST usage) in chunks of whole `unit`s of at
 /// most `chunk_bytes`, `write(offset, out)` writing the bytes from `offset` on that fit `out`
-/// (a whole number of units); waits for the last copy. Work submitted to the device's queue
-/// after this returns sees the bytes.
+/// (a whole number of units; `len` is one too); waits for the last copy, after which a barrier
+/// makes the bytes visible to what the queue runs next (`transfer_to_reads_barrier`).
 pub fn stream_buffer(
     device: &Arc<Device>,
     dst: &Buffer,
@@ -116,6 +116,9 @@ pub fn stream_buffer(
         let region = vk::BufferCopy { src_offset: 0, dst_offset: chunk.offset as u64, size: chunk.len as u64 };
         // SAFETY: both buffers are alive and large enough; cmd is recording.
         unsafe { device.raw.cmd_copy_buffer(cmd, chunk.staging, dst.raw, &[region]) };
+        if chunk.last {
+            transfer_to_reads_barrier(device, cmd);
+        }
     };
     stream_chunks(device, len, unit, chunk_bytes, write, &mut record, name)
 }
@@ -146,6 +149,7 @@ fn stream_chunks(
     if total == 0 || unit == 0 {
         return Ok(());
     }
+    debug_assert_eq!(total % unit, 0, "{name}: {total} bytes are not whole {unit}-byte units");
     let chunk_size = (chunk_bytes / unit).clamp(1, total.div_ceil(unit)) * unit;
     let chunks = total.div_ceil(chunk_size);
     let slots = chunks.min(2);

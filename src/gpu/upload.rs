@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use super::barrier::{image_barriers, transfer_to_host_barrier, Access, ImageBarrier};
+use super::barrier::{image_barriers, transfer_to_host_barrier, transfer_to_reads_barrier, Access, ImageBarrier};
 use super::buffer::{Buffer, BufferDesc};
 use super::command::submit_and_wait;
 use super::device::Device;
@@ -39,7 +39,8 @@ enum Copy {
     },
 }
 
-/// Collects uploads and submits them as one batch.
+/// Collects uploads and submits them in batches: one at `finish`, and one earlier whenever the
+/// queued copies' staging would pass STAGING_BUDGET_BYTES.
 pub struct Uploader {
     device: Arc<Device>,
     staging: Vec<Buffer>,
@@ -149,8 +150,8 @@ impl Uploader {
         Ok(())
     }
 
-    /// Records every queued copy into one command buffer, submits it and waits for it, then drops the staging
-    /// buffers (through the deletion queue); returns at once when nothing was queued.
+    /// Records the copies still queued into one command buffer, submits it and waits for it, then drops
+    /// the staging buffers (through the deletion queue); returns at once when nothing was queued.
     pub fn finish(mut self) -> Result<()> {
         self.flush()
     }
@@ -227,6 +228,9 @@ impl Uploader {
                         );
                     }
                 }
+            }
+            if self.copies.iter().any(|copy| matches!(copy, Copy::Buffer { .. })) {
+                transfer_to_reads_barrier(device, cmd);
             }
             Ok(())
         })?;

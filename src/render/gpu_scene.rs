@@ -174,7 +174,8 @@ impl GpuScene {
     /// Uploads a `Scene` through the live-scene calls: its textures (one per texture and colour
     /// space its materials use), materials, meshes, instances and lights, in that order, so
     /// that mesh `i` of the scene gets `MeshHandle` index `i`, and likewise materials and
-    /// instances. Vertex and index data go in one transfer.
+    /// instances. Vertex and index data go in as few transfers as the uploader's staging budget
+    /// allows (large buffers streamed on their own).
     pub(crate) fn upload(uploader: &SceneUploader, scene: &Scene, images: SceneImages<'_>) -> Result<Self> {
         let device = uploader.device.clone();
         let mut gpu = Self::empty(uploader)?;

@@ -14,6 +14,7 @@ mod controls;
 mod loader;
 mod overlay;
 mod script;
+mod texture_mirror;
 mod ui;
 mod view;
 

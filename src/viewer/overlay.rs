@@ -14,6 +14,8 @@ use glint::gpu::command::CommandPool;
 use glint::gpu::{Device, FRAMES_IN_FLIGHT};
 use glint::RenderTarget;
 
+use super::texture_mirror::TextureMirror;
+
 pub struct Overlay {
     pub ctx: egui::Context,
     state: egui_winit::State,
@@ -22,6 +24,8 @@ pub struct Overlay {
     upload_pool: CommandPool,
     /// Textures egui released, freed once the frame that last drew them has completed.
     to_free: VecDeque<(u64, Vec<egui::TextureId>)>,
+    /// CPU copies of egui's textures, so that the painter is only given whole ones.
+    mirror: TextureMirror,
     device: Arc<Device>,
 }
 
@@ -53,7 +57,15 @@ impl Overlay {
         )
         .context("creating the egui renderer")?;
         let upload_pool = CommandPool::new(device, "egui texture uploads")?;
-        Ok(Self { ctx, state, painter, upload_pool, to_free: VecDeque::new(), device: device.clone() })
+        Ok(Self {
+            ctx,
+            state,
+            painter,
+            upload_pool,
+            to_free: VecDeque::new(),
+            mirror: TextureMirror::default(),
+            device: device.clone(),
+        })
     }
 
     /// Feeds a window event to egui; true when egui wants it for itself (e.g. a drag on the
@@ -87,12 +99,14 @@ impl Overlay {
         let primitives = self.ctx.tessellate(output.shapes, output.pixels_per_point);
         if !set.is_empty() {
             let pool = self.upload_pool.raw();
-            let painter = &mut self.painter;
+            let (painter, mirror) = (&mut self.painter, &mut self.mirror);
             self.device
                 .with_queue(|queue| {
                     for (id, deltas) in &set {
                         for delta in deltas {
-                            painter.set_texture(queue, pool, *id, delta)?;
+                            // A patch goes in as the whole texture (`texture_mirror`).
+                            let whole = mirror.whole(*id, delta);
+                            painter.set_texture(queue, pool, *id, whole.as_ref().unwrap_or(delta))?;
                         }
                     }
                     Ok::<_, egui_ash_renderer::RendererError>(())
@@ -133,6 +147,7 @@ impl Overlay {
             let (_, ids) = self.to_free.pop_front().expect("checked above");
             for id in ids {
                 self.painter.free_texture(id).context("freeing egui textures")?;
+                self.mirror.free(id);
             }
         }
         Ok(())

@@ -145,11 +145,12 @@ fn fit(image: &SceneImage, max: u32) -> Option<SceneImage> {
     let (w, h) = (((image.width as f64 * scale) as u32).max(1), ((image.height as f64 * scale) as u32).max(1));
     let data = match &image.data {
         ImageData::Rgba8(d) => {
-            let buffer = image::RgbaImage::from_raw(image.width, image.height, d.clone())?;
+            // A view of the texels, not a copy: an image past the device limit is large.
+            let buffer = image::ImageBuffer::<image::Rgba<u8>, _>::from_raw(image.width, image.height, &d[..])?;
             ImageData::Rgba8(image::imageops::resize(&buffer, w, h, image::imageops::FilterType::Triangle).into_raw())
         }
         ImageData::Rgba16(d) => {
-            let buffer = image::ImageBuffer::<image::Rgba<u16>, _>::from_raw(image.width, image.height, d.clone())?;
+            let buffer = image::ImageBuffer::<image::Rgba<u16>, _>::from_raw(image.width, image.height, &d[..])?;
             ImageData::Rgba16(image::imageops::resize(&buffer, w, h, image::imageops::FilterType::Triangle).into_raw())
         }
     };
@@ -304,6 +305,17 @@ mod tests {
         let mut out = vec![0; 2 * 3 * texel];
         texels.write_rows(3, 1, &mut out);
         (format, out)
+    }
+
+    #[test]
+    fn an_image_past_the_limit_is_halved_to_fit_and_one_within_it_is_left_alone() {
+        let grey = SceneImage { name: "wide".into(), width: 8, height: 4, data: ImageData::Rgba8(vec![90; 8 * 4 * 4]) };
+        let fitted = fit(&grey, 4).expect("8 texels wide is past a limit of 4");
+        assert_eq!((fitted.width, fitted.height), (4, 2));
+        assert_eq!(fitted.data, ImageData::Rgba8(vec![90; 4 * 2 * 4]), "a constant image stays constant");
+        let deep = SceneImage { data: ImageData::Rgba16(vec![4000; 8 * 4 * 4]), ..grey.clone() };
+        assert_eq!(fit(&deep, 4).expect("past the limit").data, ImageData::Rgba16(vec![4000; 4 * 2 * 4]));
+        assert!(fit(&grey, 8).is_none());
     }
 
     #[test]

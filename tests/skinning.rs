@@ -1,7 +1,9 @@
 //! GPU skinning and morphing (`shaders/deform.comp`) against the f64 oracle
 //! (`glint::reference::skinning`) on the same accessors: the posed vertex positions the
 //! forward pass rasterized, read back, for SimpleSkin and Fox at three times of every
-//! animation and MorphPrimitivesTest at its default weights. Limit: 1e-4 × the scene's size.
+//! animation, MorphPrimitivesTest at its default weights, and the benchmark's morph-stress
+//! sphere with 16 targets (6.4 MB of deltas: an upload streamed in chunks) at three times.
+//! Limit: 1e-4 × the scene's size.
 
 mod common;
 
@@ -22,9 +24,13 @@ fn gpu_deformation_matches_the_f64_oracle() {
         "Fox/glTF-Binary/Fox.glb",
         "MorphPrimitivesTest/glTF-Binary/MorphPrimitivesTest.glb",
     ];
+    let mut scenes: Vec<(&str, glint::Scene)> = models
+        .iter()
+        .map(|&model| (model, load(&assets.join("models").join(model)).unwrap_or_else(|e| panic!("{e}")).scene))
+        .collect();
+    scenes.push(("morph stress, 16 targets", glint::scene::demo::morph_stress(16)));
     let mut cases = 0;
-    for model in models {
-        let scene = load(&assets.join("models").join(model)).unwrap_or_else(|e| panic!("{e}")).scene;
+    for (model, scene) in scenes {
         let mut gpu = renderer.upload(&scene).expect("upload");
         let size = scene.bounds().size().length() as f64;
         let instances = gpu.deformed_instances();
@@ -59,7 +65,8 @@ fn gpu_deformation_matches_the_f64_oracle() {
             cases += 1;
         }
     }
-    // SimpleSkin: rest + 3; Fox: rest + 3 × 3 animations; MorphPrimitivesTest: rest.
-    assert_eq!(cases, 1 + 3 + 1 + 9 + 1);
+    // SimpleSkin: rest + 3; Fox: rest + 3 × 3 animations; MorphPrimitivesTest: rest; the
+    // morph-stress sphere: rest + 3.
+    assert_eq!(cases, 1 + 3 + 1 + 9 + 1 + 1 + 3);
     common::assert_validation_clean(&device);
 }

@@ -33,33 +33,45 @@ pub struct DeformBuffers {
 impl DeformBuffers {
     pub fn new(uploader: &mut Uploader, device: &Arc<Device>, mesh: &Mesh, name: &str) -> Result<Self> {
         let vertex_count = mesh.positions.len();
+        // Both are written record by record straight into staging (`Uploader::buffer_from`): a
+        // mesh with many morph targets has targets × vertices of them.
         let skin = if mesh.joints.is_empty() {
             None
         } else {
-            let mut bytes: Vec<u8> = Vec::with_capacity(vertex_count * 64);
-            for (j, w) in mesh.joints.iter().zip(&mesh.weights) {
-                bytes.extend(j.iter().flat_map(|x| x.to_le_bytes()));
-                bytes.extend(w.iter().flat_map(|x| x.to_le_bytes()));
-            }
-            Some(uploader.buffer(vk::BufferUsageFlags::STORAGE_BUFFER, &bytes, &format!("{name} skin"))?)
+            // Per vertex: eight joint indices, then their eight weights.
+            const RECORD: usize = 64;
+            let count = mesh.joints.len().min(mesh.weights.len());
+            let mut write = |offset: usize, out: &mut [u8]| {
+                for (k, record) in out.chunks_exact_mut(RECORD).enumerate() {
+                    let v = offset / RECORD + k;
+                    let (joints, weights) = record.split_at_mut(RECORD / 2);
+                    joints.copy_from_slice(bytemuck::cast_slice(&mesh.joints[v]));
+                    weights.copy_from_slice(bytemuck::cast_slice(&mesh.weights[v]));
+                }
+            };
+            let usage = vk::BufferUsageFlags::STORAGE_BUFFER;
+            Some(uploader.buffer_from(usage, (count * RECORD, RECORD), &mut write, &format!("{name} skin"))?)
         };
         let morph = if mesh.targets.is_empty() {
             None
         } else {
-            let mut deltas: Vec<f32> = Vec::with_capacity(mesh.targets.len() * vertex_count * 12);
-            for target in &mesh.targets {
-                for v in 0..vertex_count {
-                    for list in [&target.positions, &target.normals, &target.tangents] {
+            // Per target and vertex: the position, normal and tangent deltas, each padded to a vec4.
+            const RECORD: usize = 48;
+            let mut write = |offset: usize, out: &mut [u8]| {
+                for (k, record) in out.chunks_exact_mut(RECORD).enumerate() {
+                    let i = offset / RECORD + k;
+                    let (target, v) = (&mesh.targets[i / vertex_count], i % vertex_count);
+                    let mut floats = [0f32; 12];
+                    for (slot, list) in [&target.positions, &target.normals, &target.tangents].into_iter().enumerate() {
                         let d = list.get(v).copied().unwrap_or_default();
-                        deltas.extend([d.x, d.y, d.z, 0.0]);
+                        floats[slot * 4..slot * 4 + 3].copy_from_slice(&[d.x, d.y, d.z]);
                     }
+                    record.copy_from_slice(bytemuck::cast_slice(&floats));
                 }
-            }
-            Some(uploader.buffer(
-                vk::BufferUsageFlags::STORAGE_BUFFER,
-                bytemuck::cast_slice(&deltas),
-                &format!("{name} morph targets"),
-            )?)
+            };
+            let len = mesh.targets.len() * vertex_count * RECORD;
+            let usage = vk::BufferUsageFlags::STORAGE_BUFFER;
+            Some(uploader.buffer_from(usage, (len, RECORD), &mut write, &format!("{name} morph targets"))?)
         };
         let size = (vertex_count * si::VERTEX_FLOATS as usize * 4) as u64;
         let output = Buffer::new(

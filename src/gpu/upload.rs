@@ -123,8 +123,15 @@ impl Uploader {
     /// Fills every mip level from `levels` (level l: all layers' texels, tightly packed) and
     /// leaves the image in `final_access` — for images baked earlier and read from a cache.
     pub fn image_levels(&mut self, image: &Image, levels: &[Vec<u8>], final_access: Access, name: &str) -> Result<()> {
-        let bytes: Vec<u8> = levels.concat();
-        let staging = self.stage(&bytes, name)?;
+        let total = levels.iter().map(Vec::len).sum();
+        let mut write = |_: usize, out: &mut [u8]| {
+            let mut at = 0;
+            for level in levels {
+                out[at..at + level.len()].copy_from_slice(level);
+                at += level.len();
+            }
+        };
+        let staging = self.stage_with(total, &mut write, name)?;
         self.copies.push(Copy::Levels {
             staging,
             dst: image.raw,

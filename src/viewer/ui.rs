@@ -426,11 +426,10 @@ fn frame_graph(ui: &mut egui::Ui, state: &ViewState) {
             painter.add(egui::Shape::line(points, Stroke::new(1.0, color)));
         }
     }
-    painter.text(
-        rect.left_top(),
-        egui::Align2::LEFT_TOP,
-        format!("{max:.0} ms"),
-        egui::FontId::monospace(10.0),
-        Color32::GRAY,
-    );
+    // The scale's label on a backdrop of the graph's own colour: the lines (the first frame's
+    // spike above all, at the left edge) would otherwise run through it.
+    let label = painter.layout_no_wrap(format!("{max:.0} ms"), egui::FontId::monospace(10.0), Color32::GRAY);
+    let at = rect.left_top() + egui::vec2(2.0, 1.0);
+    painter.rect_filled(egui::Rect::from_min_size(at, label.size()).expand(1.0), 1.0, Color32::from_gray(25));
+    painter.galley(at, label, Color32::GRAY);
 }

@@ -111,13 +111,16 @@ impl Uploader {
     /// rest of its mip chain on the GPU with linear blits (an image with mips needs TRANSFER_SRC
     /// usage and a format with linear-blit support), and leaves every level in `final_access`.
     pub fn image(&mut self, image: &Image, bytes: &[u8], final_access: Access, name: &str) -> Result<()> {
-        self.push_image(image, bytes, image.desc.mip_levels, final_access, name)
-    }
-
-    /// Fills only mip 0 and leaves it in `level0_access`; other levels stay undefined (for a
-    /// caller that generates them, e.g. with a compute pass).
-    pub fn image_base_level(&mut self, image: &Image, bytes: &[u8], level0_access: Access, name: &str) -> Result<()> {
-        self.push_image(image, bytes, 1, level0_access, name)
+        let staging = self.stage(bytes, name)?;
+        self.copies.push(Copy::Image {
+            staging,
+            dst: image.raw,
+            extent: image.extent(),
+            layers: image.desc.layers(),
+            mips: image.desc.mip_levels,
+            final_access,
+        });
+        Ok(())
     }
 
     /// Fills every mip level from `levels` (level l: all layers' texels, tightly packed) and
@@ -138,20 +141,6 @@ impl Uploader {
             extent: image.extent(),
             layers: image.desc.layers(),
             sizes: levels.iter().map(|l| l.len() as u64).collect(),
-            final_access,
-        });
-        Ok(())
-    }
-
-    /// Stages level 0 of every layer; `mips` > 1 also blits the chain down to level mips − 1.
-    fn push_image(&mut self, image: &Image, bytes: &[u8], mips: u32, final_access: Access, name: &str) -> Result<()> {
-        let staging = self.stage(bytes, name)?;
-        self.copies.push(Copy::Image {
-            staging,
-            dst: image.raw,
-            extent: image.extent(),
-            layers: image.desc.layers(),
-            mips,
             final_access,
         });
         Ok(())

@@ -159,8 +159,8 @@ fn fit(image: &SceneImage, max: u32) -> Option<SceneImage> {
 
 /// Uploads one image in one colour space with its full mip chain, its level 0 streamed through
 /// two small staging chunks (`stream_upload`). A linear 8-bit image of which only one or two of
-/// `channels` are read is stored in those alone (`texture_channels`). Returns the image, the channels it
-/// holds, and a warning when it had to be downscaled to the device limit.
+/// `channels` are read is stored in those alone (`texture_channels`). Returns the image, the
+/// channels it holds, and a warning when it had to be downscaled to the device limit.
 pub(crate) fn upload_image(
     device: &Arc<Device>,
     source: &SceneImage,
